@@ -1,0 +1,66 @@
+dnl configure.ac -- Autoconf input for jamlab, deterministic traffic-jam models.
+AC_PREREQ([2.69])
+AC_INIT([jamlab], [0.1.0], [], [jamlab])
+AC_CONFIG_SRCDIR([src/jamlab.c])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+dnl foreign: no GNU ChangeLog policing; subdir-objects: one non-recursive Makefile;
+dnl -Wno-portability: the figure rules use GNU make pattern rules.
+AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror -Wno-portability parallel-tests color-tests])
+AM_SILENT_RULES([yes])
+
+dnl The kernels only vectorize at -O3 with gcc 12 (see DESIGN.md); keep the
+dnl user's CFLAGS when given, otherwise default to -O3 instead of -O2.
+: ${CFLAGS="-g -O3"}
+AC_PROG_CC
+AS_IF([test "x$ac_cv_prog_cc_c11" = xno],
+      [AC_MSG_ERROR([a C11 compiler is required])])
+AM_PROG_AR
+AC_PROG_RANLIB
+AC_PROG_MKDIR_P
+
+dnl OpenMP spreads ensemble samples over threads; --disable-openmp builds a
+dnl serial program that prints the same bytes.
+AC_OPENMP
+AC_SUBST([OPENMP_CFLAGS])
+
+dnl libm for the statistics and the continuous model.
+AC_SEARCH_LIBS([sqrt], [m])
+
+dnl Function multiversioning lets the default build use AVX-512 on this CPU
+dnl and still run on any x86-64 (needs gcc >= 6 and an ifunc-capable libc).
+AC_CACHE_CHECK([whether the compiler supports target_clones],
+  [jam_cv_target_clones],
+  [AC_LINK_IFELSE([AC_LANG_PROGRAM(
+     [[__attribute__((target_clones("arch=x86-64-v4","arch=x86-64-v3","default")))
+       int f(int x) { return x + 1; }]],
+     [[return f(0) - 1;]])],
+   [jam_cv_target_clones=yes], [jam_cv_target_clones=no])])
+AC_ARG_ENABLE([multiversioning],
+  [AS_HELP_STRING([--disable-multiversioning],
+                  [do not build AVX-512/AVX2 clones of the hot kernels])],
+  [], [enable_multiversioning=yes])
+AS_IF([test "x$jam_cv_target_clones" = xyes && test "x$enable_multiversioning" = xyes],
+  [AC_DEFINE([JAM_HAVE_TARGET_CLONES], [1],
+             [Define to 1 to build target_clones variants of the hot kernels.])])
+
+dnl Warnings: -Wall -Wextra always; --enable-werror (used by CI) makes them fatal.
+AC_ARG_ENABLE([werror],
+  [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors])],
+  [], [enable_werror=no])
+WARN_CFLAGS="-Wall -Wextra"
+AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
+AC_SUBST([WARN_CFLAGS])
+
+dnl Check is the unit-test framework; the pkg-config module is the supported
+dnl way to find it (AM_PATH_CHECK is deprecated).
+PKG_CHECK_MODULES([CHECK], [check >= 0.9.6])
+
+dnl gnuplot renders the figures; without it the program and tests still
+dnl build, and 'make figures' says what is missing.
+AC_PATH_PROG([GNUPLOT], [gnuplot])
+AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT

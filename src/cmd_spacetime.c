@@ -1,0 +1,431 @@
+/* cmd_spacetime.c -- `jamlab spacetime`: the text space-time diagrams of Figs 1, 2 and 5. */
+#include <config.h>
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jam_cli.h"
+#include "jam_cmd.h"
+#include "jam_dat.h"
+#include "jam_diagram.h"
+#include "jam_ring.h"
+#include "jam_status.h"
+#include "jam_steady.h"
+#include "jam_update.h"
+#include "spacetime_gp.h"
+
+#define CMD "spacetime"
+#define MAX_LENGTH 100000000
+#define MAX_STEPS 1000000000
+
+struct opts {
+  enum jam_update_scheme scheme;
+  int64_t L, N;
+  double density;
+  int have_cars, have_density;
+  int32_t vmax;
+  enum jam_ring_vinit vinit;
+  int64_t steps, max_steps, after;
+  int have_steps, have_max_steps, have_after;
+  int until_steady, disturb;
+  uint64_t seed;
+  const char *text, *dat, *gnuplot;
+};
+
+/* A run in progress: the ring, its stream and the open outputs. */
+struct run {
+  const struct opts *o;
+  jam_ring *ring;
+  jam_rng rng;
+  int32_t *x_old; /* cells at the start of the current step */
+  char *line;
+  FILE *out;      /* the text diagram: stdout or text_file */
+  jam_dat *text_file, *dat;
+  int64_t t;      /* steps made so far */
+};
+
+static void usage(void) {
+  printf(
+      "Usage: jamlab spacetime [OPTION]...\n"
+      "Draw the space-time diagram of the integer model on a ring (paper, Figs 1,\n"
+      "2, 5): one line per step after the speed update and before the motion;\n"
+      "'.' is an empty cell, a digit the car's speed, '*' a speed above 9.\n"
+      "Lines starting with '#' mark events (steady state, disturbance).\n\n"
+      "  -u, --update=SCHEME    parallel (default), right or left (circular)\n"
+      "  -L, --length=L         cells on the ring (default 70)\n"
+      "  -N, --cars=N           number of cars, 1..L\n"
+      "  -r, --density=R        or density: N = round(R*L), 0 < R <= 1 (default 0.27)\n"
+      "      --vmax=K|inf       speed limit in cells/step (default inf)\n"
+      "      --init-speed=WHICH initial speeds uniform in 0..L-1 ('ring', the\n"
+      "                         paper's, default) or in 0..vmax ('vmax')\n"
+      "  -t, --steps=T          draw T steps (default 30)\n"
+      "      --until-steady     draw until the steady state or a cycle is found\n"
+      "      --max-steps=T      give up after T steps with --until-steady (default 100000)\n"
+      "      --after=K          draw K more steps after the steady state (default 0,\n"
+      "                         5 with --disturb)\n"
+      "      --disturb          after the steady state and K steps, apply the paper's\n"
+      "                         disturbance (parallel, right: one car with v>=1 loses 1\n"
+      "                         before moving; left: one car with v>=2 loses 2 after\n"
+      "                         moving), draw until steady again and K more steps;\n"
+      "                         implies --until-steady\n"
+      "  -s, --seed=S           seed of the random initial condition (default 1)\n"
+      "      --text=FILE        write the diagram to FILE instead of standard output\n"
+      "      --dat=FILE         write one row per car and step: t car x v\n"
+      "      --gnuplot=FILE     write a gnuplot script that draws the --dat file\n"
+      "  -h, --help             show this help and exit\n"
+      "  -V, --version          show the version and exit\n");
+}
+
+static int parse(int argc, char **argv, struct opts *o) {
+  enum { O_VMAX = 256, O_INIT, O_UNTIL, O_MAX, O_AFTER, O_DISTURB, O_TEXT,
+         O_DAT, O_GP };
+  static const struct option longopts[] = {
+      {"update", required_argument, NULL, 'u'},
+      {"length", required_argument, NULL, 'L'},
+      {"cars", required_argument, NULL, 'N'},
+      {"density", required_argument, NULL, 'r'},
+      {"vmax", required_argument, NULL, O_VMAX},
+      {"init-speed", required_argument, NULL, O_INIT},
+      {"steps", required_argument, NULL, 't'},
+      {"until-steady", no_argument, NULL, O_UNTIL},
+      {"max-steps", required_argument, NULL, O_MAX},
+      {"after", required_argument, NULL, O_AFTER},
+      {"disturb", no_argument, NULL, O_DISTURB},
+      {"seed", required_argument, NULL, 's'},
+      {"text", required_argument, NULL, O_TEXT},
+      {"dat", required_argument, NULL, O_DAT},
+      {"gnuplot", required_argument, NULL, O_GP},
+      {"help", no_argument, NULL, 'h'},
+      {"version", no_argument, NULL, 'V'},
+      {NULL, 0, NULL, 0}};
+  *o = (struct opts){.scheme = JAM_UPDATE_PARALLEL, .L = 70, .density = 0.27,
+                     .vmax = JAM_VMAX_INF, .vinit = JAM_VINIT_RING,
+                     .steps = 30, .max_steps = 100000, .seed = 1};
+  int c;
+  opterr = 0;
+  optind = 1;
+  while ((c = getopt_long(argc, argv, ":u:L:N:r:t:s:hV", longopts, NULL)) != -1) {
+    int bad = 0;
+    switch (c) {
+    case 'u': bad = jam_cli_scheme(CMD, "--update", optarg, &o->scheme); break;
+    case 'L': bad = jam_cli_int(CMD, "--length", optarg, 1, MAX_LENGTH, &o->L); break;
+    case 'N':
+      bad = jam_cli_int(CMD, "--cars", optarg, 1, MAX_LENGTH, &o->N);
+      o->have_cars = 1;
+      break;
+    case 'r':
+      bad = jam_cli_real(CMD, "--density", optarg, 0, 1, 1, &o->density);
+      o->have_density = 1;
+      break;
+    case O_VMAX: bad = jam_cli_vmax(CMD, "--vmax", optarg, &o->vmax); break;
+    case O_INIT:
+      if (strcmp(optarg, "ring") == 0)
+        o->vinit = JAM_VINIT_RING;
+      else if (strcmp(optarg, "vmax") == 0)
+        o->vinit = JAM_VINIT_VMAX;
+      else {
+        jam_cli_error(CMD, "--init-speed: '%s' is neither 'ring' nor 'vmax'", optarg);
+        bad = -1;
+      }
+      break;
+    case 't':
+      bad = jam_cli_int(CMD, "--steps", optarg, 1, MAX_STEPS, &o->steps);
+      o->have_steps = 1;
+      break;
+    case O_UNTIL: o->until_steady = 1; break;
+    case O_MAX:
+      bad = jam_cli_int(CMD, "--max-steps", optarg, 1, MAX_STEPS, &o->max_steps);
+      o->have_max_steps = 1;
+      break;
+    case O_AFTER:
+      bad = jam_cli_int(CMD, "--after", optarg, 0, MAX_STEPS, &o->after);
+      o->have_after = 1;
+      break;
+    case O_DISTURB: o->disturb = 1; break;
+    case 's': bad = jam_cli_u64(CMD, "--seed", optarg, &o->seed); break;
+    case O_TEXT: o->text = optarg; break;
+    case O_DAT: o->dat = optarg; break;
+    case O_GP: o->gnuplot = optarg; break;
+    case 'h': usage(); return jam_cli_close_stdout(CMD) ? 1 : -2;
+    case 'V': jam_cli_version(); return jam_cli_close_stdout(CMD) ? 1 : -2;
+    case ':':
+      jam_cli_error(CMD, "option '%s' needs a value", argv[optind - 1]);
+      return JAM_EXIT_USAGE;
+    default:
+      jam_cli_error(CMD, "unknown option '%s' (try 'jamlab spacetime --help')",
+                    argv[optind - 1]);
+      return JAM_EXIT_USAGE;
+    }
+    if (bad)
+      return JAM_EXIT_USAGE;
+  }
+  if (optind < argc) {
+    jam_cli_error(CMD, "unexpected argument '%s'", argv[optind]);
+    return JAM_EXIT_USAGE;
+  }
+  if (o->have_cars && o->have_density) {
+    jam_cli_error(CMD, "give --cars or --density, not both");
+    return JAM_EXIT_USAGE;
+  }
+  if (o->have_cars && o->N > o->L) {
+    jam_cli_error(CMD, "--cars: %lld cars do not fit on --length %lld cells",
+                  (long long)o->N, (long long)o->L);
+    return JAM_EXIT_USAGE;
+  }
+  if (!o->have_cars) {
+    o->N = llround(o->density * (double)o->L);
+    if (o->N < 1) {
+      jam_cli_error(CMD, "--density: %g of %lld cells is no car (N = round(R*L) = 0)",
+                    o->density, (long long)o->L);
+      return JAM_EXIT_USAGE;
+    }
+  }
+  if (o->disturb)
+    o->until_steady = 1;
+  if (o->until_steady && o->have_steps) {
+    jam_cli_error(CMD, "--steps cannot be combined with --until-steady or --disturb"
+                       " (use --max-steps for the cap)");
+    return JAM_EXIT_USAGE;
+  }
+  if (!o->until_steady && (o->have_after || o->have_max_steps)) {
+    jam_cli_error(CMD, "%s needs --until-steady or --disturb",
+                  o->have_after ? "--after" : "--max-steps");
+    return JAM_EXIT_USAGE;
+  }
+  if (o->disturb && !o->have_after)
+    o->after = 5;
+  if (o->gnuplot && !o->dat) {
+    jam_cli_error(CMD, "--gnuplot needs --dat (the script draws that file)");
+    return JAM_EXIT_USAGE;
+  }
+  return -1; /* go on */
+}
+
+/* A '#' event line in the diagram and in the .dat. */
+static void event(struct run *s, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+static void event(struct run *s, const char *fmt, ...) {
+  char msg[256];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  fprintf(s->out, "# %s\n", msg);
+  if (s->dat)
+    jam_dat_printf(s->dat, "# event after step %lld: %s\n", (long long)s->t, msg);
+}
+
+/* One step, drawn: the line shows the cells at the start of the step and
+   the speeds taken in it. With `disturbed` the step carries the paper's
+   disturbance; its outcome goes to *status and the car to *car. */
+static void draw_step(struct run *s, int disturbed, int *status, int32_t *car) {
+  jam_ring *r = s->ring;
+  memcpy(s->x_old, r->x, (size_t)r->N * sizeof *r->x);
+  if (disturbed)
+    *status = jam_update_step_disturbed(r, s->o->scheme, &s->rng, car);
+  else
+    jam_update_step(r, s->o->scheme);
+  s->t++;
+  jam_diagram_line(s->line, r->L, r->N, s->x_old, r->v);
+  fprintf(s->out, "%s\n", s->line);
+  if (s->dat) {
+    FILE *f = jam_dat_stream(s->dat);
+    for (int32_t i = 0; i < r->N; i++)
+      fprintf(f, "%lld %d %d %d\n", (long long)s->t, i, s->x_old[i], r->v[i]);
+  }
+}
+
+/* Draw until the configuration repeats (up to translation); report it with
+   an event line. Returns 0 when settled or cycling, 1 when censored, or a
+   negative library status. */
+static int draw_until_steady(struct run *s, jam_steady *det, const char *what) {
+  jam_steady_start(det, s->ring);
+  for (int64_t k = 1; k <= s->o->max_steps; k++) {
+    draw_step(s, 0, NULL, NULL);
+    enum jam_steady_event ev = jam_steady_observe(det, s->ring);
+    if (ev == JAM_STEADY_FIXED) {
+      event(s, "steady state: %s = %lld (the configuration after step %lld is a "
+               "translation of the one after step %lld)",
+            what, (long long)(k - 1), (long long)s->t, (long long)(s->t - 1));
+      return 0;
+    }
+    if (ev == JAM_STEADY_CYCLE) {
+      int64_t p = jam_steady_period(det), onset = 0;
+      int st = jam_steady_onset(det, s->ring, s->o->scheme, p, &onset);
+      if (st != JAM_OK)
+        return -st;
+      event(s, "cycle of period %lld entered %lld steps after the start of this "
+               "phase (no steady state)", (long long)p, (long long)onset);
+      return 0;
+    }
+  }
+  event(s, "not settled within %lld steps (censored)", (long long)s->o->max_steps);
+  return 1;
+}
+
+static void write_header(struct run *s, const char *cmdline) {
+  const struct opts *o = s->o;
+  char vmax[24];
+  if (o->vmax == JAM_VMAX_INF)
+    strcpy(vmax, "inf");
+  else
+    snprintf(vmax, sizeof vmax, "%d", o->vmax);
+  fprintf(s->out, "# %s: update=%s L=%lld N=%lld vmax=%s seed=%llu\n", cmdline,
+          jam_update_name(o->scheme), (long long)o->L, (long long)o->N, vmax,
+          (unsigned long long)o->seed);
+  if (!s->dat)
+    return;
+  jam_dat *d = s->dat;
+  jam_dat_provenance(d, PACKAGE_STRING, cmdline, o->seed);
+  jam_dat_param(d, "update", "%s", jam_update_name(o->scheme));
+  jam_dat_param(d, "length", "%lld", (long long)o->L);
+  jam_dat_param(d, "cars", "%lld", (long long)o->N);
+  jam_dat_param(d, "density", "%.17g", (double)o->N / (double)o->L);
+  jam_dat_param(d, "vmax", "%s", vmax);
+  jam_dat_param(d, "init_speed", "%s", o->vinit == JAM_VINIT_RING ? "ring" : "vmax");
+  jam_dat_param(d, "until_steady", "%d", o->until_steady);
+  if (o->until_steady) {
+    jam_dat_param(d, "max_steps", "%lld", (long long)o->max_steps);
+    jam_dat_param(d, "after", "%lld", (long long)o->after);
+  } else {
+    jam_dat_param(d, "steps", "%lld", (long long)o->steps);
+  }
+  jam_dat_param(d, "disturb", "%d", o->disturb);
+  jam_dat_printf(d, "# t: step (1 = first); car: label (car 0 starts in the lowest "
+                    "cell); x: cell at the start of step t; v: speed taken in step t\n");
+  jam_dat_columns(d, "t car x v");
+}
+
+/* Write the standalone gnuplot script for the .dat file. */
+static int write_gnuplot(const struct opts *o, const char *cmdline) {
+  jam_dat *g;
+  int st = jam_dat_open(&g, o->gnuplot);
+  if (st != JAM_OK)
+    return st;
+  size_t n = strlen(o->dat);
+  int strip = n > 4 && strcmp(o->dat + n - 4, ".dat") == 0;
+  jam_dat_printf(g, "# gnuplot script written by %s: draws %s as a space-time image.\n"
+                    "# command: %s\n# run: gnuplot %s  (writes the .png and .pdf)\n",
+                 PACKAGE_STRING, o->dat, cmdline, o->gnuplot);
+  jam_dat_printf(g, "datafile = '");
+  for (const char *c = o->dat; *c; c++)
+    jam_dat_printf(g, *c == '\'' ? "''" : "%c", *c);
+  jam_dat_printf(g, "'\noutbase = datafile[1:strlen(datafile)%s]\nL = %lld\n",
+                 strip ? " - 4" : "", (long long)o->L);
+  jam_dat_printf(g, "plottitle = 'jamlab spacetime: %s update, L = %lld, N = %lld, seed %llu'\n",
+                 jam_update_name(o->scheme), (long long)o->L, (long long)o->N,
+                 (unsigned long long)o->seed);
+  jam_dat_printf(g, "%s", jam_spacetime_gp);
+  return jam_dat_close(g);
+}
+
+static int run(const struct opts *o, const char *cmdline) {
+  struct run s = {.o = o, .out = stdout};
+  jam_steady *det = NULL;
+  int st = jam_ring_alloc(&s.ring, (int32_t)o->L, (int32_t)o->N, o->vmax);
+  if (st == JAM_OK && o->until_steady)
+    st = jam_steady_alloc(&det, (int32_t)o->N, jam_update_pinned(o->scheme));
+  s.x_old = malloc((size_t)o->N * sizeof *s.x_old);
+  s.line = malloc((size_t)o->L + 1);
+  if (st == JAM_OK && (!s.x_old || !s.line))
+    st = JAM_ENOMEM;
+  const char *failed = NULL; /* the file that could not be written */
+  if (st == JAM_OK && o->text) {
+    if ((st = jam_dat_open(&s.text_file, o->text)) == JAM_OK)
+      s.out = jam_dat_stream(s.text_file);
+    else
+      failed = o->text;
+  }
+  if (st == JAM_OK && o->dat && (st = jam_dat_open(&s.dat, o->dat)) != JAM_OK)
+    failed = o->dat;
+  int code = JAM_EXIT_OK;
+  if (st == JAM_OK) {
+    jam_rng_init(&s.rng, o->seed, 0);
+    jam_ring_random(s.ring, &s.rng, o->vinit);
+    write_header(&s, cmdline);
+    if (!o->until_steady) {
+      for (int64_t k = 0; k < o->steps; k++)
+        draw_step(&s, 0, NULL, NULL);
+    } else {
+      int res = draw_until_steady(&s, det, "tau_t");
+      for (int64_t k = 0; res == 0 && k < o->after; k++)
+        draw_step(&s, 0, NULL, NULL);
+      if (res == 0 && o->disturb) {
+        int dst = JAM_OK;
+        int32_t car = -1;
+        int left = o->scheme == JAM_UPDATE_LEFT;
+        if (!left)
+          event(&s, "disturbance in the next step: one car with v >= 1 loses 1 "
+                    "before moving");
+        draw_step(&s, 1, &dst, &car);
+        if (dst == JAM_OK)
+          event(&s, "disturbance: car %d slowed by %d %s (step %lld)", car,
+                left ? 2 : 1, left ? "after moving" : "before moving",
+                (long long)s.t);
+        else
+          event(&s, "disturbance: no car fast enough to slow down");
+        res = draw_until_steady(&s, det, "tau_d");
+        for (int64_t k = 0; res == 0 && k < o->after; k++)
+          draw_step(&s, 0, NULL, NULL);
+      }
+      if (res < 0)
+        st = -res;
+    }
+  }
+  if (st == JAM_OK && s.dat) {
+    st = jam_dat_close(s.dat);
+    s.dat = NULL;
+    if (st != JAM_OK)
+      failed = o->dat;
+  }
+  if (st == JAM_OK && o->gnuplot && (st = write_gnuplot(o, cmdline)) != JAM_OK)
+    failed = o->gnuplot;
+  if (st == JAM_OK && s.text_file) {
+    st = jam_dat_close(s.text_file);
+    s.text_file = NULL;
+    if (st != JAM_OK)
+      failed = o->text;
+  }
+  if (st != JAM_OK) {
+    if (failed)
+      jam_cli_error(CMD, "cannot write '%s': %s", failed, strerror(errno));
+    else
+      jam_cli_error(CMD, "%s", jam_status_string(st));
+    code = JAM_EXIT_FAILURE;
+  }
+  jam_dat_discard(s.dat);
+  jam_dat_discard(s.text_file);
+  jam_steady_free(det);
+  jam_ring_free(s.ring);
+  free(s.x_old);
+  free(s.line);
+  if (!o->text && jam_cli_close_stdout(CMD))
+    code = JAM_EXIT_FAILURE;
+  return code;
+}
+
+static int exec_spacetime(int argc, char **argv) {
+  struct opts o;
+  int code = parse(argc, argv, &o);
+  if (code == -2)
+    return JAM_EXIT_OK;
+  if (code >= 0)
+    return code;
+  char *cmdline = jam_cli_cmdline(argc, argv);
+  if (!cmdline) {
+    jam_cli_error(CMD, "out of memory");
+    return JAM_EXIT_FAILURE;
+  }
+  code = run(&o, cmdline);
+  free(cmdline);
+  return code;
+}
+
+const struct jam_cmd jam_cmd_spacetime = {
+    "spacetime", "space-time diagram of the integer model on a ring (Figs 1, 2, 5)",
+    exec_spacetime};

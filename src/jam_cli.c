@@ -1,0 +1,154 @@
+/* jam_cli.c -- option parsing and messages shared by the jamlab commands. */
+#include <config.h>
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jam_cli.h"
+#include "jam_ring.h"
+#include "jam_status.h"
+
+void jam_cli_error(const char *cmd, const char *fmt, ...) {
+  va_list ap;
+  fprintf(stderr, cmd ? "jamlab %s: " : "jamlab: ", cmd);
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  fputc('\n', stderr);
+}
+
+int jam_cli_int(const char *cmd, const char *opt, const char *arg, int64_t lo,
+                int64_t hi, int64_t *out) {
+  char *end;
+  errno = 0;
+  long long n = strtoll(arg, &end, 10);
+  if (end == arg || *end != '\0' || errno == ERANGE || n < lo || n > hi) {
+    jam_cli_error(cmd, "%s: '%s' is not an integer in %lld..%lld", opt, arg,
+                  (long long)lo, (long long)hi);
+    return -1;
+  }
+  *out = n;
+  return 0;
+}
+
+int jam_cli_u64(const char *cmd, const char *opt, const char *arg,
+                uint64_t *out) {
+  char *end;
+  errno = 0;
+  unsigned long long n = strtoull(arg, &end, 10);
+  if (end == arg || *end != '\0' || errno == ERANGE || arg[0] == '-' ||
+      arg[0] == '+' || arg[0] == ' ') {
+    jam_cli_error(cmd, "%s: '%s' is not an integer in 0..18446744073709551615",
+                  opt, arg);
+    return -1;
+  }
+  *out = n;
+  return 0;
+}
+
+int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
+                 int lo_open, double hi, double *out) {
+  char *end;
+  errno = 0;
+  double x = strtod(arg, &end);
+  if (end == arg || *end != '\0' || errno == ERANGE || !isfinite(x) ||
+      (lo_open ? x <= lo : x < lo) || x > hi) {
+    jam_cli_error(cmd, "%s: '%s' is not a number in %s%g, %g]", opt, arg,
+                  lo_open ? "(" : "[", lo, hi);
+    return -1;
+  }
+  *out = x;
+  return 0;
+}
+
+int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
+                 int32_t *out) {
+  if (strcmp(arg, "inf") == 0) {
+    *out = JAM_VMAX_INF;
+    return 0;
+  }
+  char *end;
+  errno = 0;
+  long long n = strtoll(arg, &end, 10);
+  if (end == arg || *end != '\0' || errno == ERANGE || n < 1 ||
+      n > INT32_MAX - 1) {
+    jam_cli_error(cmd, "%s: '%s' is neither 'inf' nor an integer in 1..%d",
+                  opt, arg, INT32_MAX - 1);
+    return -1;
+  }
+  *out = (int32_t)n;
+  return 0;
+}
+
+int jam_cli_scheme(const char *cmd, const char *opt, const char *arg,
+                   enum jam_update_scheme *out) {
+  if (jam_update_parse(arg, out) != JAM_OK) {
+    jam_cli_error(cmd, "%s: unknown update scheme '%s' (parallel, right, left)",
+                  opt, arg);
+    return -1;
+  }
+  return 0;
+}
+
+/* Characters that need no quoting in a POSIX shell word. */
+static int shell_safe(const char *s) {
+  if (!*s)
+    return 0;
+  for (; *s; s++)
+    if (!strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                "0123456789_./:=,+-@%", *s))
+      return 0;
+  return 1;
+}
+
+char *jam_cli_cmdline(int argc, char **argv) {
+  size_t n = sizeof "jamlab";
+  for (int i = 0; i < argc; i++)
+    n += 4 * strlen(argv[i]) + 3;
+  char *s = malloc(n), *p = s;
+  if (!s)
+    return NULL;
+  p += sprintf(p, "jamlab");
+  for (int i = 0; i < argc; i++) {
+    *p++ = ' ';
+    if (shell_safe(argv[i])) {
+      p += sprintf(p, "%s", argv[i]);
+      continue;
+    }
+    *p++ = '\'';
+    for (const char *c = argv[i]; *c; c++) {
+      if (*c == '\'') {
+        memcpy(p, "'\\''", 4);
+        p += 4;
+      } else {
+        *p++ = *c;
+      }
+    }
+    *p++ = '\'';
+  }
+  *p = '\0';
+  return s;
+}
+
+int jam_cli_close_stdout(const char *cmd) {
+  int bad = fflush(stdout) != 0 || ferror(stdout);
+  int e = errno;
+  if (fclose(stdout) != 0 && !bad) {
+    bad = 1;
+    e = errno;
+  }
+  if (bad) {
+    jam_cli_error(cmd, "write error on standard output: %s", strerror(e));
+    return -1;
+  }
+  return 0;
+}
+
+void jam_cli_version(void) {
+  printf("%s\n", PACKAGE_STRING);
+  printf("Deterministic traffic-jam models after Nagel and Herrmann (1993).\n");
+}

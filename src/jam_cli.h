@@ -1,0 +1,56 @@
+/* jam_cli.h -- command-layer helpers: checked option values, messages, provenance. */
+#ifndef JAM_CLI_H
+#define JAM_CLI_H
+
+#include <stdint.h>
+
+#include "jam_update.h"
+
+/* These helpers belong to the command layer: they print the one-line
+   "jamlab <cmd>: ..." messages on stderr themselves. Each parser returns 0
+   on success and -1 after printing why the value was refused; the caller
+   then exits with status 2 (JAM_EXIT_USAGE). */
+
+#define JAM_EXIT_OK 0
+#define JAM_EXIT_FAILURE 1
+#define JAM_EXIT_USAGE 2
+
+/* jam_cli_error: print "jamlab <cmd>: <message>" and a newline on stderr. */
+void jam_cli_error(const char *cmd, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* jam_cli_int: parse arg (decimal, no trailing characters) as an integer in
+   lo..hi into *out; opt names the option in the message. */
+int jam_cli_int(const char *cmd, const char *opt, const char *arg, int64_t lo,
+                int64_t hi, int64_t *out);
+
+/* jam_cli_u64: parse arg as an unsigned 64-bit integer (a seed). */
+int jam_cli_u64(const char *cmd, const char *opt, const char *arg,
+                uint64_t *out);
+
+/* jam_cli_real: parse arg as a finite real number x with lo < x <= hi
+   (lo_open) or lo <= x <= hi (otherwise) into *out. */
+int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
+                 int lo_open, double hi, double *out);
+
+/* jam_cli_vmax: parse "inf" (no limit, JAM_VMAX_INF) or an integer >= 1. */
+int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
+                 int32_t *out);
+
+/* jam_cli_scheme: parse an update scheme name (parallel, right, left). */
+int jam_cli_scheme(const char *cmd, const char *opt, const char *arg,
+                   enum jam_update_scheme *out);
+
+/* jam_cli_cmdline: the command line "jamlab <argv...>" with shell quoting
+   where needed, so that it can be pasted to re-run. Returns a malloc'ed
+   string the caller frees, or NULL when out of memory. */
+char *jam_cli_cmdline(int argc, char **argv);
+
+/* jam_cli_close_stdout: flush and close stdout; on failure print the error
+   and return -1 (the command then exits 1). */
+int jam_cli_close_stdout(const char *cmd);
+
+/* jam_cli_version: print "jamlab <version>" and the copyright line. */
+void jam_cli_version(void);
+
+#endif

@@ -1,0 +1,16 @@
+/* jam_cmd.h -- the command table entry type and the jamlab subcommands. */
+#ifndef JAM_CMD_H
+#define JAM_CMD_H
+
+/* One subcommand: `jamlab <name> [options]`. exec gets argv with argv[0]
+   the command name and returns the process exit status (0 success, 1
+   run-time failure, 2 bad usage). */
+struct jam_cmd {
+  const char *name;
+  const char *summary; /* one line for `jamlab --help` */
+  int (*exec)(int argc, char **argv);
+};
+
+extern const struct jam_cmd jam_cmd_spacetime;
+
+#endif

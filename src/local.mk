@@ -1,0 +1,30 @@
+## src/local.mk -- the model library and the jamlab program (included by Makefile.am).
+
+src_libjam_a_SOURCES = \
+	src/jam_status.c src/jam_status.h \
+	src/jam_rng.c src/jam_rng.h \
+	src/jam_ring.c src/jam_ring.h \
+	src/jam_update.c src/jam_update.h \
+	src/jam_steady.c src/jam_steady.h \
+	src/jam_diagram.c src/jam_diagram.h \
+	src/jam_dat.c src/jam_dat.h \
+	src/jam_kernel.h
+
+jamlab_SOURCES = \
+	src/jamlab.c src/jam_cmd.h \
+	src/jam_cli.c src/jam_cli.h \
+	src/cmd_spacetime.c
+nodist_jamlab_SOURCES = src/spacetime_gp.h
+jamlab_LDADD = src/libjam.a $(LIBS)
+
+# The generic space-time gnuplot script, embedded in the program for
+# `jamlab spacetime --gnuplot` (a generated file, so it lives in the build tree).
+BUILT_SOURCES += src/spacetime_gp.h
+CLEANFILES += src/spacetime_gp.h
+src/spacetime_gp.h: $(top_srcdir)/plots/spacetime.gp
+	$(AM_V_GEN)$(MKDIR_P) src && { \
+	  echo '/* spacetime_gp.h -- generated from plots/spacetime.gp; do not edit. */'; \
+	  echo 'static const char jam_spacetime_gp[] ='; \
+	  sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/  "/' -e 's/$$/\\n"/' \
+	    $(top_srcdir)/plots/spacetime.gp; \
+	  echo '  ;'; } > $@-t && mv -f $@-t $@

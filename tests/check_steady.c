@@ -1,0 +1,243 @@
+/* check_steady.c -- steady states, cycles and the paper's exact facts about them. */
+#include <check.h>
+#include <stdlib.h>
+
+#include "jam_ring.h"
+#include "jam_status.h"
+#include "jam_steady.h"
+#include "jam_update.h"
+
+static jam_ring *ring_of(int32_t L, int32_t N, int32_t vmax, const int32_t *x,
+                         const int32_t *v) {
+  jam_ring *r;
+  ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax), JAM_OK);
+  ck_assert_int_eq(jam_ring_set(r, x, v), JAM_OK);
+  return r;
+}
+
+static jam_steady_result run(jam_ring *r, enum jam_update_scheme s, int64_t cap) {
+  jam_steady *d;
+  jam_steady_result res;
+  ck_assert_int_eq(jam_steady_alloc(&d, r->N, jam_update_pinned(s)), JAM_OK);
+  ck_assert_int_eq(jam_steady_run(r, s, cap, d, &res), JAM_OK);
+  jam_steady_free(d);
+  return res;
+}
+
+START_TEST(equivalence_is_translation) {
+  /* L=10: cars at 0, 2, 7 with speeds 1, 4, 2 have (gap, v) pairs (1,1),
+     (4,4), (2,2). Shifted by 3 cells and relabelled (the car at 0 becomes
+     car 1): cells 3, 5, 0 -> sorted from car 0: 0, 3, 5 with speeds 2, 1,
+     4. A translation, but car 0 is not mapped onto car 0. */
+  jam_ring *a = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){0, 2, 7}, (int32_t[]){1, 4, 2});
+  jam_ring *b = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){0, 3, 5}, (int32_t[]){2, 1, 4});
+  jam_ring *c = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){4, 6, 1}, (int32_t[]){1, 4, 2});
+  jam_ring *d = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){0, 2, 7}, (int32_t[]){1, 2, 4});
+  ck_assert_int_eq(jam_steady_equivalent(a, b, 0), 1);
+  ck_assert_int_eq(jam_steady_equivalent(a, b, 1), 0);
+  ck_assert_int_eq(jam_steady_equivalent(a, c, 1), 1); /* same labels, shifted 4 */
+  ck_assert_int_eq(jam_steady_equivalent(a, d, 0), 0); /* speeds swapped */
+  jam_ring_free(a);
+  jam_ring_free(b);
+  jam_ring_free(c);
+  jam_ring_free(d);
+}
+END_TEST
+
+START_TEST(single_car_settles_at_L_minus_1) {
+  /* one car from rest on 10 cells: v(t) = min(t, 9), so C(9) ~ C(10) first:
+     tau = 9, and the run stops after step 10 */
+  jam_ring *r = ring_of(10, 1, JAM_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
+  jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000);
+  ck_assert_int_eq(res.outcome, JAM_SETTLED);
+  ck_assert_int_eq(res.tau, 9);
+  ck_assert_int_eq(res.period, 1);
+  ck_assert_int_eq(res.steps, 10);
+  jam_ring_free(r);
+}
+END_TEST
+
+START_TEST(two_cars_hand_worked) {
+  /* parallel, L=10, cars at 0, 1 at rest. C(1): cells 0, 2 speeds 0, 1;
+     C(2): 1, 4 / 1, 2; C(3): 3, 7 / 2, 3; C(4): 6, 1 / 3, 4 (gaps 4, 4);
+     C(5): 0, 5 / 4, 4; C(6): 4, 9 / 4, 4 ~ C(5). tau = 5, sum v = L-N = 8. */
+  jam_ring *r = ring_of(10, 2, JAM_VMAX_INF, (int32_t[]){0, 1}, (int32_t[]){0, 0});
+  jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000);
+  ck_assert_int_eq(res.outcome, JAM_SETTLED);
+  ck_assert_int_eq(res.tau, 5);
+  ck_assert_int_eq(r->x[0], 4);
+  ck_assert_int_eq(r->x[1], 9);
+  ck_assert_int_eq(jam_ring_speed_sum(r), 8);
+  jam_ring_free(r);
+}
+END_TEST
+
+START_TEST(cap_gives_censored) {
+  jam_ring *r = ring_of(10, 1, JAM_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
+  jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 9);
+  ck_assert_int_eq(res.outcome, JAM_CENSORED);
+  ck_assert_int_eq(res.tau, -1);
+  ck_assert_int_eq(res.steps, 9);
+  jam_ring_free(r);
+}
+END_TEST
+
+/* Brute force: the first t with C(t+p) ~ C(t) for some p, and the least
+   such p, from the stored history of T configurations. */
+static void brute_force(jam_ring *r, enum jam_update_scheme s, int T,
+                        int64_t *tau, int64_t *period) {
+  jam_ring **h = malloc((size_t)(T + 1) * sizeof *h);
+  for (int t = 0; t <= T; t++) {
+    ck_assert_int_eq(jam_ring_alloc(&h[t], r->L, r->N, r->vmax), JAM_OK);
+    jam_ring_copy(h[t], r);
+    jam_update_step(r, s);
+  }
+  *tau = -1;
+  for (int t = 0; t <= T && *tau < 0; t++)
+    for (int p = 1; t + p <= T; p++)
+      if (jam_steady_equivalent(h[t], h[t + p], jam_update_pinned(s)) == 1) {
+        *tau = t;
+        *period = p;
+        break;
+      }
+  for (int t = 0; t <= T; t++)
+    jam_ring_free(h[t]);
+  free(h);
+}
+
+START_TEST(detector_matches_brute_force) {
+  /* 150 random small rings per scheme (L 2..24, vmax 1..6 or unlimited):
+     outcome, tau and period equal the brute-force search over 300 steps. */
+  jam_rng rng;
+  jam_rng_init(&rng, 77, 0);
+  for (int s = 0; s < 3; s++)
+    for (int k = 0; k < 150; k++) {
+      int32_t L = 2 + (int32_t)jam_rng_below(&rng, 23);
+      int32_t N = 1 + (int32_t)jam_rng_below(&rng, (uint64_t)L);
+      int32_t vmax = (int32_t)jam_rng_below(&rng, 7);
+      jam_ring *r, *copy;
+      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax ? vmax : JAM_VMAX_INF), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&copy, L, N, r->vmax), JAM_OK);
+      jam_ring_random(r, &rng, JAM_VINIT_RING);
+      jam_ring_copy(copy, r);
+      int64_t tau, period;
+      brute_force(copy, (enum jam_update_scheme)s, 300, &tau, &period);
+      ck_assert_int_ge(tau, 0);
+      jam_steady_result res = run(r, (enum jam_update_scheme)s, 100000);
+      ck_assert_int_eq(res.tau, tau);
+      ck_assert_int_eq(res.period, period);
+      ck_assert_int_eq(res.outcome, period == 1 ? JAM_SETTLED : JAM_CYCLE);
+      jam_ring_free(r);
+      jam_ring_free(copy);
+    }
+}
+END_TEST
+
+/* A random ring of L in lo..hi cells at a density in 0.05..0.95. */
+static jam_ring *random_ring(jam_rng *rng, int32_t lo, int32_t hi, int32_t vmax,
+                             int32_t nmin) {
+  int32_t L = lo + (int32_t)jam_rng_below(rng, (uint64_t)(hi - lo + 1));
+  int32_t N = (int32_t)((0.05 + 0.9 * jam_rng_uniform(rng)) * L);
+  if (N < nmin)
+    N = nmin;
+  jam_ring *r;
+  ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax), JAM_OK);
+  jam_ring_random(r, rng, JAM_VINIT_RING);
+  return r;
+}
+
+START_TEST(parallel_unlimited_mean_speed) {
+  /* paper, section 3: parallel, vmax = inf, steady state <v> = (L-N)/N,
+     i.e. the speeds add up to L-N exactly. 500 random rings, L 10..300. */
+  jam_rng rng;
+  jam_rng_init(&rng, 101, 0);
+  for (int k = 0; k < 500; k++) {
+    jam_ring *r = random_ring(&rng, 10, 300, JAM_VMAX_INF, 1);
+    jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000000);
+    ck_assert_int_eq(res.outcome, JAM_SETTLED);
+    ck_assert_int_eq(jam_ring_speed_sum(r), r->L - r->N);
+    jam_ring_free(r);
+  }
+}
+END_TEST
+
+START_TEST(parallel_vmax5_flow) {
+  /* paper, section 4: parallel, vmax = 5, steady state sum of v =
+     min(5N, L-N) (flow j = min(5 rho, 1 - rho)). 500 random rings. */
+  jam_rng rng;
+  jam_rng_init(&rng, 102, 0);
+  for (int k = 0; k < 500; k++) {
+    jam_ring *r = random_ring(&rng, 10, 300, 5, 1);
+    jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000000);
+    ck_assert_int_eq(res.outcome, JAM_SETTLED);
+    int64_t free_flow = 5 * (int64_t)r->N, jammed = r->L - r->N;
+    ck_assert_int_eq(jam_ring_speed_sum(r), free_flow < jammed ? free_flow : jammed);
+    jam_ring_free(r);
+  }
+}
+END_TEST
+
+START_TEST(left_unlimited_one_cluster) {
+  /* paper, section 2: left circular, vmax = inf, any start ends in one
+     cluster of all cars moving at L-N. A disturbance heals in tau_d = 2
+     steps when it hits the leading car (car 0, the demon's) and 3 steps
+     otherwise: the mean is the paper's 3 - 1/N (section 3; its text says
+     "unity" for the leading car, which would give 3 - 2/N). 500 rings. */
+  jam_rng rng;
+  jam_rng_init(&rng, 103, 0);
+  for (int k = 0; k < 500; k++) {
+    jam_ring *r = random_ring(&rng, 10, 300, JAM_VMAX_INF, 1);
+    jam_steady_result res = run(r, JAM_UPDATE_LEFT, 1000000);
+    ck_assert_int_eq(res.outcome, JAM_SETTLED);
+    ck_assert_int_eq(jam_ring_clusters(r), 1);
+    for (int32_t i = 0; i < r->N; i++)
+      ck_assert_int_eq(r->v[i], r->L - r->N);
+    int32_t car;
+    if (r->L - r->N >= 2) {
+      ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_LEFT, &rng, &car), JAM_OK);
+      jam_steady_result d = run(r, JAM_UPDATE_LEFT, 1000000);
+      ck_assert_int_eq(d.outcome, JAM_SETTLED);
+      ck_assert_int_eq(d.tau, car == 0 ? 2 : 3);
+    }
+    jam_ring_free(r);
+  }
+}
+END_TEST
+
+START_TEST(right_circular_cycles) {
+  /* DESIGN.md: right circular (vmax = inf) does not settle; seen from the
+     demon it ends in a cycle of period N-1. 300 random rings with N >= 4
+     (with N <= 3 some starts do settle). */
+  jam_rng rng;
+  jam_rng_init(&rng, 104, 0);
+  for (int k = 0; k < 300; k++) {
+    jam_ring *r = random_ring(&rng, 20, 200, JAM_VMAX_INF, 4);
+    jam_steady_result res = run(r, JAM_UPDATE_RIGHT, 1000000);
+    ck_assert_int_eq(res.outcome, JAM_CYCLE);
+    ck_assert_int_eq(res.period, r->N - 1);
+    jam_ring_free(r);
+  }
+}
+END_TEST
+
+static Suite *make_steady_suite(void) {
+  Suite *s = suite_create("steady");
+  TCase *tc = tcase_create("hand-worked");
+  tcase_add_test(tc, equivalence_is_translation);
+  tcase_add_test(tc, single_car_settles_at_L_minus_1);
+  tcase_add_test(tc, two_cars_hand_worked);
+  tcase_add_test(tc, cap_gives_censored);
+  suite_add_tcase(s, tc);
+  TCase *facts = tcase_create("paper");
+  tcase_set_timeout(facts, 120);
+  tcase_add_test(facts, detector_matches_brute_force);
+  tcase_add_test(facts, parallel_unlimited_mean_speed);
+  tcase_add_test(facts, parallel_vmax5_flow);
+  tcase_add_test(facts, left_unlimited_one_cluster);
+  tcase_add_test(facts, right_circular_cycles);
+  suite_add_tcase(s, facts);
+  return s;
+}
+
+#define JAM_SUITE make_steady_suite
+#include "check_main.h"
