@@ -15,7 +15,7 @@ int jam_ring_alloc(jam_ring **out, int32_t L, int32_t N, int32_t vmax) {
   *out = NULL;
   if (L < 1 || N < 1 || N > L || vmax < 1)
     return JAM_EINVAL;
-  jam_ring *r = malloc(sizeof *r);
+  jam_ring *r = calloc(1, sizeof *r);
   if (!r)
     return JAM_ENOMEM;
   r->L = L;
@@ -23,7 +23,8 @@ int jam_ring_alloc(jam_ring **out, int32_t L, int32_t N, int32_t vmax) {
   r->vmax = vmax;
   r->x = alloc_cells(N);
   r->v = alloc_cells(N);
-  if (!r->x || !r->v) {
+  r->work = alloc_cells(N + 1);
+  if (!r->x || !r->v || !r->work) {
     jam_ring_free(r);
     return JAM_ENOMEM;
   }
@@ -40,6 +41,7 @@ void jam_ring_free(jam_ring *r) {
     return;
   free(r->x);
   free(r->v);
+  free(r->work);
   free(r);
 }
 

@@ -14,7 +14,14 @@ struct jam_steady {
   int32_t *fail;               /* KMP failure table */
   int64_t since_snap, power, period;
   int32_t *x0, *v0;            /* C(0), for the onset replay */
+  int32_t *xc, *vc;            /* checkpoint of jam_steady_run */
 };
+
+/* jam_steady_run compares configurations only every STRIDE steps (a pair
+   C(t-1), C(t) and the Brent snapshot) and replays from its checkpoint to
+   find the exact step: detection then costs about 2/STRIDE of a fingerprint
+   per step instead of one. */
+#define STRIDE 16
 
 /* The splitmix64 finalizer, as the mixing function of the fingerprints. */
 static inline uint64_t mix64(uint64_t z) {
@@ -99,7 +106,10 @@ int jam_steady_alloc(jam_steady **out, int32_t N, int pinned) {
   s->fail = malloc((size_t)N * sizeof *s->fail);
   s->x0 = malloc((size_t)N * sizeof *s->x0);
   s->v0 = malloc((size_t)N * sizeof *s->v0);
-  if (!s->cur || !s->prev || !s->snap || !s->fail || !s->x0 || !s->v0) {
+  s->xc = malloc((size_t)N * sizeof *s->xc);
+  s->vc = malloc((size_t)N * sizeof *s->vc);
+  if (!s->cur || !s->prev || !s->snap || !s->fail || !s->x0 || !s->v0 || !s->xc ||
+      !s->vc) {
     jam_steady_free(s);
     return JAM_ENOMEM;
   }
@@ -116,6 +126,8 @@ void jam_steady_free(jam_steady *s) {
   free(s->fail);
   free(s->x0);
   free(s->v0);
+  free(s->xc);
+  free(s->vc);
   free(s);
 }
 
@@ -211,26 +223,104 @@ int jam_steady_onset(jam_steady *s, const jam_ring *shape,
   return JAM_OK;
 }
 
+/* Keys and fingerprint of r into key / *fp. */
+static void observe_keys(const jam_steady *s, const jam_ring *r, uint64_t *key,
+                         uint64_t *fp) {
+  keys_of(r, key);
+  *fp = fingerprint(key, s->N, s->pinned);
+}
+
+/* The steady state lies between the checkpoint C(t_cp) and the check that
+   found it: replay from the checkpoint step by step; r ends at C(tau+1). */
+static int64_t replay_steady(jam_steady *s, jam_ring *r, enum jam_update_scheme sch,
+                             int64_t t_cp) {
+  const size_t bytes = (size_t)s->N * sizeof *r->x;
+  memcpy(r->x, s->xc, bytes);
+  memcpy(r->v, s->vc, bytes);
+  uint64_t fp_prev, fp;
+  observe_keys(s, r, s->prev, &fp_prev);
+  for (int64_t k = 1;; k++) {
+    jam_update_step(r, sch);
+    observe_keys(s, r, s->cur, &fp);
+    if (fp == fp_prev && keys_equal(s->prev, s->cur, s->N, s->pinned, s->fail))
+      return t_cp + k - 1;
+    uint64_t *t = s->prev;
+    s->prev = s->cur;
+    s->cur = t;
+    fp_prev = fp;
+  }
+}
+
+/* r is on a cycle whose period divides q * STRIDE and is a multiple of q
+   (q = the period of the configurations seen every STRIDE steps): the least
+   d = q*g, g a divisor of STRIDE, with C(t+d) ~ C(t). */
+static int exact_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme sch,
+                        int64_t q, int64_t *period) {
+  jam_ring *a;
+  int status = jam_ring_alloc(&a, r->L, r->N, r->vmax);
+  if (status != JAM_OK)
+    return status;
+  jam_ring_copy(a, r);
+  uint64_t fp0, fp;
+  observe_keys(s, r, s->snap, &fp0);
+  int64_t done = 0;
+  *period = q * STRIDE;
+  for (int64_t g = 1; g < STRIDE; g *= 2) {
+    for (; done < q * g; done++)
+      jam_update_step(a, sch);
+    observe_keys(s, a, s->cur, &fp);
+    if (fp == fp0 && keys_equal(s->snap, s->cur, s->N, s->pinned, s->fail)) {
+      *period = q * g;
+      break;
+    }
+  }
+  jam_ring_free(a);
+  return JAM_OK;
+}
+
 int jam_steady_run(jam_ring *r, enum jam_update_scheme sch, int64_t max_steps,
                    jam_steady *s, jam_steady_result *res) {
   if (s->N != r->N)
     return JAM_EINVAL;
-  jam_steady_start(s, r);
-  for (int64_t t = 1; t <= max_steps; t++) {
+  const size_t bytes = (size_t)s->N * sizeof *r->x;
+  jam_steady_start(s, r); /* C(0) and the first Brent snapshot */
+  int64_t t = 0, t_cp = 0;
+  memcpy(s->xc, r->x, bytes);
+  memcpy(s->vc, r->v, bytes);
+  while (t < max_steps) {
+    int64_t tc = t + STRIDE < max_steps ? t + STRIDE : max_steps;
+    for (; t < tc - 1; t++)
+      jam_update_step(r, sch);
+    uint64_t fp_prev, fp;
+    observe_keys(s, r, s->prev, &fp_prev); /* C(tc-1) */
     jam_update_step(r, sch);
-    enum jam_steady_event ev = jam_steady_observe(s, r);
-    if (ev == JAM_STEADY_FIXED) {
-      *res = (jam_steady_result){JAM_SETTLED, t - 1, 1, t};
+    t++;
+    observe_keys(s, r, s->cur, &fp); /* C(tc) */
+    if (fp == fp_prev && keys_equal(s->prev, s->cur, s->N, s->pinned, s->fail)) {
+      int64_t tau = replay_steady(s, r, sch, t_cp);
+      *res = (jam_steady_result){JAM_SETTLED, tau, 1, t};
       return JAM_OK;
     }
-    if (ev == JAM_STEADY_CYCLE) {
-      int64_t onset = 0;
-      int status = jam_steady_onset(s, r, sch, s->period, &onset);
+    s->since_snap++;
+    if (fp == s->fp_snap && keys_equal(s->snap, s->cur, s->N, s->pinned, s->fail)) {
+      int64_t p = 0, onset = 0;
+      int status = exact_period(s, r, sch, s->since_snap, &p);
+      if (status == JAM_OK)
+        status = jam_steady_onset(s, r, sch, p, &onset);
       if (status != JAM_OK)
         return status;
-      *res = (jam_steady_result){JAM_CYCLE, onset, s->period, t};
+      *res = (jam_steady_result){JAM_CYCLE, onset, p, t};
       return JAM_OK;
     }
+    if (s->since_snap == s->power) { /* Brent, on every STRIDE-th configuration */
+      memcpy(s->snap, s->cur, (size_t)s->N * sizeof *s->snap);
+      s->fp_snap = fp;
+      s->power *= 2;
+      s->since_snap = 0;
+    }
+    memcpy(s->xc, r->x, bytes);
+    memcpy(s->vc, r->v, bytes);
+    t_cp = t;
   }
   *res = (jam_steady_result){JAM_CENSORED, -1, 0, max_steps};
   return JAM_OK;

@@ -89,15 +89,87 @@ static void speed_phase(jam_ring *r, enum jam_update_scheme s, int32_t cap) {
 }
 
 /* Left circular: car 0 sees car 1 unmoved; then cars N-1, ..., 1 each see
-   the car ahead at its new cell. */
-static void left_sweep(jam_ring *r, int32_t cap) {
-  const int32_t N = r->N;
-  r->v[0] = speed_to(r, 0, N > 1 ? r->x[1] : r->x[0], cap);
-  move_one(r, 0);
-  for (int32_t i = N - 1; i >= 1; i--) {
-    r->v[i] = speed_to(r, i, r->x[i + 1 < N ? i + 1 : 0], cap);
-    move_one(r, i);
+   the car ahead at its new cell. Written as a scan instead of the textbook
+   loop: unwrap the cells from car 1 on (u_1 < ... < u_{N-1} < u_N, u_N being
+   car 0 one lap on), so car i reaches u'_i = min(a_i, u'_{i+1} - 1) with
+   a_i = u_i + min(v_i + 1, vcap). With w_i = u'_i - i this is the running
+   minimum w_i = min(a_i - i, w_{i+1}), taken from the front car backwards.
+   It runs in blocks of 16 cars from the top: a log-step suffix minimum
+   inside the block (gcc vector extensions), then the carry from the block
+   ahead; only the carry is sequential. */
+typedef int32_t jam_v16 __attribute__((vector_size(64)));
+
+/* lane-wise minimum and select (macros: functions passing 64-byte vectors
+   would change the ABI between the clones) */
+#define VSEL16(m, a, b) (((a) & (m)) | ((b) & ~(m)))
+#define VMIN16(a, b) VSEL16((a) < (b), a, b)
+
+/* The cars 2..N-1 of the scan, from the top down, given w_N = m.
+   Returns w_2 (or m when N <= 2). */
+JAM_KERNEL
+static int32_t left_scan(int32_t N, int32_t L, int32_t cap, int32_t *restrict x,
+                         int32_t *restrict v, int32_t m) {
+  const int32_t x1 = x[1];
+  const jam_v16 zero = {0}, iota = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  const jam_v16 inf = zero + INT32_MAX, vL = zero + L, vcap = zero + cap, vx1 = zero + x1;
+  const jam_v16 s1 = iota + 1, s2 = iota + 2, s4 = iota + 4, s8 = iota + 8;
+  int32_t i = N;
+  for (; i - 16 >= 2; i -= 16) {
+    jam_v16 X, V, t;
+    memcpy(&X, x + i - 16, sizeof X);
+    memcpy(&V, v + i - 16, sizeof V);
+    jam_v16 idx = iota + (i - 16);
+    jam_v16 U = X + (vL & (X < vx1));
+    jam_v16 W = V + 1;
+    jam_v16 B = U + VMIN16(W, vcap) - idx;
+    t = __builtin_shuffle(B, inf, s1);
+    B = VMIN16(B, t);
+    t = __builtin_shuffle(B, inf, s2);
+    B = VMIN16(B, t);
+    t = __builtin_shuffle(B, inf, s4);
+    B = VMIN16(B, t);
+    t = __builtin_shuffle(B, inf, s8);
+    B = VMIN16(B, t);
+    int32_t block_min = B[0];
+    t = zero + m;
+    B = VMIN16(B, t);
+    m = block_min < m ? block_min : m;
+    jam_v16 S = B + idx - U;
+    jam_v16 Y = X + S;
+    Y = Y - (vL & (Y >= vL));
+    memcpy(v + i - 16, &S, sizeof S);
+    memcpy(x + i - 16, &Y, sizeof Y);
   }
+  for (i--; i >= 2; i--) {
+    int32_t u = x[i] + (x[i] < x1 ? L : 0);
+    int32_t w = v[i] + 1;
+    int32_t b = u + (w < cap ? w : cap) - i;
+    m = b < m ? b : m;
+    int32_t y = x[i] + (m + i - u);
+    v[i] = m + i - u;
+    x[i] = y >= L ? y - L : y;
+  }
+  return m;
+}
+
+static void left_sweep(jam_ring *r, int32_t cap) {
+  const int32_t N = r->N, L = r->L;
+  int32_t *x = r->x, *v = r->v;
+  if (N == 1) {
+    v[0] = min3(v[0] + 1, L - 1, cap);
+    move_one(r, 0);
+    return;
+  }
+  /* car 0 first, against car 1 unmoved; uN is car 0 unwrapped past car 1 */
+  int32_t uN = x[0] + (x[0] < x[1] ? L : 0);
+  v[0] = min3(v[0] + 1, x[1] + L - uN - 1, cap);
+  move_one(r, 0);
+  int32_t m = left_scan(N, L, cap, x, v, uN + v[0] - N);
+  /* car 1: u_1 = x_1, a_1 = x_1 + min(v_1 + 1, vcap), w_1 = min(a_1 - 1, w_2) */
+  int32_t a1 = x[1] + (v[1] + 1 < cap ? v[1] + 1 : cap) - 1;
+  int32_t w1 = a1 < m ? a1 : m;
+  v[1] = w1 + 1 - x[1];
+  move_one(r, 1);
 }
 
 void jam_update_step(jam_ring *r, enum jam_update_scheme s) {

@@ -46,13 +46,14 @@ END_TEST
 
 START_TEST(single_car_settles_at_L_minus_1) {
   /* one car from rest on 10 cells: v(t) = min(t, 9), so C(9) ~ C(10) first:
-     tau = 9, and the run stops after step 10 */
+     tau = 9; the run checks every 16 steps, so it stops after step 16 */
   jam_ring *r = ring_of(10, 1, JAM_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
   jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000);
   ck_assert_int_eq(res.outcome, JAM_SETTLED);
   ck_assert_int_eq(res.tau, 9);
   ck_assert_int_eq(res.period, 1);
-  ck_assert_int_eq(res.steps, 10);
+  ck_assert_int_eq(res.steps, 16);
+  ck_assert_int_eq(r->v[0], 9);
   jam_ring_free(r);
 }
 END_TEST
@@ -129,6 +130,50 @@ START_TEST(detector_matches_brute_force) {
       ck_assert_int_eq(res.outcome, period == 1 ? JAM_SETTLED : JAM_CYCLE);
       jam_ring_free(r);
       jam_ring_free(copy);
+    }
+}
+END_TEST
+
+START_TEST(run_matches_step_by_step_detection) {
+  /* jam_steady_run checks every 16th step and replays; on 300 rings of up
+     to 400 cells per scheme its tau and period equal those of the detector
+     fed every step (jam_steady_observe, plus jam_steady_onset for cycles). */
+  jam_rng rng;
+  jam_rng_init(&rng, 78, 0);
+  for (int s = 0; s < 3; s++)
+    for (int k = 0; k < 300; k++) {
+      int32_t L = 2 + (int32_t)jam_rng_below(&rng, 399);
+      int32_t N = 1 + (int32_t)jam_rng_below(&rng, (uint64_t)L);
+      int32_t vmax = (int32_t)jam_rng_below(&rng, 7);
+      jam_ring *r, *q;
+      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax ? vmax : JAM_VMAX_INF), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&q, L, N, r->vmax), JAM_OK);
+      jam_ring_random(r, &rng, JAM_VINIT_RING);
+      jam_ring_copy(q, r);
+      jam_steady *d;
+      ck_assert_int_eq(jam_steady_alloc(&d, N, jam_update_pinned((enum jam_update_scheme)s)), JAM_OK);
+      jam_steady_start(d, q);
+      int64_t tau = -1, period = 0;
+      for (int64_t t = 1; t <= 200000 && tau < 0; t++) {
+        jam_update_step(q, (enum jam_update_scheme)s);
+        enum jam_steady_event ev = jam_steady_observe(d, q);
+        if (ev == JAM_STEADY_FIXED) {
+          tau = t - 1;
+          period = 1;
+        } else if (ev == JAM_STEADY_CYCLE) {
+          period = jam_steady_period(d);
+          ck_assert_int_eq(jam_steady_onset(d, q, (enum jam_update_scheme)s, period, &tau), JAM_OK);
+        }
+      }
+      jam_steady_free(d);
+      jam_steady_result res = run(r, (enum jam_update_scheme)s, 200000);
+      ck_assert_int_ge(tau, 0);
+      ck_assert_int_eq(res.tau, tau);
+      ck_assert_int_eq(res.period, period);
+      if (period == 1) /* r holds C(tau+1): one more step is a translation */
+        ck_assert_int_eq(jam_steady_equivalent(r, q, jam_update_pinned((enum jam_update_scheme)s)), 1);
+      jam_ring_free(r);
+      jam_ring_free(q);
     }
 }
 END_TEST
@@ -231,6 +276,7 @@ static Suite *make_steady_suite(void) {
   TCase *facts = tcase_create("paper");
   tcase_set_timeout(facts, 120);
   tcase_add_test(facts, detector_matches_brute_force);
+  tcase_add_test(facts, run_matches_step_by_step_detection);
   tcase_add_test(facts, parallel_unlimited_mean_speed);
   tcase_add_test(facts, parallel_vmax5_flow);
   tcase_add_test(facts, left_unlimited_one_cluster);
