@@ -65,6 +65,85 @@ int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
   return 0;
 }
 
+/* One number of a list item: the whole of [s, e) must be a finite number. */
+static int list_number(const char *s, const char *e, double *x) {
+  char buf[64], *end;
+  size_t n = (size_t)(e - s);
+  if (n == 0 || n >= sizeof buf)
+    return -1;
+  memcpy(buf, s, n);
+  buf[n] = '\0';
+  errno = 0;
+  *x = strtod(buf, &end);
+  return end == buf || *end != '\0' || errno == ERANGE || !isfinite(*x) ? -1 : 0;
+}
+
+int jam_cli_list(const char *cmd, const char *opt, const char *arg, double lo, int lo_open,
+                 double hi, int integer, double **out, int *n) {
+  double *v = NULL;
+  int len = 0, cap = 0;
+  const char *p = arg, *why = NULL;
+  *out = NULL;
+  *n = 0;
+  while (!why) {
+    const char *end = strchr(p, ',');
+    if (!end)
+      end = p + strlen(p);
+    const char *c1 = memchr(p, ':', (size_t)(end - p));
+    double a, b = 0, step = 0;
+    if (!c1) {
+      if (list_number(p, end, &a))
+        why = "not a number";
+      b = a;
+      step = 1;
+    } else {
+      const char *c2 = memchr(c1 + 1, ':', (size_t)(end - c1 - 1));
+      if (!c2 || list_number(p, c1, &a) || list_number(c1 + 1, c2, &b) ||
+          list_number(c2 + 1, end, &step))
+        why = "not a number or a range a:b:step";
+      else if (!(step > 0) || b < a)
+        why = "a range a:b:step needs step > 0 and b >= a";
+    }
+    for (int64_t k = 0; !why; k++) {
+      double x = a + (double)k * step;
+      if (x > b + 1e-9 * (fabs(b) + step))
+        break;
+      if (x > b)
+        x = b;
+      if ((lo_open ? x <= lo : x < lo) || x > hi)
+        why = "a value is out of range";
+      else if (integer && x != floor(x))
+        why = "a value is not a whole number";
+      else if (len == JAM_CLI_LIST_MAX)
+        why = "too many values";
+      else {
+        if (len == cap) {
+          cap = cap ? 2 * cap : 16;
+          double *w = realloc(v, (size_t)cap * sizeof *v);
+          if (!w) {
+            why = "out of memory";
+            break;
+          }
+          v = w;
+        }
+        v[len++] = x;
+      }
+    }
+    if (*end == '\0')
+      break;
+    p = end + 1;
+  }
+  if (why) {
+    free(v);
+    jam_cli_error(cmd, "%s: '%s': %s (allowed: %s%g, %g]%s)", opt, arg, why,
+                  lo_open ? "(" : "[", lo, hi, integer ? ", whole numbers" : "");
+    return -1;
+  }
+  *out = v;
+  *n = len;
+  return 0;
+}
+
 int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
                  int32_t *out) {
   if (strcmp(arg, "inf") == 0) {

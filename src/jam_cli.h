@@ -33,6 +33,15 @@ int jam_cli_u64(const char *cmd, const char *opt, const char *arg,
 int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
                  int lo_open, double hi, double *out);
 
+/* jam_cli_list: parse a comma-separated list whose items are numbers or
+   ranges a:b:step (a, a+step, ... up to b, b included within rounding),
+   every value in [lo, hi] ((lo, hi] when lo_open) and, when `integer`, a
+   whole number. At most JAM_CLI_LIST_MAX values. Stores a malloc'ed array
+   (the caller frees it) in *out and its length in *n. */
+#define JAM_CLI_LIST_MAX 100000
+int jam_cli_list(const char *cmd, const char *opt, const char *arg, double lo, int lo_open,
+                 double hi, int integer, double **out, int *n);
+
 /* jam_cli_vmax: parse "inf" (no limit, JAM_VMAX_INF) or an integer >= 1. */
 int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
                  int32_t *out);

@@ -12,5 +12,7 @@ struct jam_cmd {
 };
 
 extern const struct jam_cmd jam_cmd_spacetime;
+extern const struct jam_cmd jam_cmd_transient;
+extern const struct jam_cmd jam_cmd_flow;
 
 #endif

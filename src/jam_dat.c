@@ -14,6 +14,7 @@ struct jam_dat {
   char *path; /* destination */
   char *tmp;  /* temporary file in the same directory, NULL when direct */
   int err;    /* first errno seen while writing, 0 if none */
+  int borrowed; /* f belongs to the caller: flush, do not close */
 };
 
 /* The process umask (mkstemp creates 0600 files; outputs get the usual
@@ -71,6 +72,17 @@ int jam_dat_open(jam_dat **out, const char *path) {
   return JAM_OK;
 }
 
+int jam_dat_use_stream(jam_dat **out, FILE *f) {
+  *out = NULL;
+  jam_dat *d = calloc(1, sizeof *d);
+  if (!d)
+    return JAM_ENOMEM;
+  d->f = f;
+  d->borrowed = 1;
+  *out = d;
+  return JAM_OK;
+}
+
 FILE *jam_dat_stream(jam_dat *d) { return d->f; }
 
 static void note_error(jam_dat *d) {
@@ -109,7 +121,7 @@ void jam_dat_columns(jam_dat *d, const char *names) {
 int jam_dat_close(jam_dat *d) {
   if (fflush(d->f) != 0 || ferror(d->f))
     note_error(d);
-  if (fclose(d->f) != 0)
+  if (!d->borrowed && fclose(d->f) != 0)
     note_error(d);
   if (!d->err && d->tmp && rename(d->tmp, d->path) != 0)
     note_error(d);
@@ -126,7 +138,8 @@ int jam_dat_close(jam_dat *d) {
 void jam_dat_discard(jam_dat *d) {
   if (!d)
     return;
-  fclose(d->f);
+  if (!d->borrowed)
+    fclose(d->f);
   if (d->tmp)
     unlink(d->tmp);
   free(d->tmp);

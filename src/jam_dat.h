@@ -18,6 +18,11 @@ typedef struct jam_dat jam_dat;
    JAM_ENOMEM. */
 int jam_dat_open(jam_dat **out, const char *path);
 
+/* jam_dat_use_stream: write to an already open stream f (e.g. stdout)
+   instead of a file; jam_dat_close then flushes f but does not close it.
+   Returns JAM_OK or JAM_ENOMEM. */
+int jam_dat_use_stream(jam_dat **out, FILE *f);
+
 /* jam_dat_stream: the stdio stream to write rows to (owned by d). */
 FILE *jam_dat_stream(jam_dat *d);
 

@@ -1,9 +1,7 @@
 /* jam_rng.c -- xoshiro256** streams seeded through the splitmix64 finalizer. */
 #include "jam_rng.h"
 
-/* The splitmix64 finalizer: a bijection on 64-bit words that spreads every
-   input bit over the output. */
-static uint64_t mix64(uint64_t z) {
+uint64_t jam_rng_mix(uint64_t z) {
   z += 0x9e3779b97f4a7c15ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
@@ -17,10 +15,10 @@ static inline uint64_t rotl(uint64_t x, int k) {
 void jam_rng_init(jam_rng *r, uint64_t seed, uint64_t stream) {
   /* s[0] depends on the seed alone and s[1] on the stream alone, both through
      bijections, so no two (seed, stream) pairs share a state. */
-  r->s[0] = mix64(seed ^ 0x6a09e667f3bcc908ULL);
-  r->s[1] = mix64(stream ^ 0xbb67ae8584caa73bULL);
-  r->s[2] = mix64(r->s[0] + 0x3c6ef372fe94f82bULL);
-  r->s[3] = mix64(r->s[1] + 0xa54ff53a5f1d36f1ULL);
+  r->s[0] = jam_rng_mix(seed ^ 0x6a09e667f3bcc908ULL);
+  r->s[1] = jam_rng_mix(stream ^ 0xbb67ae8584caa73bULL);
+  r->s[2] = jam_rng_mix(r->s[0] + 0x3c6ef372fe94f82bULL);
+  r->s[3] = jam_rng_mix(r->s[1] + 0xa54ff53a5f1d36f1ULL);
   if ((r->s[0] | r->s[1] | r->s[2] | r->s[3]) == 0)
     r->s[0] = 1; /* the all-zero state is a fixed point */
   for (int i = 0; i < 16; i++) /* decorrelate the mixed words */

@@ -15,6 +15,10 @@ typedef struct jam_rng {
    bijection in each argument), so sample i of an ensemble uses stream i. */
 void jam_rng_init(jam_rng *r, uint64_t seed, uint64_t stream);
 
+/* jam_rng_mix: the splitmix64 finalizer, a bijection on 64-bit words that
+   spreads every input bit over the output (for deriving stream numbers). */
+uint64_t jam_rng_mix(uint64_t z);
+
 /* jam_rng_next: the next 64 uniformly random bits of r. */
 uint64_t jam_rng_next(jam_rng *r);
 

@@ -23,7 +23,8 @@ struct jam_steady {
    per step instead of one. */
 #define STRIDE 16
 
-/* The splitmix64 finalizer, as the mixing function of the fingerprints. */
+/* The splitmix64 finalizer mixes the fingerprint terms; inlined here so the
+   fingerprint loops vectorize. */
 static inline uint64_t mix64(uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;

@@ -9,6 +9,8 @@
 
 static const struct jam_cmd *const commands[] = {
     &jam_cmd_spacetime,
+    &jam_cmd_transient,
+    &jam_cmd_flow,
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])
 

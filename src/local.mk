@@ -8,12 +8,16 @@ src_libjam_a_SOURCES = \
 	src/jam_steady.c src/jam_steady.h \
 	src/jam_diagram.c src/jam_diagram.h \
 	src/jam_dat.c src/jam_dat.h \
+	src/jam_stats.c src/jam_stats.h \
+	src/jam_ensemble.c src/jam_ensemble.h \
+	src/jam_measure.c src/jam_measure.h \
 	src/jam_kernel.h
 
 jamlab_SOURCES = \
 	src/jamlab.c src/jam_cmd.h \
 	src/jam_cli.c src/jam_cli.h \
-	src/cmd_spacetime.c
+	src/jam_gridcli.c src/jam_gridcli.h \
+	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c
 nodist_jamlab_SOURCES = src/spacetime_gp.h
 jamlab_LDADD = src/libjam.a $(LIBS)
 

@@ -1,0 +1,49 @@
+/* jam_ensemble.c -- the OpenMP ensemble runner: parallel over samples, not time steps. */
+#include <config.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "jam_ensemble.h"
+#include "jam_status.h"
+
+int jam_ensemble_threads(int requested) {
+#ifdef _OPENMP
+  return requested >= 1 ? requested : omp_get_max_threads();
+#else
+  (void)requested;
+  return 1;
+#endif
+}
+
+int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+                     void *results, size_t result_size,
+                     jam_ensemble_progress progress, void *progress_arg) {
+  int64_t done = 0, first_failed = n;
+  int failed_status = JAM_OK;
+  char *slots = results;
+  threads = jam_ensemble_threads(threads);
+  (void)threads;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int64_t i = 0; i < n; i++) {
+    int status = fn(ctx, i, slots + (size_t)i * result_size);
+    int64_t now;
+#pragma omp atomic capture
+    now = ++done;
+    if (status != JAM_OK) {
+#pragma omp critical(jam_ensemble_failure)
+      if (i < first_failed) {
+        first_failed = i;
+        failed_status = status;
+      }
+    }
+#ifdef _OPENMP
+    if (progress && omp_get_thread_num() == 0)
+#else
+    if (progress)
+#endif
+      progress(progress_arg, now, n);
+  }
+  return failed_status;
+}

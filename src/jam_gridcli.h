@@ -1,0 +1,55 @@
+/* jam_gridcli.h -- the (L, N) grid options and the ensemble run shared by transient and flow. */
+#ifndef JAM_GRIDCLI_H
+#define JAM_GRIDCLI_H
+
+#include <stdint.h>
+
+#include "jam_dat.h"
+#include "jam_measure.h"
+
+/* Options of a grid command. */
+struct jam_gridcli_opts {
+  jam_measure_spec base; /* scheme, vmax, vinit, max_steps, seed */
+  double *lengths, *densities, *cars;
+  int nlengths, ndensities, ncars;
+  int64_t samples;
+  int threads; /* 0: OpenMP's default */
+  const char *output;
+};
+
+/* jam_gridcli_usage: print the option lines common to the grid commands. */
+void jam_gridcli_usage(int default_samples);
+
+/* jam_gridcli_parse: parse argv of command cmd into *o (defaults first;
+   default_lengths and default_densities are option strings). Prints
+   cmd_usage() and the common lines for --help. Returns -1 to go on, or an
+   exit status to return (0 after --help/--version). */
+int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli_opts *o,
+                      const char *default_lengths, const char *default_densities,
+                      int64_t default_samples, void (*cmd_usage)(void));
+
+/* jam_gridcli_free: release the lists of o. */
+void jam_gridcli_free(struct jam_gridcli_opts *o);
+
+/* jam_gridcli_run: run every grid point's samples on all threads (with
+   progress on stderr when it is a terminal) and reduce them in sample
+   order; damage as jam_measure_spec. Stores a malloc'ed array of summaries
+   in *out and their number in *n. Returns an exit status, having printed
+   any error. */
+int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damage,
+                    jam_measure_summary **out, int *n);
+
+/* jam_gridcli_open: open the output (-o FILE, or standard output) and
+   write the provenance header and the common parameters. Returns an exit
+   status, having printed any error. */
+int jam_gridcli_open(const char *cmd, const struct jam_gridcli_opts *o, const char *cmdline,
+                     jam_dat **d);
+
+/* jam_gridcli_close: finish the output; prints any error. Returns an exit
+   status. */
+int jam_gridcli_close(const char *cmd, const struct jam_gridcli_opts *o, jam_dat *d);
+
+/* jam_gridcli_num: print x to d as %.10g, or "nan". */
+void jam_gridcli_num(jam_dat *d, double x);
+
+#endif

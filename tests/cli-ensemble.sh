@@ -1,0 +1,81 @@
+#!/bin/sh
+# cli-ensemble.sh -- transient and flow: thread-count reproducibility, the header, the paper's laws.
+. "${srcdir:-.}/tests/cli-lib.sh"
+cd "$tmp" || exit 99
+
+# The same command and seed give the same bytes for any thread count.
+args="transient --update parallel --vmax 5 --length 60,120 --density 0.1:0.3:0.1 --samples 40 --seed 3"
+for n in 1 2 3 8; do
+  OMP_NUM_THREADS=$n "$JAMLAB" $args > "t$n.dat" || fail "transient with OMP_NUM_THREADS=$n failed"
+done
+"$JAMLAB" $args --threads 2 > tj2.dat
+"$JAMLAB" $args --seed 4 > other.dat
+for f in t2 t3 t8; do
+  checks=$((checks + 1))
+  cmp -s t1.dat "$f.dat" || fail "transient: $f.dat differs from the one-thread run"
+done
+# with --threads only the recorded command line differs
+checks=$((checks + 1))
+grep -v '^# command:' t1.dat > a; grep -v '^# command:' tj2.dat > b
+cmp -s a b || fail "transient --threads 2 differs from the one-thread run"
+grep -q '^# command: jamlab transient .* --threads 2$' tj2.dat || fail "--threads not recorded"
+checks=$((checks + 1))
+grep -v '^#' t1.dat > a; grep -v '^#' other.dat > b
+cmp -s a b && fail "transient: seeds 3 and 4 give the same table"
+grep -q '^# columns: L cars density samples settled tau_t tau_t_err tau_t_sd tau_d tau_d_err tau_d_sd censored cycles ' t1.dat \
+  || fail "transient: columns line"
+[ "$(grep -vc '^#' t1.dat)" -eq 6 ] || fail "transient: not one row per grid point"
+
+# -o writes the table to a file; nothing on stdout.
+expect_status 0 "transient -o" -- transient -L 50 -r 0.2 -n 5 -o out.dat
+[ -s out.dat ] && [ ! -s out ] || fail "transient -o: file missing or stdout used"
+if [ -w /dev/full ]; then
+  expect_status 1 "transient to /dev/full" -- transient -L 50 -r 0.2 -n 5 -o /dev/full
+fi
+
+# Left circular, vmax = inf: mean tau_d = 3 - 1/N within 5 standard errors.
+"$JAMLAB" transient --update left --length 100 --cars 5,20 --samples 2000 > left.dat
+bad=$(awk '!/^#/ { want = 3 - 1 / $2; d = $9 - want; if (d < 0) d = -d;
+                   if (d > 5 * $10 || $5 != $4) print }' left.dat)
+checks=$((checks + 1))
+[ -z "$bad" ] || fail "left circular tau_d differs from 3 - 1/N: $bad"
+
+# Parallel vmax = 5: the steady flow equals min(5 rho, 1 - rho) at every density.
+"$JAMLAB" flow --vmax 5 --length 300 --density 0.05:0.95:0.15 --samples 5 > flow.dat
+bad=$(awk '!/^#/ { d = $5 - $9; if (d < 0) d = -d; if (d > 1e-9) print }' flow.dat)
+checks=$((checks + 1))
+[ -z "$bad" ] || fail "flow differs from min(5 rho, 1 - rho): $bad"
+grep -q '^# columns: L cars density samples flow flow_err speed speed_err flow_paper censored cycles$' flow.dat \
+  || fail "flow: columns line"
+
+# Bad input: exit 2, one line, no output file.
+while IFS='|' read -r what args; do
+  [ -n "$what" ] || continue
+  checks=$((checks + 1))
+  # shellcheck disable=SC2086
+  "$JAMLAB" $args -o bad.dat > out 2> err
+  got=$?
+  [ "$got" -eq 2 ] || fail "$what: exit $got, want 2 (jamlab $args)"
+  [ "$(wc -l < err)" -eq 1 ] || fail "$what: stderr is not one line"
+  [ -e bad.dat ] && fail "$what: wrote bad.dat"
+  rm -f bad.dat
+done <<'EOF_CASES'
+length list garbage|transient --length 100,2x0
+length zero|transient --length 0
+range backwards|transient --density 0.5:0.1:0.1
+range step zero|transient --density 0.1:0.5:0
+range incomplete|transient --density 0.1:0.5
+density above one|flow --density 0.5,1.2
+density gives no car|transient --length 10 --density 0.01
+cars exceed length|transient --length 10 --cars 5,11
+cars and density|flow --cars 5 --density 0.2
+samples zero|transient --samples 0
+threads zero|transient --threads 0
+threads garbage|flow --threads two
+max-steps zero|transient --max-steps 0
+unknown scheme|flow --update up
+vmax zero|transient --vmax 0
+unknown option|flow --bogus
+stray argument|transient 100
+EOF_CASES
+finish
