@@ -14,5 +14,6 @@ struct jam_cmd {
 extern const struct jam_cmd jam_cmd_spacetime;
 extern const struct jam_cmd jam_cmd_transient;
 extern const struct jam_cmd jam_cmd_flow;
+extern const struct jam_cmd jam_cmd_bench;
 
 #endif

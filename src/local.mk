@@ -17,7 +17,8 @@ jamlab_SOURCES = \
 	src/jamlab.c src/jam_cmd.h \
 	src/jam_cli.c src/jam_cli.h \
 	src/jam_gridcli.c src/jam_gridcli.h \
-	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c
+	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
+	src/cmd_bench.c
 nodist_jamlab_SOURCES = src/spacetime_gp.h
 jamlab_LDADD = src/libjam.a $(LIBS)
 

@@ -1,0 +1,306 @@
+/* cmd_bench.c -- `jamlab bench`: car-updates per second of the integer kernels, and the cost of detection. */
+#define _POSIX_C_SOURCE 200809L
+#include <config.h>
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "jam_cli.h"
+#include "jam_cmd.h"
+#include "jam_dat.h"
+#include "jam_ensemble.h"
+#include "jam_gridcli.h"
+#include "jam_ring.h"
+#include "jam_status.h"
+#include "jam_steady.h"
+#include "jam_update.h"
+
+#define CMD "bench"
+#define DENSITY 0.2
+#define VMAX 5
+
+struct opts {
+  int64_t reps;
+  double seconds;
+  int threads;
+  uint64_t seed;
+  const char *output;
+};
+
+static void usage(void) {
+  printf("Usage: jamlab bench [OPTION]...\n"
+         "Measure car-updates per second (cars x steps / seconds) of the parallel,\n"
+         "right circular and left circular kernels at density 0.2, vmax 5, on two\n"
+         "workloads: 'rings64', 64 rings of 1000 cells spread over the threads, and\n"
+         "'ring1e6', one ring of 10^6 cells per thread. Each row is the median of\n"
+         "several repetitions, on 1 thread and on all threads. Rows 'parallel-steady'\n"
+         "and 'left-steady' time transient runs (random start, then stepping with\n"
+         "steady-state detection) against the same start and plain stepping of the\n"
+         "same number of steps (column detect_overhead): 256 runs of 1000 cells at\n"
+         "density 0.2, and 32 of 6000 cells at rho_c = 1/6 (long transients).\n\n"
+         "  -r, --reps=R           repetitions per row (default 5)\n"
+         "      --seconds=S        target seconds per repetition (default 0.3)\n"
+         "  -j, --threads=N        the 'all threads' count (default: OMP_NUM_THREADS or\n"
+         "                         all cores)\n"
+         "  -s, --seed=S           seed of the initial conditions (default 1)\n"
+         "  -o, --output=FILE      write the table to FILE (default: standard output)\n"
+         "  -h, --help             show this help and exit\n"
+         "  -V, --version          show the version and exit\n");
+}
+
+static int parse(int argc, char **argv, struct opts *o) {
+  static const struct option longopts[] = {
+      {"reps", required_argument, NULL, 'r'},   {"seconds", required_argument, NULL, 'S'},
+      {"threads", required_argument, NULL, 'j'}, {"seed", required_argument, NULL, 's'},
+      {"output", required_argument, NULL, 'o'}, {"help", no_argument, NULL, 'h'},
+      {"version", no_argument, NULL, 'V'},      {NULL, 0, NULL, 0}};
+  *o = (struct opts){.reps = 5, .seconds = 0.3, .seed = 1};
+  int c;
+  int64_t n;
+  opterr = 0;
+  optind = 1;
+  while ((c = getopt_long(argc, argv, ":r:j:s:o:hV", longopts, NULL)) != -1) {
+    int bad = 0;
+    switch (c) {
+    case 'r': bad = jam_cli_int(CMD, "--reps", optarg, 1, 1000, &o->reps); break;
+    case 'S': bad = jam_cli_real(CMD, "--seconds", optarg, 0, 1, 60, &o->seconds); break;
+    case 'j':
+      bad = jam_cli_int(CMD, "--threads", optarg, 1, 4096, &n);
+      o->threads = (int)n;
+      break;
+    case 's': bad = jam_cli_u64(CMD, "--seed", optarg, &o->seed); break;
+    case 'o': o->output = optarg; break;
+    case 'h': usage(); return jam_cli_close_stdout(CMD) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
+    case 'V': jam_cli_version(); return jam_cli_close_stdout(CMD) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
+    case ':': jam_cli_error(CMD, "option '%s' needs a value", argv[optind - 1]); return JAM_EXIT_USAGE;
+    default:
+      jam_cli_error(CMD, "unknown option '%s' (try 'jamlab bench --help')", argv[optind - 1]);
+      return JAM_EXIT_USAGE;
+    }
+    if (bad)
+      return JAM_EXIT_USAGE;
+  }
+  if (optind < argc) {
+    jam_cli_error(CMD, "unexpected argument '%s'", argv[optind]);
+    return JAM_EXIT_USAGE;
+  }
+  return -1;
+}
+
+static double now_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* A workload: rings stepped `steps` times each, one ring per ensemble sample. */
+struct work {
+  jam_ring **rings;
+  int nrings;
+  enum jam_update_scheme scheme;
+  int64_t steps;
+};
+
+static int step_ring(void *ctx, int64_t i, void *result) {
+  const struct work *w = ctx;
+  for (int64_t t = 0; t < w->steps; t++)
+    jam_update_step(w->rings[i], w->scheme);
+  (void)result;
+  return JAM_OK;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* Median seconds of `reps` timed runs of w on `threads` threads. */
+static double median_time(struct work *w, int threads, int64_t reps) {
+  double t[1000];
+  char dummy[1];
+  for (int64_t r = 0; r < reps; r++) {
+    double t0 = now_seconds();
+    jam_ensemble_run(w->nrings, threads, step_ring, w, dummy, 0, NULL, NULL);
+    t[r] = now_seconds() - t0;
+  }
+  qsort(t, (size_t)reps, sizeof t[0], cmp_double);
+  return reps % 2 ? t[reps / 2] : 0.5 * (t[reps / 2 - 1] + t[reps / 2]);
+}
+
+static void row(jam_dat *d, const char *kernel, const char *workload, int threads, int64_t reps,
+                double updates, double seconds, double overhead) {
+  jam_dat_printf(d, "%s %s %d %lld %.4g %.4g", kernel, workload, threads, (long long)reps,
+                 updates / seconds, seconds);
+  jam_gridcli_num(d, overhead);
+  jam_dat_printf(d, "\n");
+}
+
+/* Rings of L cells at density 0.2, vmax 5, random start from the seed. */
+static int make_rings(jam_ring **rings, int n, int32_t L, uint64_t seed) {
+  for (int i = 0; i < n; i++) {
+    if (jam_ring_alloc(&rings[i], L, (int32_t)(DENSITY * L), VMAX) != JAM_OK)
+      return -1;
+    jam_rng rng;
+    jam_rng_init(&rng, seed, (uint64_t)i);
+    jam_ring_random(rings[i], &rng, JAM_VINIT_VMAX);
+  }
+  return 0;
+}
+
+/* The kernel rows of one workload: calibrate the steps to the target time
+   on all threads, then time on 1 and on all threads. */
+static void kernel_rows(jam_dat *d, const struct opts *o, const char *workload, jam_ring **rings,
+                        int per_thread, int32_t L, int all) {
+  static const enum jam_update_scheme schemes[] = {JAM_UPDATE_PARALLEL, JAM_UPDATE_RIGHT,
+                                                   JAM_UPDATE_LEFT};
+  for (int k = 0; k < 3; k++) {
+    const int counts[2] = {1, all};
+    for (int c = 0; c < (all > 1 ? 2 : 1); c++) {
+      int threads = counts[c];
+      struct work w = {rings, per_thread ? threads : 64, schemes[k], 1};
+      double cars = (double)w.nrings * rings[0]->N;
+      /* calibrate: double the steps until a run takes a tenth of the target */
+      while (median_time(&w, threads, 1) < 0.1 * o->seconds && w.steps < (INT64_C(1) << 40))
+        w.steps *= 2;
+      w.steps = (int64_t)ceil((double)w.steps * o->seconds / (median_time(&w, threads, 1) + 1e-9));
+      double sec = median_time(&w, threads, o->reps);
+      row(d, jam_update_name(schemes[k]), workload, threads, o->reps, cars * (double)w.steps, sec,
+          NAN);
+    }
+  }
+  (void)L;
+}
+
+/* Detection cost: transient runs (jam_steady_run) of 64 random rings of 1000
+   cells against plain stepping for the same number of steps, 1 thread. */
+struct steady_work {
+  enum jam_update_scheme scheme;
+  int32_t L, N;
+  uint64_t seed;
+  int detect;
+  int64_t *steps; /* per ring: filled by the detecting run, used by the plain one */
+};
+
+static int steady_ring(void *ctx, int64_t i, void *result) {
+  const struct steady_work *w = ctx;
+  jam_ring *r;
+  jam_steady *det;
+  (void)result;
+  if (jam_ring_alloc(&r, w->L, w->N, VMAX) != JAM_OK)
+    return JAM_ENOMEM;
+  if (jam_steady_alloc(&det, w->N, jam_update_pinned(w->scheme)) != JAM_OK) {
+    jam_ring_free(r);
+    return JAM_ENOMEM;
+  }
+  jam_rng rng;
+  jam_rng_init(&rng, w->seed, (uint64_t)i);
+  jam_ring_random(r, &rng, JAM_VINIT_RING);
+  if (w->detect) {
+    jam_steady_result res;
+    jam_steady_run(r, w->scheme, 1000000, det, &res);
+    w->steps[i] = res.steps;
+  } else {
+    for (int64_t t = 0; t < w->steps[i]; t++)
+      jam_update_step(r, w->scheme);
+  }
+  jam_steady_free(det);
+  jam_ring_free(r);
+  return JAM_OK;
+}
+
+/* One detection row: n transient runs of L cells with N cars, each timed
+   with detection and as plain stepping of the same steps from the same
+   start (both include drawing the start), medians of reps. */
+static void steady_row(jam_dat *d, const struct opts *o, enum jam_update_scheme sch, int32_t L,
+                       int32_t N, int n, const char *workload) {
+  int64_t steps[256];
+  char dummy[1];
+  double td[1000], tp[1000], total = 0;
+  for (int64_t r = 0; r < o->reps; r++) {
+    struct steady_work w = {sch, L, N, o->seed + (uint64_t)r, 1, steps};
+    double t0 = now_seconds();
+    jam_ensemble_run(n, 1, steady_ring, &w, dummy, 0, NULL, NULL);
+    td[r] = now_seconds() - t0;
+    w.detect = 0;
+    t0 = now_seconds();
+    jam_ensemble_run(n, 1, steady_ring, &w, dummy, 0, NULL, NULL);
+    tp[r] = now_seconds() - t0;
+    if (r == 0)
+      for (int i = 0; i < n; i++)
+        total += (double)steps[i] * N;
+  }
+  qsort(td, (size_t)o->reps, sizeof td[0], cmp_double);
+  qsort(tp, (size_t)o->reps, sizeof tp[0], cmp_double);
+  double sd = td[o->reps / 2], sp = tp[o->reps / 2];
+  char name[32];
+  snprintf(name, sizeof name, "%s-steady", jam_update_name(sch));
+  row(d, name, workload, 1, o->reps, total, sd, sd / sp - 1);
+}
+
+static void steady_rows(jam_dat *d, const struct opts *o) {
+  steady_row(d, o, JAM_UPDATE_PARALLEL, 1000, 200, 256, "transient-L1000");
+  steady_row(d, o, JAM_UPDATE_LEFT, 1000, 200, 256, "transient-L1000");
+  steady_row(d, o, JAM_UPDATE_PARALLEL, 6000, 1000, 32, "transient-rhoc-L6000");
+}
+
+static int exec_bench(int argc, char **argv) {
+  struct opts o;
+  int code = parse(argc, argv, &o);
+  if (code >= 0)
+    return code;
+  int all = jam_ensemble_threads(o.threads);
+  jam_ring *small[64] = {NULL}, **big = calloc((size_t)all, sizeof *big);
+  char *cmdline = jam_cli_cmdline(argc, argv);
+  jam_dat *d = NULL;
+  code = JAM_EXIT_FAILURE;
+  if (!big || !cmdline || make_rings(small, 64, 1000, o.seed) ||
+      make_rings(big, all, 1000000, o.seed)) {
+    jam_cli_error(CMD, "out of memory");
+    goto done;
+  }
+  int st = o.output ? jam_dat_open(&d, o.output) : jam_dat_use_stream(&d, stdout);
+  if (st != JAM_OK) {
+    jam_cli_error(CMD, "cannot write '%s': %s", o.output ? o.output : "standard output",
+                  strerror(errno));
+    goto done;
+  }
+  jam_dat_provenance(d, PACKAGE_STRING, cmdline, o.seed);
+  jam_dat_param(d, "density", "%g", DENSITY);
+  jam_dat_param(d, "vmax", "%d", VMAX);
+  jam_dat_param(d, "reps", "%lld", (long long)o.reps);
+  jam_dat_param(d, "seconds_per_rep", "%g", o.seconds);
+  jam_dat_param(d, "all_threads", "%d", all);
+  jam_dat_printf(d, "# car_updates_per_s = cars x steps / median seconds; rings64: 64 rings of "
+                    "1000 cells over the threads; ring1e6: one ring of 10^6 cells per thread; "
+                    "transient-*: transient runs (drawing the start included), detect_overhead "
+                    "= time with detection / time of plain stepping of the same steps - 1\n");
+  jam_dat_columns(d, "kernel workload threads reps car_updates_per_s median_seconds "
+                     "detect_overhead");
+  kernel_rows(d, &o, "rings64", small, 0, 1000, all);
+  kernel_rows(d, &o, "ring1e6", big, 1, 1000000, all);
+  steady_rows(d, &o);
+  if (jam_dat_close(d) != JAM_OK) {
+    jam_cli_error(CMD, "cannot write '%s': %s", o.output ? o.output : "standard output",
+                  strerror(errno));
+    goto done;
+  }
+  code = JAM_EXIT_OK;
+  if (!o.output && jam_cli_close_stdout(CMD))
+    code = JAM_EXIT_FAILURE;
+done:
+  for (int i = 0; i < 64; i++)
+    jam_ring_free(small[i]);
+  for (int i = 0; big && i < all; i++)
+    jam_ring_free(big[i]);
+  free(big);
+  free(cmdline);
+  return code;
+}
+
+const struct jam_cmd jam_cmd_bench = {
+    "bench", "car-updates per second of the kernels, and the cost of detection", exec_bench};
