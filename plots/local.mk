@@ -1,40 +1,116 @@
-## plots/local.mk -- 'make figures': data/figNN.{txt,dat} and figures/figNN.{png,pdf} in the build tree.
+## plots/local.mk -- 'make figures': data/*.dat, figures/*.{png,pdf} and figures/REPORT.md in the build tree.
+
+JAMLAB_RUN = ./jamlab$(EXEEXT)
 
 # The runs behind each figure, with the paper's parameters (see the captions).
 FIG01_ARGS = spacetime --update parallel --length 70 --density 0.27 --vmax inf --disturb --seed 1
 FIG02_ARGS = spacetime --update left --length 70 --density 0.3 --vmax inf --until-steady --after 5 --seed 1
 FIG05_ARGS = spacetime --update parallel --length 70 --density 0.1 --vmax 5 --until-steady --after 10 --seed 1
+FIG_SIZES = 100,200,400,800,1600
+FIG03_ARGS = transient --update parallel --vmax inf --length $(FIG_SIZES) --density 0.02:0.9:0.02 --samples 2000 --seed 3
+FIG03L_ARGS = transient --update parallel --vmax inf --length 1600,6400,25600 --density 0.01,0.02,0.04,0.08,0.16,0.32 --samples 1000 --seed 3
+FIG04_ARGS = transient --update left --vmax inf --length $(FIG_SIZES) --density 0.02:0.9:0.02 --samples 500 --seed 4
+FIG06_ARGS = transient --update parallel --vmax 5 --length $(FIG_SIZES) --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.5:0.02 --samples 2000 --seed 6
+FSS_ARGS = transient --update parallel --vmax 5 --length 240,480,960,1920,3840,7680,15360 --density 0.16666666666666666 --samples 1000 --seed 7
+LEFT5_ARGS = transient --update left --vmax 5 --length 100,200,400,800,1600,3200,6400 --density 0.1,0.3,0.5 --samples 2000 --seed 8
+FLOW_P5_ARGS = flow --update parallel --vmax 5 --length 1000 --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.98:0.02 --samples 50 --seed 9
+FLOW_R5_ARGS = flow --update right --vmax 5 --length 1000 --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.98:0.02 --samples 50 --seed 9
+FLOW_L5_ARGS = flow --update left --vmax 5 --length 1000 --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.98:0.02 --samples 50 --seed 9
+FLOW_PI_ARGS = flow --update parallel --vmax inf --length 1000 --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.98:0.02 --samples 50 --seed 9
+FLOW_LI_ARGS = flow --update left --vmax inf --length 1000 --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.98:0.02 --samples 50 --seed 9
 
 SPACETIME_FIGS = fig01 fig02 fig05
-FIG_DATA_FILES = $(SPACETIME_FIGS:%=data/%.dat) $(SPACETIME_FIGS:%=data/%.txt)
-FIG_IMAGE_FILES = $(SPACETIME_FIGS:%=figures/%.png) $(SPACETIME_FIGS:%=figures/%.pdf)
-dist_pkgdata_DATA = plots/spacetime.gp $(SPACETIME_FIGS:%=plots/%.gp)
+PLOT_FIGS = fig03 fig04 fig06 fss left5 flow
+ALL_FIGS = $(SPACETIME_FIGS) $(PLOT_FIGS)
+FIG_TABLES = data/fig03.dat data/fig03L.dat data/fig04.dat data/fig06.dat data/fss.dat \
+	data/left5.dat data/flow_p5.dat data/flow_r5.dat data/flow_l5.dat data/flow_pi.dat \
+	data/flow_li.dat
+FIG_FITS = data/fig03_fit_t.dat data/fig03_fit_d.dat data/fig03_fit_th.dat data/fig03_fit_dh.dat data/fss_fit_t.dat data/fss_fit_d.dat \
+	data/left5_fit.dat
+FIG_DATA_FILES = $(SPACETIME_FIGS:%=data/%.dat) $(SPACETIME_FIGS:%=data/%.txt) $(FIG_TABLES) $(FIG_FITS)
+FIG_IMAGE_FILES = $(ALL_FIGS:%=figures/%.png) $(ALL_FIGS:%=figures/%.pdf)
+dist_pkgdata_DATA = plots/spacetime.gp plots/render.gp plots/common.gp $(ALL_FIGS:%=plots/%.gp)
+EXTRA_DIST += plots/report.sh
 
 .PHONY: figures figures-data
 figures-data: $(FIG_DATA_FILES)
-figures: figures-data $(FIG_IMAGE_FILES)
-	@echo "figures: data in data/, images in figures/"
+figures: figures-data $(FIG_IMAGE_FILES) figures/REPORT.md
+	@echo "figures: data in data/, images and REPORT.md in figures/"
 
-# One run writes the text diagram and the .dat (the .txt rides along).
+# Space-time diagrams: one run writes the text diagram and the .dat (the .txt rides along).
 data/%.txt: data/%.dat
 	@test -f $@ || { rm -f $<; $(MAKE) $(AM_MAKEFLAGS) $<; }
 data/fig01.dat: jamlab$(EXEEXT)
-	$(AM_V_GEN)$(MKDIR_P) data && ./jamlab$(EXEEXT) $(FIG01_ARGS) --dat $@ --text data/fig01.txt
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG01_ARGS) --dat $@ --text data/fig01.txt
 data/fig02.dat: jamlab$(EXEEXT)
-	$(AM_V_GEN)$(MKDIR_P) data && ./jamlab$(EXEEXT) $(FIG02_ARGS) --dat $@ --text data/fig02.txt
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG02_ARGS) --dat $@ --text data/fig02.txt
 data/fig05.dat: jamlab$(EXEEXT)
-	$(AM_V_GEN)$(MKDIR_P) data && ./jamlab$(EXEEXT) $(FIG05_ARGS) --dat $@ --text data/fig05.txt
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG05_ARGS) --dat $@ --text data/fig05.txt
 
-# gnuplot writes the .png and the .pdf in one go; the .pdf rides along.
-figures/%.pdf: figures/%.png
-	@test -f $@ || { rm -f $<; $(MAKE) $(AM_MAKEFLAGS) $<; }
-figures/%.png: data/%.dat $(srcdir)/plots/%.gp $(srcdir)/plots/spacetime.gp
-	@if test -z "$(GNUPLOT)"; then \
+# Ensemble tables.
+data/fig03.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG03_ARGS) -o $@
+data/fig03L.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG03L_ARGS) -o $@
+data/fig04.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG04_ARGS) -o $@
+data/fig06.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG06_ARGS) -o $@
+data/fss.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FSS_ARGS) -o $@
+data/left5.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(LEFT5_ARGS) -o $@
+data/flow_p5.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FLOW_P5_ARGS) -o $@
+data/flow_r5.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FLOW_R5_ARGS) -o $@
+data/flow_l5.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FLOW_L5_ARGS) -o $@
+data/flow_pi.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FLOW_PI_ARGS) -o $@
+data/flow_li.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FLOW_LI_ARGS) -o $@
+
+# Fitted exponents (jamlab fit), read by the plots and the report.
+data/fig03_fit_t.dat: data/fig03L.dat
+	$(AM_V_GEN)$(JAMLAB_RUN) fit --x density --y tau_t --yerr tau_t_err --group L --xmax 0.2 -o $@ $<
+data/fig03_fit_d.dat: data/fig03L.dat
+	$(AM_V_GEN)$(JAMLAB_RUN) fit --x density --y tau_d --yerr tau_d_err --group L --xmax 0.2 -o $@ $<
+data/fig03_fit_th.dat: data/fig03.dat
+	$(AM_V_GEN)$(JAMLAB_RUN) fit --x density --y tau_t --yerr tau_t_err --group L --xmin 0.2 -o $@ $<
+data/fig03_fit_dh.dat: data/fig03.dat
+	$(AM_V_GEN)$(JAMLAB_RUN) fit --x density --y tau_d --yerr tau_d_err --group L --xmin 0.2 -o $@ $<
+data/fss_fit_t.dat: data/fss.dat
+	$(AM_V_GEN)$(JAMLAB_RUN) fit --x L --y tau_t --yerr tau_t_err --xmin 1900 -o $@ $<
+data/fss_fit_d.dat: data/fss.dat
+	$(AM_V_GEN)$(JAMLAB_RUN) fit --x L --y tau_d --yerr tau_d_err --xmin 1900 -o $@ $<
+data/left5_fit.dat: data/left5.dat
+	$(AM_V_GEN)$(JAMLAB_RUN) fit --x L --y tau_t --yerr tau_t_err --group density -o $@ $<
+
+# Images: gnuplot writes the .png and the .pdf in one go; the .pdf rides along.
+GNUPLOT_CHECK = if test -z "$(GNUPLOT)"; then \
 	  echo "make figures: gnuplot is missing; install it (apt-get install gnuplot-nox) and re-run ./configure" >&2; \
 	  exit 1; fi
-	$(AM_V_GEN)$(MKDIR_P) figures && $(GNUPLOT) \
-	  -e "datafile='$<'; outbase='figures/$*'; scriptdir='$(srcdir)/plots/'" \
-	  $(srcdir)/plots/$*.gp
+GNUPLOT_RUN = $(MKDIR_P) figures && $(GNUPLOT) -e "datadir='data/'; outbase='figures/$*'; scriptdir='$(srcdir)/plots/'"
+figures/%.pdf: figures/%.png
+	@test -f $@ || { rm -f $<; $(MAKE) $(AM_MAKEFLAGS) $<; }
+figures/fig01.png figures/fig02.png figures/fig05.png: figures/%.png: data/%.dat $(srcdir)/plots/%.gp $(srcdir)/plots/spacetime.gp
+	@$(GNUPLOT_CHECK)
+	$(AM_V_GEN)$(GNUPLOT_RUN) -e "datafile='$<'" $(srcdir)/plots/$*.gp
+figures/fig03.png: data/fig03.dat data/fig03L.dat data/fig03_fit_t.dat data/fig03_fit_d.dat
+figures/fig04.png: data/fig04.dat
+figures/fig06.png: data/fig06.dat
+figures/fss.png: data/fss.dat data/fss_fit_t.dat data/fss_fit_d.dat
+figures/left5.png: data/left5.dat data/left5_fit.dat
+figures/flow.png: data/flow_p5.dat data/flow_r5.dat data/flow_l5.dat data/flow_pi.dat data/flow_li.dat
+$(PLOT_FIGS:%=figures/%.png): figures/%.png: $(srcdir)/plots/%.gp
+	@$(GNUPLOT_CHECK)
+	$(AM_V_GEN)$(GNUPLOT_RUN) $(srcdir)/plots/$*.gp
+
+# The reproduction report, generated from the tables and fits.
+figures/REPORT.md: $(srcdir)/plots/report.sh $(FIG_TABLES) $(FIG_FITS) data/fig01.txt
+	$(AM_V_GEN)$(MKDIR_P) figures && \
+	  $(SHELL) $(srcdir)/plots/report.sh data > $@-t && mv -f $@-t $@
 
 clean-local: clean-figures
 clean-figures:

@@ -15,5 +15,6 @@ extern const struct jam_cmd jam_cmd_spacetime;
 extern const struct jam_cmd jam_cmd_transient;
 extern const struct jam_cmd jam_cmd_flow;
 extern const struct jam_cmd jam_cmd_bench;
+extern const struct jam_cmd jam_cmd_fit;
 
 #endif

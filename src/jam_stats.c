@@ -43,8 +43,10 @@ static int fit_point(const double *x, const double *y, const double *yerr, int i
   *w = 1;
   if (yerr) {
     double s = yerr[i] / y[i]; /* the error of ln y */
-    if (!(s > 0 && isfinite(s)))
+    if (!(s >= 0 && isfinite(s)))
       return 0;
+    if (s < 1e-12) /* an exact point (all samples equal): a very heavy weight */
+      s = 1e-12;
     *w = 1 / (s * s);
   }
   *lx = log(x[i]);

@@ -30,8 +30,8 @@ double jam_moments_sd(const jam_moments *m);
 double jam_moments_sem(const jam_moments *m);
 
 /* A fit y = prefactor * x^exponent by weighted least squares of ln y on
-   ln x; each point weighs 1/s^2 with s = yerr/y, the error of ln y (all
-   weights 1 when no errors are given). */
+   ln x; each point weighs 1/s^2 with s = yerr/y, the error of ln y, taken
+   as at least 1e-12 (all weights 1 when no errors are given). */
 typedef struct jam_powerfit {
   int n;              /* points used (x > 0, y > 0, finite) */
   double exponent;    /* slope b */
@@ -41,8 +41,8 @@ typedef struct jam_powerfit {
 } jam_powerfit;
 
 /* jam_stats_powerfit: fit the n points (x[i], y[i]) with optional errors
-   yerr (NULL: unweighted). Points with x <= 0, y <= 0 or a non-finite value
-   or error are skipped. Returns 0, or -1 when fewer than 2 points remain or
+   yerr (NULL: unweighted). Points with x <= 0, y <= 0, a non-finite value
+   or a negative or non-finite error are skipped. Returns 0, or -1 when fewer than 2 points remain or
    the x values do not differ (fit then holds NaNs). */
 int jam_stats_powerfit(const double *x, const double *y, const double *yerr, int n,
                        jam_powerfit *fit);

@@ -11,6 +11,7 @@ src_libjam_a_SOURCES = \
 	src/jam_stats.c src/jam_stats.h \
 	src/jam_ensemble.c src/jam_ensemble.h \
 	src/jam_measure.c src/jam_measure.h \
+	src/jam_table.c src/jam_table.h \
 	src/jam_kernel.h
 
 jamlab_SOURCES = \
@@ -18,7 +19,7 @@ jamlab_SOURCES = \
 	src/jam_cli.c src/jam_cli.h \
 	src/jam_gridcli.c src/jam_gridcli.h \
 	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
-	src/cmd_bench.c
+	src/cmd_fit.c src/cmd_bench.c
 nodist_jamlab_SOURCES = src/spacetime_gp.h
 jamlab_LDADD = src/libjam.a $(LIBS)
 
