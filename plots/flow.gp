@@ -4,12 +4,12 @@ if (!exists("outbase")) outbase = "flow"
 set xlabel "density rho = N/L"
 set ylabel "flow j = rho <v> (cars per cell and step)"
 set key top right
-set yrange [0:1]
+set yrange [0:1.05]
 set title "Steady-state throughput, L = 1000, 50 samples per point (paper: j = min(v_{max} rho, 1 - rho), maximum at rho_c = 1/(v_{max}+1))"
 set arrow 1 from 1.0/6, graph 0 to 1.0/6, graph 1 nohead dt 3 lc 'gray'
 plotcmd = "plot datadir.'flow_p5.dat' using 3:5 with points pt 7 ps 0.8 title 'parallel, v_{max} = 5', " . \
   "datadir.'flow_r5.dat' using 3:5 with points pt 6 ps 1.2 title 'right circular, v_{max} = 5', " . \
-  "datadir.'flow_l5.dat' using 3:5 with linespoints pt 4 title 'left circular, v_{max} = 5', " . \
+  "datadir.'flow_l5.dat' using 3:5 with linespoints pt 4 title 'left circular, v_{max} = 5 (5 rho: every car at v_{max})', " . \
   "datadir.'flow_pi.dat' using 3:5 with points pt 2 title 'parallel, v_{max} = inf', " . \
   "(x < 1.0/6 ? 5 * x : 1 - x) with lines lw 2 lc 'black' title 'min(5 rho, 1 - rho)', 1 - x with lines dt 2 lc 'black' title '1 - rho'"
 load scriptdir . "render.gp"

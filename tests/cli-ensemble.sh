@@ -48,6 +48,22 @@ checks=$((checks + 1))
 grep -q '^# columns: L cars density samples flow flow_err speed speed_err flow_paper censored cycles$' flow.dat \
   || fail "flow: columns line"
 
+# jamlab fit recovers the exact laws: tau_d = L/6 at rho_c (exponent 1) and
+# the flow's 5 rho branch (exponent 1, prefactor 5).
+"$JAMLAB" transient --vmax 5 --length 120,240,480 --density 0.16666666666666666 --samples 20 > fss.dat
+"$JAMLAB" fit --x L --y tau_d --yerr tau_d_err fss.dat > fit1.dat
+checks=$((checks + 1))
+awk '!/^#/ { if ($2 != 3 || ($3 - 1)^2 > 1e-12 || ($5 - 1/6)^2 > 1e-12) exit 1 }' fit1.dat || fail "fit of tau_d = L/6: $(cat fit1.dat)"
+"$JAMLAB" fit --x density --y flow --xmax 0.15 --where L=300 flow.dat > fit2.dat
+checks=$((checks + 1))
+awk '!/^#/ { if (($3 - 1)^2 > 1e-12 || ($5 - 5)^2 > 1e-9) exit 1 }' fit2.dat || fail "fit of the 5 rho branch: $(cat fit2.dat)"
+grep -q '^# columns: group n exponent exponent_err prefactor chi2_dof xmin xmax$' fit2.dat || fail "fit: columns line"
+expect_status 2 "fit without --y" -- fit --x L fss.dat
+expect_status 2 "fit of a missing column" -- fit --x L --y nope fss.dat
+expect_status 1 "fit of a missing file" -- fit --x L --y tau_t nofile.dat
+printf 'not a table\n' > junk.dat
+expect_status 1 "fit of a file that is not a table" -- fit --x L --y tau_t junk.dat
+
 # Bad input: exit 2, one line, no output file.
 while IFS='|' read -r what args; do
   [ -n "$what" ] || continue

@@ -3,7 +3,8 @@
 # Each suite tests/check_<module> is built from tests/check_<module>.c (the
 # default source) and linked with the global LDADD.
 CHECK_SUITES = tests/check_rng tests/check_ring tests/check_update \
-	tests/check_steady tests/check_output tests/check_stats tests/check_ensemble
+	tests/check_steady tests/check_output tests/check_stats tests/check_ensemble \
+	tests/check_table
 check_PROGRAMS += $(CHECK_SUITES)
 LDADD = src/libjam.a $(CHECK_LIBS) $(LIBS)
 EXTRA_DIST += tests/check_main.h
