@@ -34,3 +34,5 @@ src/spacetime_gp.h: $(top_srcdir)/plots/spacetime.gp
 	  sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/  "/' -e 's/$$/\\n"/' \
 	    $(top_srcdir)/plots/spacetime.gp; \
 	  echo '  ;'; } > $@-t && mv -f $@-t $@
+# 'make jamlab' alone does not build BUILT_SOURCES: say who needs the header.
+src/cmd_spacetime.$(OBJEXT): src/spacetime_gp.h
