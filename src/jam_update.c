@@ -55,6 +55,23 @@ static void move_all(int32_t n, int32_t L, int32_t *restrict x,
   }
 }
 
+/* Speed update and motion in one pass for cars 0..n-1, car i seeing car
+   i+1 at its old cell: ascending i, the cell x[i+1] is read before it is
+   overwritten, so each car still sees the configuration of the start of the
+   step (the vectorizer keeps that order within a vector, too). */
+JAM_KERNEL
+static void step_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
+                       int32_t *restrict v) {
+  for (int32_t i = 0; i < n; i++) {
+    int32_t g = x[i + 1] - x[i] - 1;
+    g += (g >> 31) & L;
+    int32_t w = min3(v[i] + 1, g, cap);
+    int32_t y = x[i] + w;
+    v[i] = w;
+    x[i] = y >= L ? y - L : y;
+  }
+}
+
 /* Speed of car i from its gap to a car ahead at cell `ahead`. */
 static inline int32_t speed_to(const jam_ring *r, int32_t i, int32_t ahead,
                                int32_t cap) {
@@ -173,13 +190,21 @@ static void left_sweep(jam_ring *r, int32_t cap) {
 }
 
 void jam_update_step(jam_ring *r, enum jam_update_scheme s) {
-  const int32_t cap = jam_ring_vcap(r);
+  const int32_t cap = jam_ring_vcap(r), N = r->N;
   if (s == JAM_UPDATE_LEFT) {
     left_sweep(r, cap);
     return;
   }
-  speed_phase(r, s, cap);
-  move_all(r->N, r->L, r->x, r->v);
+  if (N == 1) {
+    speed_phase(r, s, cap);
+    move_one(r, 0);
+    return;
+  }
+  /* car N-1 sees car 0: at its old cell (parallel) or its new one (right) */
+  int32_t x0 = r->x[0];
+  step_cells(N - 1, r->L, cap, r->x, r->v);
+  r->v[N - 1] = speed_to(r, N - 1, s == JAM_UPDATE_RIGHT ? r->x[0] : x0, cap);
+  move_one(r, N - 1);
 }
 
 int jam_update_step_disturbed(jam_ring *r, enum jam_update_scheme s,
