@@ -21,7 +21,7 @@ int jam_ring_alloc(jam_ring **out, int32_t L, int32_t N, int32_t vmax) {
   r->L = L;
   r->N = N;
   r->vmax = vmax;
-  r->x = alloc_cells(N);
+  r->x = alloc_cells(N + 1); /* x[N]: a sentinel copy of x[0] for the kernels */
   r->v = alloc_cells(N);
   r->work = alloc_cells(N + 1);
   if (!r->x || !r->v || !r->work) {

@@ -17,7 +17,7 @@ typedef struct jam_ring {
   int32_t L;    /* cells */
   int32_t N;    /* cars, 1..L */
   int32_t vmax; /* speed limit in cells/step, or JAM_VMAX_INF */
-  int32_t *x;   /* N cells, owned by the ring (64-byte aligned) */
+  int32_t *x;   /* N cells (+1 slot of kernel scratch), owned by the ring, 64-byte aligned */
   int32_t *v;   /* N speeds, owned by the ring (64-byte aligned) */
   int32_t *work; /* N cells of kernel scratch, owned by the ring */
 } jam_ring;

@@ -200,10 +200,15 @@ void jam_update_step(jam_ring *r, enum jam_update_scheme s) {
     move_one(r, 0);
     return;
   }
-  /* car N-1 sees car 0: at its old cell (parallel) or its new one (right) */
-  int32_t x0 = r->x[0];
+  if (s == JAM_UPDATE_PARALLEL) {
+    /* car N-1 sees car 0 at its old cell: a copy of it in the slot x[N] */
+    r->x[N] = r->x[0];
+    step_cells(N, r->L, cap, r->x, r->v);
+    return;
+  }
+  /* right circular: car N-1 sees car 0 at its new cell */
   step_cells(N - 1, r->L, cap, r->x, r->v);
-  r->v[N - 1] = speed_to(r, N - 1, s == JAM_UPDATE_RIGHT ? r->x[0] : x0, cap);
+  r->v[N - 1] = speed_to(r, N - 1, r->x[0], cap);
   move_one(r, N - 1);
 }
 
