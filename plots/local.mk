@@ -6,6 +6,10 @@ JAMLAB_RUN = ./jamlab$(EXEEXT)
 FIG01_ARGS = spacetime --update parallel --length 70 --density 0.27 --vmax inf --disturb --seed 1
 FIG02_ARGS = spacetime --update left --length 70 --density 0.3 --vmax inf --until-steady --after 5 --seed 1
 FIG05_ARGS = spacetime --update parallel --length 70 --density 0.1 --vmax 5 --until-steady --after 10 --seed 1
+FIG07_ARGS = open --inject none --forced none --init jam --length 100 --jam 50 --steps 60 --point 75 --measure-from 10
+FIG08_ARGS = open --inject outside --forced none --init jam --length 100 --steps 200 --point 50 --measure-from 120
+FIG09_ARGS = open --inject outside --forced leftmost --init jam --length 100 --steps 260 --point 60 --measure-from 130 --disturb 180
+OPENVAR_ARGS = open --variants --length 400 --steps 2000 --samples 20 --seed 10
 FIG_SIZES = 100,200,400,800,1600
 FIG03_ARGS = transient --update parallel --vmax inf --length $(FIG_SIZES) --density 0.02:0.9:0.02 --samples 2000 --seed 3
 FIG03L_ARGS = transient --update parallel --vmax inf --length 1600,6400,25600 --density 0.01,0.02,0.04,0.08,0.16,0.32 --samples 1000 --seed 3
@@ -19,12 +23,12 @@ FLOW_L5_ARGS = flow --update left --vmax 5 --length 1000 --density 0.02:0.16:0.0
 FLOW_PI_ARGS = flow --update parallel --vmax inf --length 1000 --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.98:0.02 --samples 50 --seed 9
 FLOW_LI_ARGS = flow --update left --vmax inf --length 1000 --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.98:0.02 --samples 50 --seed 9
 
-SPACETIME_FIGS = fig01 fig02 fig05
+SPACETIME_FIGS = fig01 fig02 fig05 fig07 fig08 fig09
 PLOT_FIGS = fig03 fig04 fig06 fss left5 flow
 ALL_FIGS = $(SPACETIME_FIGS) $(PLOT_FIGS)
 FIG_TABLES = data/fig03.dat data/fig03L.dat data/fig04.dat data/fig06.dat data/fss.dat \
 	data/left5.dat data/flow_p5.dat data/flow_r5.dat data/flow_l5.dat data/flow_pi.dat \
-	data/flow_li.dat
+	data/flow_li.dat data/open_variants.dat data/fig07_m.dat data/fig08_m.dat data/fig09_m.dat
 FIG_FITS = data/fig03_fit_t.dat data/fig03_fit_d.dat data/fig03_fit_th.dat data/fig03_fit_dh.dat data/fss_fit_t.dat data/fss_fit_d.dat \
 	data/left5_fit.dat
 FIG_DATA_FILES = $(SPACETIME_FIGS:%=data/%.dat) $(SPACETIME_FIGS:%=data/%.txt) $(FIG_TABLES) $(FIG_FITS)
@@ -46,6 +50,17 @@ data/fig02.dat: jamlab$(EXEEXT)
 	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG02_ARGS) --dat $@ --text data/fig02.txt
 data/fig05.dat: jamlab$(EXEEXT)
 	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG05_ARGS) --dat $@ --text data/fig05.txt
+
+data/fig07.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG07_ARGS) --dat $@ --text data/fig07.txt -o data/fig07_m.dat
+data/fig08.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG08_ARGS) --dat $@ --text data/fig08.txt -o data/fig08_m.dat
+data/fig09.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG09_ARGS) --dat $@ --text data/fig09.txt -o data/fig09_m.dat
+data/fig07_m.dat data/fig08_m.dat data/fig09_m.dat: data/%_m.dat: data/%.dat
+	@test -f $@ || { rm -f $<; $(MAKE) $(AM_MAKEFLAGS) $<; }
+data/open_variants.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(OPENVAR_ARGS) -o $@
 
 # Ensemble tables.
 data/fig03.dat: jamlab$(EXEEXT)
@@ -94,7 +109,7 @@ GNUPLOT_CHECK = if test -z "$(GNUPLOT)"; then \
 GNUPLOT_RUN = $(MKDIR_P) figures && $(GNUPLOT) -e "datadir='data/'; outbase='figures/$*'; scriptdir='$(srcdir)/plots/'"
 figures/%.pdf: figures/%.png
 	@test -f $@ || { rm -f $<; $(MAKE) $(AM_MAKEFLAGS) $<; }
-figures/fig01.png figures/fig02.png figures/fig05.png: figures/%.png: data/%.dat $(srcdir)/plots/%.gp $(srcdir)/plots/spacetime.gp
+$(SPACETIME_FIGS:%=figures/%.png): figures/%.png: data/%.dat $(srcdir)/plots/%.gp $(srcdir)/plots/spacetime.gp
 	@$(GNUPLOT_CHECK)
 	$(AM_V_GEN)$(GNUPLOT_RUN) -e "datafile='$<'" $(srcdir)/plots/$*.gp
 figures/fig03.png: data/fig03.dat data/fig03L.dat data/fig03_fit_t.dat data/fig03_fit_d.dat

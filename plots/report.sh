@@ -101,6 +101,49 @@ r=$(awk 'FNR == 1 { f++ } !/^#/ && NF { if (f == 1) p[$3] = $5; else { n++; x = 
   END { printf "largest difference of the flows (right minus parallel) %.3g over %d densities (L = 1000); of %d right-circular runs %d end in a cycle, %d in a steady state (free flow at low density), %d censored", m, n, s, c, s - c - z, z }' "$d/flow_p5.dat" "$d/flow_r5.dat")
 echo "| 12 | right circular ≈ parallel for large systems | $r | agrees for the flow (difference O(1/L)); jamlab adds that above rho_c right circular never settles: as seen from the update demon it ends in a cycle (period N-1 for v_max = inf, tests/check_steady.c) | flow | flow_r5.dat |"
 
+# 13-16. open roads (section 5)
+r=$(awk "$AWKLIB"' !/^#/ && NF { printf "headway of the cars leaving the jam, at cell 75: mean %.4g, min %d, max %d (cells); flow there %.3g per step over the window@%s",
+  $col("headway_mean"), $col("headway_min"), $col("headway_max"), $col("point_flow"), ($col("headway_min") == 6 && $col("headway_max") == 6) ? "agrees" : "differs" }' "$d/fig07_m.dat")
+echo "| 13 | outflow from a dense jam: v = 5 at spacing 6 (flow 5/6, the critical state) | ${r%@*} (every car at v = 5 in the diagram) | ${r#*@} | fig07 | fig07_m.dat |"
+plain=$(awk '
+  /^# inject [0-9]/ { inj[$3] = $5 } /^# forced [0-9]/ { frc[$3] = $5 }
+  !/^#/ && NF && $2 == 0 { printf "%s%s: j = %.3f, rho = %.3f", sep, inj[$1], $4, $6; sep = "; "; if ($4 > 0.8) hi = 1 }
+  END { printf "@%s", hi ? "differs" : "agrees" }' "$d/open_variants.dat")
+echo "| 14 | the plain open boundary gives lower density and flow than the jam outflow | without forced acceleration, from 20 random dense starts each: ${plain%@*} | ${plain#*@} | fig08 | open_variants.dat |"
+crit=$(awk '
+  /^# inject [0-9]/ { inj[$3] = $5 } /^# forced [0-9]/ { frc[$3] = $5 }
+  !/^#/ && NF && $NF == 1 { printf "%s%s + %s (j = %.4f, rho = %.4f)", sep, inj[$1], frc[$2], $4, $6; sep = "; "; n++ }
+  !/^#/ && NF && $1 == 1 && $2 == 1 { obvious = sprintf("%.4f", $4) }
+  END { printf "%s@%d@%s", n ? "" : "none", n, obvious }' "$d/open_variants.dat")
+ncrit=$(echo "$crit" | awk -F@ '{ print $2 }')
+obv=$(echo "$crit" | awk -F@ '{ print $3 }')
+list=$(echo "$crit" | awk -F@ '{ print $1 }')
+verdict="differs: none of the rules tried restores it"
+[ "$ncrit" -gt 0 ] && verdict="agrees under one reading of the rules only (see the variant table)"
+echo "| 15 | forced acceleration of the first car restores the critical state (Fig. 9) | rule pairs that give exit flow 5/6, density 1/6 and headway 6 from every random start: $list. With the obvious rules (inject at cell 0 after the motion with v = 5, forced acceleration of the car in cell 0) the flow is $obv | $verdict | fig09 | open_variants.dat |"
+r=$(awk "$AWKLIB"' !/^#/ && NF { printf "slow-down wave %.3g cells/step, gap %.3g cells/step (least-squares slopes of their positions)@%s", $col("wave_speed"), $col("gap_speed"), ($col("wave_speed") < 0 && $col("gap_speed") > 0) ? "agrees" : "differs" }' "$d/fig09_m.dat")
+echo "| 16 | in the critical state a disturbance travels at constant speed to the left boundary, the gap it leaves at constant speed to the right | ${r%@*} | ${r#*@} | fig09 | fig09_m.dat |"
+
+cat <<TAIL
+
+## Open-road boundary rules
+
+The paper does not define its boundary rules; \`jamlab open --variants\` runs
+every pair of an injection rule and a forced-acceleration rule from 20 random
+dense starts on 400 cells (2000 steps, the second half measured).
+Injection: *after*: after the motion a car with v = vmax into cell 0 if it is
+empty; *before*: the same before the speed update; *gap*: after the motion,
+into cell 0 with v = min(vmax, gap); *outside*: a car always waits at cell -1
+with v = vmax and enters by the ordinary rule; *reservoir*: the same at rest.
+Forced acceleration (v = min(vmax, gap) at once): *cell0*: the car in cell 0;
+*leftmost*: the leftmost car on the road; *entry*: the waiting car.
+
+| inject | forced | exit flow | sd | density (middle half) | headway mode | critical |
+|---|---|---|---|---|---|---|
+TAIL
+awk '/^# inject [0-9]/ { inj[$3] = $5 } /^# forced [0-9]/ { frc[$3] = $5 }
+  !/^#/ && NF { printf "| %s | %s | %.4f | %.4f | %.4f | %d | %s |\n", inj[$1], frc[$2], $4, $5, $6, $9, $10 ? "yes" : "no" }' "$d/open_variants.dat"
+
 cat <<TAIL
 
 ## Commands
@@ -108,7 +151,7 @@ cat <<TAIL
 Each table was made by the command in its header:
 
 TAIL
-for f in fig03 fig03L fig04 fig06 fss left5 flow_p5 flow_r5 flow_l5 flow_pi flow_li; do
+for f in fig03 fig03L fig04 fig06 fss left5 flow_p5 flow_r5 flow_l5 flow_pi flow_li fig07 fig08 fig09 open_variants; do
   printf -- '- `%s.dat`: `%s`\n' "$f" "$(cmd "$d/$f.dat")"
 done
 cat <<TAIL

@@ -13,11 +13,11 @@
 #include "jam_cmd.h"
 #include "jam_dat.h"
 #include "jam_diagram.h"
+#include "jam_gpscript.h"
 #include "jam_ring.h"
 #include "jam_status.h"
 #include "jam_steady.h"
 #include "jam_update.h"
-#include "spacetime_gp.h"
 
 #define CMD "spacetime"
 #define MAX_LENGTH 100000000
@@ -303,25 +303,11 @@ static void write_header(struct run *s, const char *cmdline) {
 
 /* Write the standalone gnuplot script for the .dat file. */
 static int write_gnuplot(const struct opts *o, const char *cmdline) {
-  jam_dat *g;
-  int st = jam_dat_open(&g, o->gnuplot);
-  if (st != JAM_OK)
-    return st;
-  size_t n = strlen(o->dat);
-  int strip = n > 4 && strcmp(o->dat + n - 4, ".dat") == 0;
-  jam_dat_printf(g, "# gnuplot script written by %s: draws %s as a space-time image.\n"
-                    "# command: %s\n# run: gnuplot %s  (writes the .png and .pdf)\n",
-                 PACKAGE_STRING, o->dat, cmdline, o->gnuplot);
-  jam_dat_printf(g, "datafile = '");
-  for (const char *c = o->dat; *c; c++)
-    jam_dat_printf(g, *c == '\'' ? "''" : "%c", *c);
-  jam_dat_printf(g, "'\noutbase = datafile[1:strlen(datafile)%s]\nL = %lld\n",
-                 strip ? " - 4" : "", (long long)o->L);
-  jam_dat_printf(g, "plottitle = 'jamlab spacetime: %s update, L = %lld, N = %lld, seed %llu'\n",
-                 jam_update_name(o->scheme), (long long)o->L, (long long)o->N,
-                 (unsigned long long)o->seed);
-  jam_dat_printf(g, "%s", jam_spacetime_gp);
-  return jam_dat_close(g);
+  char title[160];
+  snprintf(title, sizeof title, "jamlab spacetime: %s update, L = %lld, N = %lld, seed %llu",
+           jam_update_name(o->scheme), (long long)o->L, (long long)o->N,
+           (unsigned long long)o->seed);
+  return jam_gpscript_spacetime(o->gnuplot, o->dat, cmdline, o->L, title);
 }
 
 static int run(const struct opts *o, const char *cmdline) {

@@ -12,14 +12,17 @@ src_libjam_a_SOURCES = \
 	src/jam_ensemble.c src/jam_ensemble.h \
 	src/jam_measure.c src/jam_measure.h \
 	src/jam_table.c src/jam_table.h \
+	src/jam_open.c src/jam_open.h \
+	src/jam_openrun.c src/jam_openrun.h \
 	src/jam_kernel.h
 
 jamlab_SOURCES = \
 	src/jamlab.c src/jam_cmd.h \
 	src/jam_cli.c src/jam_cli.h \
 	src/jam_gridcli.c src/jam_gridcli.h \
+	src/jam_gpscript.c src/jam_gpscript.h \
 	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
-	src/cmd_fit.c src/cmd_bench.c
+	src/cmd_open.c src/cmd_fit.c src/cmd_bench.c
 nodist_jamlab_SOURCES = src/spacetime_gp.h
 jamlab_LDADD = src/libjam.a $(LIBS)
 
@@ -35,4 +38,4 @@ src/spacetime_gp.h: $(top_srcdir)/plots/spacetime.gp
 	    $(top_srcdir)/plots/spacetime.gp; \
 	  echo '  ;'; } > $@-t && mv -f $@-t $@
 # 'make jamlab' alone does not build BUILT_SOURCES: say who needs the header.
-src/cmd_spacetime.$(OBJEXT): src/spacetime_gp.h
+src/jam_gpscript.$(OBJEXT): src/spacetime_gp.h

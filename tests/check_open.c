@@ -1,0 +1,189 @@
+/* check_open.c -- hand-worked open roads, car conservation, the jam outflow. */
+#include <check.h>
+#include <math.h>
+
+#include "jam_open.h"
+#include "jam_openrun.h"
+#include "jam_status.h"
+
+static jam_open *road(int32_t L, enum jam_open_inject inj, enum jam_open_forced f) {
+  jam_open *o;
+  ck_assert_int_eq(jam_open_alloc(&o, L, 5, inj, f), JAM_OK);
+  return o;
+}
+
+START_TEST(single_car_leaves) {
+  /* L=10, nothing enters, one car at 0 from rest: v = 1, 2, 3, 4 to cells
+     1, 3, 6 and 10, past the end: it leaves in step 4 */
+  jam_open *o = road(10, JAM_INJECT_NONE, JAM_FORCED_NONE);
+  ck_assert_int_eq(jam_open_set(o, 1, (int32_t[]){0}, (int32_t[]){0}), JAM_OK);
+  const int32_t cells[] = {1, 3, 6};
+  for (int t = 0; t < 3; t++) {
+    ck_assert_int_eq(jam_open_step(o, -1), 0);
+    ck_assert_int_eq(o->x[0], cells[t]);
+  }
+  ck_assert_int_eq(jam_open_step(o, -1), 1);
+  ck_assert_int_eq(o->n, 0);
+  ck_assert_int_eq(o->exited, 1);
+  jam_open_free(o);
+}
+END_TEST
+
+START_TEST(inject_after_hand_worked) {
+  /* L=10, inject 'after' on an empty road. Step 1: nobody moves; a car (v 5)
+     is put in cell 0. Step 2: it moves 5 to cell 5 (free road); a new one in
+     cell 0. Step 3: the first moves to 10 and leaves; the second sees gap 4:
+     v 4, to cell 4; a third in cell 0. */
+  jam_open *o = road(10, JAM_INJECT_AFTER, JAM_FORCED_NONE);
+  jam_open_step(o, -1);
+  ck_assert_int_eq(o->n, 1);
+  jam_open_step(o, -1);
+  ck_assert_int_eq(o->n, 2);
+  ck_assert_int_eq(o->x[1], 5);
+  ck_assert_int_eq(jam_open_step(o, -1), 1);
+  ck_assert_int_eq(o->n, 2);
+  ck_assert_int_eq(o->x[0], 0);
+  ck_assert_int_eq(o->x[1], 4);
+  ck_assert_int_eq(o->v[1], 4);
+  ck_assert_int_eq(o->entered, 3);
+  jam_open_free(o);
+}
+END_TEST
+
+START_TEST(outside_leftmost_hand_worked) {
+  /* L=20, a car waits at cell -1 with v 5; the leftmost car on the road is
+     forced to min(5, gap). Step 1: the waiting car enters: min(6, free, 5)
+     = 5, to cell 4. Step 2: the car at 4 (leftmost, forced) goes 5 to 9;
+     the next waiting car sees gap 4: v 4, to cell 3. Step 3: 3 -> 8, 9 ->
+     14, a new car to 2: spacing 6, every car at v 5 once on the road. */
+  jam_open *o = road(20, JAM_INJECT_OUTSIDE, JAM_FORCED_LEFTMOST);
+  jam_open_step(o, -1);
+  ck_assert_int_eq(o->n, 1);
+  ck_assert_int_eq(o->x[0], 4);
+  jam_open_step(o, -1);
+  ck_assert_int_eq(o->n, 2);
+  ck_assert_int_eq(o->x[0], 3);
+  ck_assert_int_eq(o->x[1], 9);
+  jam_open_step(o, -1);
+  ck_assert_int_eq(o->n, 3);
+  ck_assert_int_eq(o->x[0], 2);
+  ck_assert_int_eq(o->x[1], 8);
+  ck_assert_int_eq(o->x[2], 14);
+  ck_assert_int_eq(o->v[1], 5);
+  jam_open_free(o);
+  /* the waiting car that finds cell 0 taken stays outside */
+  o = road(20, JAM_INJECT_RESERVOIR, JAM_FORCED_NONE);
+  ck_assert_int_eq(jam_open_set(o, 2, (int32_t[]){0, 1}, (int32_t[]){0, 0}), JAM_OK);
+  jam_open_step(o, -1); /* car at 1 -> 2, car at 0 stays (gap 0), nobody enters */
+  ck_assert_int_eq(o->n, 2);
+  ck_assert_int_eq(o->entered, 0);
+  jam_open_free(o);
+}
+END_TEST
+
+START_TEST(conservation_over_random_starts) {
+  /* every rule pair, 20 random starts each, 300 steps on 60 cells: after
+     each step initial + entered = exited + on road, cells strictly
+     increasing in 0..L-1, speeds in 0..vmax. Violations are counted. */
+  long bad = 0, steps = 0;
+  jam_rng rng;
+  jam_rng_init(&rng, 31, 0);
+  for (int inj = 0; inj <= JAM_INJECT_RESERVOIR; inj++)
+    for (int f = 0; f <= JAM_FORCED_ENTRY; f++)
+      for (int k = 0; k < 20; k++) {
+        jam_open *o = road(60, (enum jam_open_inject)inj, (enum jam_open_forced)f);
+        double p = jam_rng_uniform(&rng);
+        o->n = 0;
+        for (int32_t c = 0; c < 60; c++)
+          if (jam_rng_uniform(&rng) < p) {
+            o->x[o->n] = c;
+            o->v[o->n++] = (int32_t)jam_rng_below(&rng, 6);
+          }
+        int64_t initial = o->n;
+        for (int t = 0; t < 300; t++) {
+          jam_open_step(o, t == 150 ? 30 : -1);
+          steps++;
+          bad += initial + o->entered != o->exited + o->n;
+          for (int32_t i = 0; i < o->n; i++)
+            bad += o->x[i] < 0 || o->x[i] >= 60 || (i > 0 && o->x[i] <= o->x[i - 1]) ||
+                   o->v[i] < 0 || o->v[i] > 5;
+        }
+        jam_open_free(o);
+      }
+  ck_assert_int_eq(steps, 6 * 4 * 20 * 300);
+  ck_assert_int_eq(bad, 0);
+}
+END_TEST
+
+START_TEST(jam_outflow_is_critical) {
+  /* paper, section 5 (Fig. 7): a jam of 100 cars at rest on 200 cells,
+     nothing entering. Once developed, the outflow passes cell 150 with
+     every car 6 cells behind the one ahead: measured over steps 60..119
+     (60 steps, 10 periods of 6) exactly 50 cars pass: flow 5/6. */
+  jam_openrun_spec s = {.L = 200, .vmax = 5, .inject = JAM_INJECT_NONE,
+                        .forced = JAM_FORCED_NONE, .init = JAM_OPENRUN_JAM, .jam = 100,
+                        .steps = 120, .measure_from = 60, .point = 150, .disturb_at = -1};
+  jam_rng rng;
+  jam_rng_init(&rng, 1, 0);
+  jam_openrun_result r;
+  ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, &r), JAM_OK);
+  ck_assert_int_eq(r.headway_min, 6);
+  ck_assert_int_eq(r.headway_max, 6);
+  ck_assert_double_eq_tol(r.point_flow, 5.0 / 6, 1e-12);
+  ck_assert_int_eq(r.initial + r.entered, r.exited + r.on_road);
+}
+END_TEST
+
+START_TEST(boundary_rules_measured) {
+  /* from a full jam on 300 cells, 1500 steps, the last 600 measured (a
+     multiple of the periods 2, 3, 6): the obvious injection gives exit flow
+     1/2 and 2/3 with forced acceleration of the car in cell 0; a car waiting
+     outside at vmax with forced acceleration of the leftmost car gives the
+     critical 5/6 at density 1/6; after a disturbance the slow-down wave
+     moves at -1 and the gap at +5 cells per step. */
+  const struct {
+    enum jam_open_inject inj;
+    enum jam_open_forced f;
+    double flow;
+  } cases[] = {{JAM_INJECT_AFTER, JAM_FORCED_NONE, 0.5},
+               {JAM_INJECT_AFTER, JAM_FORCED_CELL0, 2.0 / 3},
+               {JAM_INJECT_OUTSIDE, JAM_FORCED_LEFTMOST, 5.0 / 6}};
+  for (int k = 0; k < 3; k++) {
+    jam_openrun_spec s = {.L = 300, .vmax = 5, .inject = cases[k].inj, .forced = cases[k].f,
+                          .init = JAM_OPENRUN_JAM, .jam = 300, .steps = 1500,
+                          .measure_from = 900, .point = 150, .disturb_at = -1};
+    jam_rng rng;
+    jam_rng_init(&rng, 1, 0);
+    jam_openrun_result r;
+    ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, &r), JAM_OK);
+    ck_assert_double_eq_tol(r.exit_flow, cases[k].flow, 1e-12);
+    if (k == 2) {
+      ck_assert_double_eq_tol(r.bulk_density, 1.0 / 6, 0.002);
+      ck_assert_int_eq(r.headway_mode, 6);
+      s.disturb_at = 1000;
+      s.steps = 1100;
+      s.measure_from = 950;
+      ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, &r), JAM_OK);
+      ck_assert_double_eq_tol(r.wave_speed, -1, 1e-9);
+      ck_assert_double_eq_tol(r.gap_speed, 5, 1e-9);
+    }
+  }
+}
+END_TEST
+
+static Suite *make_open_suite(void) {
+  Suite *s = suite_create("open");
+  TCase *tc = tcase_create("core");
+  tcase_set_timeout(tc, 60);
+  tcase_add_test(tc, single_car_leaves);
+  tcase_add_test(tc, inject_after_hand_worked);
+  tcase_add_test(tc, outside_leftmost_hand_worked);
+  tcase_add_test(tc, conservation_over_random_starts);
+  tcase_add_test(tc, jam_outflow_is_critical);
+  tcase_add_test(tc, boundary_rules_measured);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
+#define JAM_SUITE make_open_suite
+#include "check_main.h"

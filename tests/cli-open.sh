@@ -1,0 +1,49 @@
+#!/bin/sh
+# cli-open.sh -- jamlab open: the diagram, the measurement table, variants on any thread count, bad input.
+. "${srcdir:-.}/tests/cli-lib.sh"
+cd "$tmp" || exit 99
+
+# Fig. 7: the outflow from a jam has every car 6 cells behind the one ahead.
+expect_status 0 "jam outflow" -- open --inject none --forced none --length 100 --jam 50 \
+  --steps 60 --point 75 --measure-from 10 --dat o.dat --text o.txt -o m.dat --gnuplot o.gp
+[ "$(grep -vc '^#' o.txt)" -eq 60 ] || fail "open: not 60 diagram lines"
+grep -v '^#' o.txt | grep -qvE '^[.0-9*]{100}$' && fail "open: a line is not 100 cells"
+awk '/^# columns:/ { for (i = 3; i <= NF; i++) c[$i] = i - 2 } !/^#/ {
+  if ($c["headway_min"] != 6 || $c["headway_max"] != 6) exit 1
+  if ($c["initial"] + $c["entered"] != $c["exited"] + $c["on_road"]) exit 1 }' m.dat \
+  || fail "open: jam outflow headways or car balance: $(cat m.dat)"
+grep -q '^# columns: t car x v$' o.dat || fail "open: .dat columns"
+checks=$((checks + 1))
+
+# --variants: the same bytes on 1 and 3 threads; one critical rule pair.
+OMP_NUM_THREADS=1 "$JAMLAB" open --variants --length 120 --steps 600 --samples 4 > v1.dat
+OMP_NUM_THREADS=3 "$JAMLAB" open --variants --length 120 --steps 600 --samples 4 > v3.dat
+checks=$((checks + 2))
+cmp -s v1.dat v3.dat || fail "open --variants differs between 1 and 3 threads"
+[ "$(awk '!/^#/ && $NF == 1' v1.dat | wc -l)" -eq 1 ] || fail "open --variants: not one critical pair"
+
+while IFS='|' read -r what args; do
+  [ -n "$what" ] || continue
+  checks=$((checks + 1))
+  # shellcheck disable=SC2086
+  "$JAMLAB" $args -o bad.dat > out 2> err
+  got=$?
+  [ "$got" -eq 2 ] || fail "$what: exit $got, want 2 (jamlab $args)"
+  [ "$(wc -l < err)" -eq 1 ] || fail "$what: stderr is not one line"
+  [ -e bad.dat ] && fail "$what: wrote bad.dat"
+  rm -f bad.dat
+done <<'EOF_CASES'
+unknown injection|open --inject sideways
+unknown forced rule|open --forced always
+unknown start|open --init full
+length too small|open --length 1
+jam longer than road|open --length 50 --jam 60
+point off the road|open --length 50 --point 50
+measure after the end|open --steps 10 --measure-from 10
+disturb after the end|open --steps 10 --disturb 10
+density above one|open --init random --density 1.5
+gnuplot without dat|open --gnuplot x.gp
+variants with a diagram file|open --variants --text x.txt
+vmax zero|open --vmax 0
+EOF_CASES
+finish
