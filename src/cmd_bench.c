@@ -75,12 +75,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       break;
     case 's': bad = jam_cli_u64(CMD, "--seed", optarg, &o->seed); break;
     case 'o': o->output = optarg; break;
-    case 'h': usage(); return jam_cli_close_stdout(CMD) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-    case 'V': jam_cli_version(); return jam_cli_close_stdout(CMD) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-    case ':': jam_cli_error(CMD, "option '%s' needs a value", argv[optind - 1]); return JAM_EXIT_USAGE;
-    default:
-      jam_cli_error(CMD, "unknown option '%s' (try 'jamlab bench --help')", argv[optind - 1]);
-      return JAM_EXIT_USAGE;
+    default: return jam_cli_other_option(CMD, c, argv, usage);
     }
     if (bad)
       return JAM_EXIT_USAGE;

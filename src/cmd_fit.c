@@ -80,12 +80,7 @@ static int parse(int argc, char **argv, struct opts *o) {
     case O_XMIN: bad = jam_cli_real(CMD, "--xmin", optarg, -HUGE_VAL, 0, HUGE_VAL, &o->xmin); break;
     case O_XMAX: bad = jam_cli_real(CMD, "--xmax", optarg, -HUGE_VAL, 0, HUGE_VAL, &o->xmax); break;
     case 'o': o->output = optarg; break;
-    case 'h': usage(); return jam_cli_close_stdout(CMD) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-    case 'V': jam_cli_version(); return jam_cli_close_stdout(CMD) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-    case ':': jam_cli_error(CMD, "option '%s' needs a value", argv[optind - 1]); return JAM_EXIT_USAGE;
-    default:
-      jam_cli_error(CMD, "unknown option '%s' (try 'jamlab fit --help')", argv[optind - 1]);
-      return JAM_EXIT_USAGE;
+    default: return jam_cli_other_option(CMD, c, argv, usage);
     }
     if (bad)
       return JAM_EXIT_USAGE;

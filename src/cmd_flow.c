@@ -19,42 +19,27 @@ static void usage(void) {
          "censored cycles; speed = flow / density.\n\n");
 }
 
+static void rows(jam_dat *d, const struct jam_gridcli_opts *o, const jam_measure_summary *sum,
+                 int n) {
+  jam_dat_columns(d, "L cars density samples flow flow_err speed speed_err flow_paper censored"
+                     " cycles");
+  for (int k = 0; k < n; k++) {
+    const jam_measure_summary *s = &sum[k];
+    double rho = (double)s->N / s->L;
+    double free_flow = o->base.vmax == JAM_VMAX_INF ? 1.0 : o->base.vmax * rho;
+    double paper = free_flow < 1 - rho ? free_flow : 1 - rho;
+    jam_dat_printf(d, "%d %d %.10g %lld", s->L, s->N, rho, (long long)s->samples);
+    jam_gridcli_num(d, jam_moments_mean(&s->flow));
+    jam_gridcli_num(d, jam_moments_sem(&s->flow));
+    jam_gridcli_num(d, jam_moments_mean(&s->flow) / rho);
+    jam_gridcli_num(d, jam_moments_sem(&s->flow) / rho);
+    jam_gridcli_num(d, paper);
+    jam_dat_printf(d, " %lld %lld\n", (long long)s->censored, (long long)s->cycles);
+  }
+}
+
 static int exec_flow(int argc, char **argv) {
-  struct jam_gridcli_opts o;
-  int code = jam_gridcli_parse(CMD, argc, argv, &o, "1000", "0.02:0.98:0.02", 20, usage);
-  if (code >= 0) {
-    jam_gridcli_free(&o);
-    return code;
-  }
-  char *cmdline = jam_cli_cmdline(argc, argv);
-  jam_measure_summary *sum = NULL;
-  int n = 0;
-  jam_dat *d = NULL;
-  code = cmdline ? jam_gridcli_run(CMD, &o, 0, &sum, &n) : JAM_EXIT_FAILURE;
-  if (code == JAM_EXIT_OK)
-    code = jam_gridcli_open(CMD, &o, cmdline, &d);
-  if (code == JAM_EXIT_OK) {
-    jam_dat_columns(d, "L cars density samples flow flow_err speed speed_err flow_paper censored"
-                       " cycles");
-    for (int k = 0; k < n; k++) {
-      const jam_measure_summary *s = &sum[k];
-      double rho = (double)s->N / s->L;
-      double free_flow = o.base.vmax == JAM_VMAX_INF ? 1.0 : o.base.vmax * rho;
-      double paper = free_flow < 1 - rho ? free_flow : 1 - rho;
-      jam_dat_printf(d, "%d %d %.10g %lld", s->L, s->N, rho, (long long)s->samples);
-      jam_gridcli_num(d, jam_moments_mean(&s->flow));
-      jam_gridcli_num(d, jam_moments_sem(&s->flow));
-      jam_gridcli_num(d, jam_moments_mean(&s->flow) / rho);
-      jam_gridcli_num(d, jam_moments_sem(&s->flow) / rho);
-      jam_gridcli_num(d, paper);
-      jam_dat_printf(d, " %lld %lld\n", (long long)s->censored, (long long)s->cycles);
-    }
-    code = jam_gridcli_close(CMD, &o, d);
-  }
-  free(sum);
-  free(cmdline);
-  jam_gridcli_free(&o);
-  return code;
+  return jam_gridcli_exec(CMD, argc, argv, "1000", "0.02:0.98:0.02", 20, usage, 0, rows);
 }
 
 const struct jam_cmd jam_cmd_flow = {

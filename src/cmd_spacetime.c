@@ -151,15 +151,7 @@ static int parse(int argc, char **argv, struct opts *o) {
     case O_TEXT: o->text = optarg; break;
     case O_DAT: o->dat = optarg; break;
     case O_GP: o->gnuplot = optarg; break;
-    case 'h': usage(); return jam_cli_close_stdout(CMD) ? 1 : -2;
-    case 'V': jam_cli_version(); return jam_cli_close_stdout(CMD) ? 1 : -2;
-    case ':':
-      jam_cli_error(CMD, "option '%s' needs a value", argv[optind - 1]);
-      return JAM_EXIT_USAGE;
-    default:
-      jam_cli_error(CMD, "unknown option '%s' (try 'jamlab spacetime --help')",
-                    argv[optind - 1]);
-      return JAM_EXIT_USAGE;
+    default: return jam_cli_other_option(CMD, c, argv, usage);
     }
     if (bad)
       return JAM_EXIT_USAGE;
@@ -398,8 +390,6 @@ static int run(const struct opts *o, const char *cmdline) {
 static int exec_spacetime(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
-  if (code == -2)
-    return JAM_EXIT_OK;
   if (code >= 0)
     return code;
   char *cmdline = jam_cli_cmdline(argc, argv);

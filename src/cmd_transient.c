@@ -19,49 +19,35 @@ static void usage(void) {
          "standard errors; censored runs and cycles are counted, not averaged.\n\n");
 }
 
+static void rows(jam_dat *d, const struct jam_gridcli_opts *o, const jam_measure_summary *sum,
+                 int n) {
+  (void)o;
+  jam_dat_printf(d, "# tau_t: steps to the steady state (first t with C(t+1) a translation of"
+                    " C(t)), mean over settled samples; tau_d: the same after the"
+                    " disturbance; *_err: standard error; *_sd: standard deviation\n");
+  jam_dat_columns(d, "L cars density samples settled tau_t tau_t_err tau_t_sd tau_d tau_d_err"
+                     " tau_d_sd censored cycles cycle_onset cycle_period damage_censored"
+                     " damage_cycles undisturbed");
+  for (int k = 0; k < n; k++) {
+    const jam_measure_summary *s = &sum[k];
+    jam_dat_printf(d, "%d %d %.10g %lld %lld", s->L, s->N, (double)s->N / s->L,
+                   (long long)s->samples, (long long)s->settled);
+    jam_gridcli_num(d, jam_moments_mean(&s->tau_t));
+    jam_gridcli_num(d, jam_moments_sem(&s->tau_t));
+    jam_gridcli_num(d, jam_moments_sd(&s->tau_t));
+    jam_gridcli_num(d, jam_moments_mean(&s->tau_d));
+    jam_gridcli_num(d, jam_moments_sem(&s->tau_d));
+    jam_gridcli_num(d, jam_moments_sd(&s->tau_d));
+    jam_dat_printf(d, " %lld %lld", (long long)s->censored, (long long)s->cycles);
+    jam_gridcli_num(d, jam_moments_mean(&s->cycle_onset));
+    jam_gridcli_num(d, jam_moments_mean(&s->cycle_period));
+    jam_dat_printf(d, " %lld %lld %lld\n", (long long)s->damage_censored,
+                   (long long)s->damage_cycles, (long long)s->undisturbed);
+  }
+}
+
 static int exec_transient(int argc, char **argv) {
-  struct jam_gridcli_opts o;
-  int code = jam_gridcli_parse(CMD, argc, argv, &o, "100,200,400", "0.05:0.95:0.05", 100, usage);
-  if (code >= 0) {
-    jam_gridcli_free(&o);
-    return code;
-  }
-  char *cmdline = jam_cli_cmdline(argc, argv);
-  jam_measure_summary *sum = NULL;
-  int n = 0;
-  jam_dat *d = NULL;
-  code = cmdline ? jam_gridcli_run(CMD, &o, 1, &sum, &n) : JAM_EXIT_FAILURE;
-  if (code == JAM_EXIT_OK)
-    code = jam_gridcli_open(CMD, &o, cmdline, &d);
-  if (code == JAM_EXIT_OK) {
-    jam_dat_printf(d, "# tau_t: steps to the steady state (first t with C(t+1) a translation of"
-                      " C(t)), mean over settled samples; tau_d: the same after the"
-                      " disturbance; *_err: standard error; *_sd: standard deviation\n");
-    jam_dat_columns(d, "L cars density samples settled tau_t tau_t_err tau_t_sd tau_d tau_d_err"
-                       " tau_d_sd censored cycles cycle_onset cycle_period damage_censored"
-                       " damage_cycles undisturbed");
-    for (int k = 0; k < n; k++) {
-      const jam_measure_summary *s = &sum[k];
-      jam_dat_printf(d, "%d %d %.10g %lld %lld", s->L, s->N, (double)s->N / s->L,
-                     (long long)s->samples, (long long)s->settled);
-      jam_gridcli_num(d, jam_moments_mean(&s->tau_t));
-      jam_gridcli_num(d, jam_moments_sem(&s->tau_t));
-      jam_gridcli_num(d, jam_moments_sd(&s->tau_t));
-      jam_gridcli_num(d, jam_moments_mean(&s->tau_d));
-      jam_gridcli_num(d, jam_moments_sem(&s->tau_d));
-      jam_gridcli_num(d, jam_moments_sd(&s->tau_d));
-      jam_dat_printf(d, " %lld %lld", (long long)s->censored, (long long)s->cycles);
-      jam_gridcli_num(d, jam_moments_mean(&s->cycle_onset));
-      jam_gridcli_num(d, jam_moments_mean(&s->cycle_period));
-      jam_dat_printf(d, " %lld %lld %lld\n", (long long)s->damage_censored,
-                     (long long)s->damage_cycles, (long long)s->undisturbed);
-    }
-    code = jam_gridcli_close(CMD, &o, d);
-  }
-  free(sum);
-  free(cmdline);
-  jam_gridcli_free(&o);
-  return code;
+  return jam_gridcli_exec(CMD, argc, argv, "100,200,400", "0.05:0.95:0.05", 100, usage, 1, rows);
 }
 
 const struct jam_cmd jam_cmd_transient = {

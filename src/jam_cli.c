@@ -2,6 +2,7 @@
 #include <config.h>
 
 #include <errno.h>
+#include <getopt.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -225,6 +226,24 @@ int jam_cli_close_stdout(const char *cmd) {
     return -1;
   }
   return 0;
+}
+
+int jam_cli_other_option(const char *cmd, int c, char **argv, void (*usage)(void)) {
+  switch (c) {
+  case 'h':
+    if (usage)
+      usage();
+    return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
+  case 'V':
+    jam_cli_version();
+    return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
+  case ':':
+    jam_cli_error(cmd, "option '%s' needs a value", argv[optind - 1]);
+    return JAM_EXIT_USAGE;
+  default:
+    jam_cli_error(cmd, "unknown option '%s' (try 'jamlab %s --help')", argv[optind - 1], cmd);
+    return JAM_EXIT_USAGE;
+  }
 }
 
 void jam_cli_version(void) {

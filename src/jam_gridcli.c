@@ -95,11 +95,7 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
       cmd_usage();
       jam_gridcli_usage((int)default_samples);
       return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-    case 'V': jam_cli_version(); return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-    case ':': jam_cli_error(cmd, "option '%s' needs a value", argv[optind - 1]); return JAM_EXIT_USAGE;
-    default:
-      jam_cli_error(cmd, "unknown option '%s' (try 'jamlab %s --help')", argv[optind - 1], cmd);
-      return JAM_EXIT_USAGE;
+    default: return jam_cli_other_option(cmd, c, argv, NULL);
     }
     if (bad)
       return JAM_EXIT_USAGE;
@@ -251,6 +247,33 @@ int jam_gridcli_close(const char *cmd, const struct jam_gridcli_opts *o, jam_dat
   if (!o->output && jam_cli_close_stdout(cmd))
     return JAM_EXIT_FAILURE;
   return JAM_EXIT_OK;
+}
+
+int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default_lengths,
+                     const char *default_densities, int64_t default_samples,
+                     void (*cmd_usage)(void), int damage, jam_gridcli_rows rows) {
+  struct jam_gridcli_opts o;
+  int code = jam_gridcli_parse(cmd, argc, argv, &o, default_lengths, default_densities,
+                               default_samples, cmd_usage);
+  if (code >= 0) {
+    jam_gridcli_free(&o);
+    return code;
+  }
+  char *cmdline = jam_cli_cmdline(argc, argv);
+  jam_measure_summary *sum = NULL;
+  int n = 0;
+  jam_dat *d = NULL;
+  code = cmdline ? jam_gridcli_run(cmd, &o, damage, &sum, &n) : JAM_EXIT_FAILURE;
+  if (code == JAM_EXIT_OK)
+    code = jam_gridcli_open(cmd, &o, cmdline, &d);
+  if (code == JAM_EXIT_OK) {
+    rows(d, &o, sum, n);
+    code = jam_gridcli_close(cmd, &o, d);
+  }
+  free(sum);
+  free(cmdline);
+  jam_gridcli_free(&o);
+  return code;
 }
 
 void jam_gridcli_num(jam_dat *d, double x) {

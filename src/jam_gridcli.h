@@ -49,6 +49,18 @@ int jam_gridcli_open(const char *cmd, const struct jam_gridcli_opts *o, const ch
    status. */
 int jam_gridcli_close(const char *cmd, const struct jam_gridcli_opts *o, jam_dat *d);
 
+/* What a grid command writes after the common header: its own comment
+   lines, the columns line and one row per grid point. */
+typedef void (*jam_gridcli_rows)(jam_dat *d, const struct jam_gridcli_opts *o,
+                                 const jam_measure_summary *sum, int n);
+
+/* jam_gridcli_exec: the whole of a grid command (transient, flow): parse
+   with these defaults, run the grid (damage as jam_measure_spec), write the
+   header and rows(). Returns the exit status. */
+int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default_lengths,
+                     const char *default_densities, int64_t default_samples,
+                     void (*cmd_usage)(void), int damage, jam_gridcli_rows rows);
+
 /* jam_gridcli_num: print x to d as %.10g, or "nan". */
 void jam_gridcli_num(jam_dat *d, double x);
 

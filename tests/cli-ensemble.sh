@@ -65,17 +65,7 @@ printf 'not a table\n' > junk.dat
 expect_status 1 "fit of a file that is not a table" -- fit --x L --y tau_t junk.dat
 
 # Bad input: exit 2, one line, no output file.
-while IFS='|' read -r what args; do
-  [ -n "$what" ] || continue
-  checks=$((checks + 1))
-  # shellcheck disable=SC2086
-  "$JAMLAB" $args -o bad.dat > out 2> err
-  got=$?
-  [ "$got" -eq 2 ] || fail "$what: exit $got, want 2 (jamlab $args)"
-  [ "$(wc -l < err)" -eq 1 ] || fail "$what: stderr is not one line"
-  [ -e bad.dat ] && fail "$what: wrote bad.dat"
-  rm -f bad.dat
-done <<'EOF_CASES'
+expect_bad_inputs <<'EOF_CASES'
 length list garbage|transient --length 100,2x0
 length zero|transient --length 0
 range backwards|transient --density 0.5:0.1:0.1

@@ -18,6 +18,22 @@ expect_status() {
   [ "$got" -eq "$want" ] || fail "$what: exit $got, want $want (jamlab $*)"
 }
 
+# expect_bad_inputs: read "description|arguments" lines on stdin; each run
+# `jamlab ARGS -o bad.dat` must exit 2 with one line on stderr and no file.
+expect_bad_inputs() {
+  while IFS='|' read -r what args; do
+    [ -n "$what" ] || continue
+    checks=$((checks + 1))
+    # shellcheck disable=SC2086
+    "$JAMLAB" $args -o "$tmp/bad.dat" > "$tmp/out" 2> "$tmp/err"
+    got=$?
+    [ "$got" -eq 2 ] || fail "$what: exit $got, want 2 (jamlab $args)"
+    [ "$(wc -l < "$tmp/err")" -eq 1 ] || fail "$what: stderr is not one line"
+    [ -e "$tmp/bad.dat" ] && fail "$what: wrote bad.dat"
+    rm -f "$tmp/bad.dat"
+  done
+}
+
 finish() {
   echo "$checks checks, $failures failures"
   [ "$failures" -eq 0 ]

@@ -22,17 +22,7 @@ checks=$((checks + 2))
 cmp -s v1.dat v3.dat || fail "open --variants differs between 1 and 3 threads"
 [ "$(awk '!/^#/ && $NF == 1' v1.dat | wc -l)" -eq 1 ] || fail "open --variants: not one critical pair"
 
-while IFS='|' read -r what args; do
-  [ -n "$what" ] || continue
-  checks=$((checks + 1))
-  # shellcheck disable=SC2086
-  "$JAMLAB" $args -o bad.dat > out 2> err
-  got=$?
-  [ "$got" -eq 2 ] || fail "$what: exit $got, want 2 (jamlab $args)"
-  [ "$(wc -l < err)" -eq 1 ] || fail "$what: stderr is not one line"
-  [ -e bad.dat ] && fail "$what: wrote bad.dat"
-  rm -f bad.dat
-done <<'EOF_CASES'
+expect_bad_inputs <<'EOF_CASES'
 unknown injection|open --inject sideways
 unknown forced rule|open --forced always
 unknown start|open --init full
