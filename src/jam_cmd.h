@@ -15,6 +15,7 @@ extern const struct jam_cmd jam_cmd_spacetime;
 extern const struct jam_cmd jam_cmd_transient;
 extern const struct jam_cmd jam_cmd_flow;
 extern const struct jam_cmd jam_cmd_open;
+extern const struct jam_cmd jam_cmd_platoon;
 extern const struct jam_cmd jam_cmd_bench;
 extern const struct jam_cmd jam_cmd_fit;
 

@@ -47,4 +47,55 @@ typedef struct jam_powerfit {
 int jam_stats_powerfit(const double *x, const double *y, const double *yerr, int n,
                        jam_powerfit *fit);
 
+/* jam_stats_hurwitz_zeta: zeta(s, q) = sum over k >= 0 of (q + k)^-s for
+   s > 1, q > 0 (direct sum plus an Euler-Maclaurin tail, relative error
+   below 1e-12 for s >= 1.05). */
+double jam_stats_hurwitz_zeta(double s, double q);
+
+/* The discrete power law p(x) = x^-alpha / zeta(alpha, xmin), x >= xmin,
+   fitted by maximum likelihood (Clauset, Shalizi and Newman 2009). */
+typedef struct jam_plfit {
+  int64_t xmin;     /* chosen by the smallest Kolmogorov-Smirnov distance */
+  int64_t ntail;    /* data points >= xmin */
+  double alpha;     /* the maximum-likelihood exponent */
+  double alpha_err; /* bootstrap standard deviation (xmin held fixed) */
+  double ks;        /* KS distance of the tail from the fitted law */
+  double p_value;   /* fraction of synthetic tails (fitted law, same size,
+                       xmin held fixed) with a KS distance >= ks */
+} jam_plfit;
+
+/* jam_stats_plfit_alpha: the MLE of alpha for the n sorted values x[] >=
+   xmin (alpha searched in (1, 8)), and their KS distance from that law in
+   *ks (may be NULL). */
+double jam_stats_plfit_alpha(const int64_t *x, int64_t n, int64_t xmin, double *ks);
+
+struct jam_rng;
+/* jam_stats_plfit: fit x[0..n-1] (sorted ascending, values >= 1): for each
+   candidate xmin (the distinct values with at least min_tail points at or
+   above them, up to xmin_max) the MLE alpha and its KS distance; keep the
+   smallest distance. Then `boot` bootstrap resamples (with xmin fixed) for
+   alpha_err and `boot` synthetic tails for p_value, drawing from rng. x is
+   not modified. Returns 0, or -1 if no candidate has enough points or
+   memory runs out. */
+int jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_max, int boot,
+                    struct jam_rng *rng, jam_plfit *fit);
+
+/* Logarithmic bins over the integers 1..: bin k holds the integers in
+   [ceil(10^(k/per_decade)), ceil(10^((k+1)/per_decade)) - 1], empty-width
+   bins skipped. */
+typedef struct jam_loghist {
+  int nbins;
+  int64_t *lo, *hi; /* integer bounds, inclusive, owned */
+  int64_t *count;   /* owned */
+  int64_t total;
+} jam_loghist;
+
+/* jam_loghist_make: bins with per_decade bins per decade covering 1..max,
+   filled with the n values x[] (values < 1 are ignored). Returns 0 or -1
+   (out of memory). Free with jam_loghist_free. */
+int jam_loghist_make(jam_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade);
+
+/* jam_loghist_free: release the arrays of h. */
+void jam_loghist_free(jam_loghist *h);
+
 #endif

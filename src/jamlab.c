@@ -12,6 +12,7 @@ static const struct jam_cmd *const commands[] = {
     &jam_cmd_transient,
     &jam_cmd_flow,
     &jam_cmd_open,
+    &jam_cmd_platoon,
     &jam_cmd_fit,
     &jam_cmd_bench,
 };

@@ -13,6 +13,8 @@ src_libjam_a_SOURCES = \
 	src/jam_measure.c src/jam_measure.h \
 	src/jam_table.c src/jam_table.h \
 	src/jam_open.c src/jam_open.h \
+	src/jam_cont.c src/jam_cont.h src/jam_cont_impl.h \
+	src/jam_platoon.c src/jam_platoon.h \
 	src/jam_openrun.c src/jam_openrun.h \
 	src/jam_kernel.h
 
@@ -22,7 +24,7 @@ jamlab_SOURCES = \
 	src/jam_gridcli.c src/jam_gridcli.h \
 	src/jam_gpscript.c src/jam_gpscript.h \
 	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
-	src/cmd_open.c src/cmd_fit.c src/cmd_bench.c
+	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c
 nodist_jamlab_SOURCES = src/spacetime_gp.h
 jamlab_LDADD = src/libjam.a $(LIBS)
 

@@ -1,0 +1,507 @@
+/* cmd_platoon.c -- `jamlab platoon`: the continuous model behind a slow leader (Figs 10, 11, 12). */
+#include <config.h>
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jam_cli.h"
+#include "jam_cmd.h"
+#include "jam_dat.h"
+#include "jam_ensemble.h"
+#include "jam_gridcli.h"
+#include "jam_platoon.h"
+#include "jam_rng.h"
+#include "jam_stats.h"
+#include "jam_status.h"
+
+#define CMD "platoon"
+
+struct opts {
+  jam_platoon_spec spec;
+  int have_L;
+  int64_t replicas, xmin_max, boot, per_decade, trace_every;
+  double fit_min, fit_max;
+  int threads;
+  const char *output, *trace, *chaos;
+};
+
+static void usage(void) {
+  printf(
+      "Usage: jamlab platoon [OPTION]...\n"
+      "The continuous model (paper, section 6): N cars start at rest at 1..N behind a\n"
+      "leader whose speed is held at v_lead; the times tau between braking events of\n"
+      "the last car (steps from the end of one braking episode to the start of the\n"
+      "next) are collected over replicas that differ in the ring length (L + r dL),\n"
+      "log-binned, and fitted by least squares and by the discrete power-law maximum\n"
+      "likelihood (xmin by the Kolmogorov-Smirnov distance, bootstrap errors).\n\n"
+      "  -N, --cars=N           cars (default 190)\n"
+      "  -L, --length=L         ring length (default 40 N)\n"
+      "      --delta-length=D   replica r runs on L + r D (default 1)\n"
+      "      --alpha=A --beta=B --gamma=G --vmax=V --v-lead=W\n"
+      "                         the rules' parameters (default 0.5, 3, 0.1, 5, 4.99999)\n"
+      "      --precision=P      double (default) or float\n"
+      "      --transient=T0     steps discarded (default 100000)\n"
+      "  -t, --steps=T          steps measured (default 100000)\n"
+      "  -R, --replicas=R       replicas (default 8)\n"
+      "      --perturb=EPS      shift the initial positions by EPS (u - 1/2), u from the\n"
+      "                         replica's stream (default 0: the paper's start)\n"
+      "  -s, --seed=S           seed of the perturbations and bootstraps (default 1)\n"
+      "      --per-decade=K     logarithmic bins per decade (default 10)\n"
+      "      --fit-min=A --fit-max=B  the least-squares window in tau (default 3, 3000)\n"
+      "      --xmin-max=X       largest xmin tried by the likelihood fit (default 300)\n"
+      "      --boot=B           bootstrap resamples (default 100)\n"
+      "  -j, --threads=N        threads (the output does not depend on it)\n"
+      "  -o, --output=FILE      the histogram table (default: standard output)\n"
+      "      --trace=FILE       instead: replica 0's positions every --trace-every steps\n"
+      "                         (columns t car x x_lead), for Figs 10 and 11\n"
+      "      --trace-every=K    (default 1)\n"
+      "      --chaos=FILE       instead: the distance between runs in float and double,\n"
+      "                         and on L and L + D, against time, with growth rates\n"
+      "  -h, --help             show this help and exit\n"
+      "  -V, --version          show the version and exit\n");
+}
+
+static int parse(int argc, char **argv, struct opts *o) {
+  enum { O_DL = 256, O_ALPHA, O_BETA, O_GAMMA, O_VMAX, O_VLEAD, O_PREC, O_TRANS, O_PERT, O_PD,
+         O_FMIN, O_FMAX, O_XMAX, O_BOOT, O_TRACE, O_TEVERY, O_CHAOS };
+  static const struct option longopts[] = {
+      {"cars", required_argument, NULL, 'N'},         {"length", required_argument, NULL, 'L'},
+      {"delta-length", required_argument, NULL, O_DL}, {"alpha", required_argument, NULL, O_ALPHA},
+      {"beta", required_argument, NULL, O_BETA},      {"gamma", required_argument, NULL, O_GAMMA},
+      {"vmax", required_argument, NULL, O_VMAX},      {"v-lead", required_argument, NULL, O_VLEAD},
+      {"precision", required_argument, NULL, O_PREC}, {"transient", required_argument, NULL, O_TRANS},
+      {"steps", required_argument, NULL, 't'},        {"replicas", required_argument, NULL, 'R'},
+      {"perturb", required_argument, NULL, O_PERT},   {"seed", required_argument, NULL, 's'},
+      {"per-decade", required_argument, NULL, O_PD},  {"fit-min", required_argument, NULL, O_FMIN},
+      {"fit-max", required_argument, NULL, O_FMAX},   {"xmin-max", required_argument, NULL, O_XMAX},
+      {"boot", required_argument, NULL, O_BOOT},      {"threads", required_argument, NULL, 'j'},
+      {"output", required_argument, NULL, 'o'},       {"trace", required_argument, NULL, O_TRACE},
+      {"trace-every", required_argument, NULL, O_TEVERY},
+      {"chaos", required_argument, NULL, O_CHAOS},    {"help", no_argument, NULL, 'h'},
+      {"version", no_argument, NULL, 'V'},            {NULL, 0, NULL, 0}};
+  int64_t N = 190, n;
+  *o = (struct opts){.replicas = 8, .xmin_max = 300, .boot = 100, .per_decade = 10,
+                     .trace_every = 1, .fit_min = 3, .fit_max = 3000};
+  o->spec = (jam_platoon_spec){.dL = 1, .p = JAM_CONT_PARAMS_PAPER, .prec = JAM_CONT_DOUBLE,
+                               .transient = 100000, .steps = 100000, .seed = 1};
+  jam_cont_params *p = &o->spec.p;
+  const double big = 1e12;
+  int c;
+  opterr = 0;
+  optind = 1;
+  while ((c = getopt_long(argc, argv, ":N:L:t:R:s:j:o:hV", longopts, NULL)) != -1) {
+    int bad = 0;
+    switch (c) {
+    case 'N': bad = jam_cli_int(CMD, "--cars", optarg, 2, 10000000, &N); break;
+    case 'L':
+      bad = jam_cli_real(CMD, "--length", optarg, 0, 1, big, &o->spec.L);
+      o->have_L = 1;
+      break;
+    case O_DL: bad = jam_cli_real(CMD, "--delta-length", optarg, 0, 0, 1e6, &o->spec.dL); break;
+    case O_ALPHA: bad = jam_cli_real(CMD, "--alpha", optarg, 0, 1, 0.999999, &p->alpha); break;
+    case O_BETA: bad = jam_cli_real(CMD, "--beta", optarg, 0, 1, 1e6, &p->beta); break;
+    case O_GAMMA: bad = jam_cli_real(CMD, "--gamma", optarg, 0, 1, 1e6, &p->gamma); break;
+    case O_VMAX: bad = jam_cli_real(CMD, "--vmax", optarg, 0, 1, 1e6, &p->vmax); break;
+    case O_VLEAD: bad = jam_cli_real(CMD, "--v-lead", optarg, 0, 1, 1e6, &p->v_lead); break;
+    case O_PREC:
+      if (strcmp(optarg, "double") == 0)
+        o->spec.prec = JAM_CONT_DOUBLE;
+      else if (strcmp(optarg, "float") == 0)
+        o->spec.prec = JAM_CONT_FLOAT;
+      else {
+        jam_cli_error(CMD, "--precision: '%s' is neither 'double' nor 'float'", optarg);
+        bad = 1;
+      }
+      break;
+    case O_TRANS: bad = jam_cli_int(CMD, "--transient", optarg, 0, INT64_C(1) << 40, &o->spec.transient); break;
+    case 't': bad = jam_cli_int(CMD, "--steps", optarg, 1, INT64_C(1) << 40, &o->spec.steps); break;
+    case 'R': bad = jam_cli_int(CMD, "--replicas", optarg, 1, 1000000, &o->replicas); break;
+    case O_PERT: bad = jam_cli_real(CMD, "--perturb", optarg, 0, 0, 1, &o->spec.eps); break;
+    case 's': bad = jam_cli_u64(CMD, "--seed", optarg, &o->spec.seed); break;
+    case O_PD: bad = jam_cli_int(CMD, "--per-decade", optarg, 1, 100, &o->per_decade); break;
+    case O_FMIN: bad = jam_cli_real(CMD, "--fit-min", optarg, 0, 1, big, &o->fit_min); break;
+    case O_FMAX: bad = jam_cli_real(CMD, "--fit-max", optarg, 0, 1, big, &o->fit_max); break;
+    case O_XMAX: bad = jam_cli_int(CMD, "--xmin-max", optarg, 1, INT64_C(1) << 40, &o->xmin_max); break;
+    case O_BOOT: bad = jam_cli_int(CMD, "--boot", optarg, 0, 100000, &o->boot); break;
+    case 'j':
+      bad = jam_cli_int(CMD, "--threads", optarg, 1, 4096, &n);
+      o->threads = (int)n;
+      break;
+    case 'o': o->output = optarg; break;
+    case O_TRACE: o->trace = optarg; break;
+    case O_TEVERY: bad = jam_cli_int(CMD, "--trace-every", optarg, 1, INT64_C(1) << 40, &o->trace_every); break;
+    case O_CHAOS: o->chaos = optarg; break;
+    default: return jam_cli_other_option(CMD, c, argv, usage);
+    }
+    if (bad)
+      return JAM_EXIT_USAGE;
+  }
+  if (optind < argc) {
+    jam_cli_error(CMD, "unexpected argument '%s'", argv[optind]);
+    return JAM_EXIT_USAGE;
+  }
+  o->spec.N = (int32_t)N;
+  if (!o->have_L)
+    o->spec.L = 40.0 * (double)N;
+  const char *why;
+  if (jam_cont_check(p, &why) != JAM_OK) {
+    jam_cli_error(CMD, "parameters: %s (alpha %g, beta %g, gamma %g, vmax %g, v-lead %g)", why,
+                  p->alpha, p->beta, p->gamma, p->vmax, p->v_lead);
+    return JAM_EXIT_USAGE;
+  }
+  double need = jam_platoon_min_length(&o->spec);
+  if (o->spec.L < need) {
+    jam_cli_error(CMD, "--length: a ring of %g cannot hold %d cars at cruising speed with the "
+                       "leader clear of the last car (need more than %g)",
+                  o->spec.L, o->spec.N, need);
+    return JAM_EXIT_USAGE;
+  }
+  if (o->fit_min >= o->fit_max) {
+    jam_cli_error(CMD, "--fit-min %g must be below --fit-max %g", o->fit_min, o->fit_max);
+    return JAM_EXIT_USAGE;
+  }
+  if (o->trace && o->chaos) {
+    jam_cli_error(CMD, "give --trace or --chaos, not both");
+    return JAM_EXIT_USAGE;
+  }
+  if ((double)N * (double)(o->spec.transient + o->spec.steps) * (double)o->replicas > 1e15) {
+    jam_cli_error(CMD, "--replicas: %lld x %lld steps x %lld cars is more than 10^15 car-updates",
+                  (long long)o->replicas, (long long)(o->spec.transient + o->spec.steps),
+                  (long long)N);
+    return JAM_EXIT_USAGE;
+  }
+  return -1;
+}
+
+static void params_header(jam_dat *d, const struct opts *o, const char *cmdline) {
+  const jam_platoon_spec *s = &o->spec;
+  jam_dat_provenance(d, PACKAGE_STRING, cmdline, s->seed);
+  jam_dat_param(d, "cars", "%d", s->N);
+  jam_dat_param(d, "length", "%.17g", s->L);
+  jam_dat_param(d, "delta_length", "%.17g", s->dL);
+  jam_dat_param(d, "alpha", "%.17g", s->p.alpha);
+  jam_dat_param(d, "beta", "%.17g", s->p.beta);
+  jam_dat_param(d, "gamma", "%.17g", s->p.gamma);
+  jam_dat_param(d, "vmax", "%.17g", s->p.vmax);
+  jam_dat_param(d, "v_lead", "%.17g", s->p.v_lead);
+  jam_dat_param(d, "precision", "%s", s->prec == JAM_CONT_FLOAT ? "float" : "double");
+  jam_dat_param(d, "transient", "%lld", (long long)s->transient);
+  jam_dat_param(d, "steps", "%lld", (long long)s->steps);
+  jam_dat_param(d, "replicas", "%lld", (long long)o->replicas);
+  jam_dat_param(d, "perturb", "%.17g", s->eps);
+}
+
+static int open_out(const char *path, jam_dat **d) {
+  int st = path ? jam_dat_open(d, path) : jam_dat_use_stream(d, stdout);
+  if (st != JAM_OK)
+    jam_cli_error(CMD, "cannot write '%s': %s", path ? path : "standard output", strerror(errno));
+  return st == JAM_OK ? JAM_EXIT_OK : JAM_EXIT_FAILURE;
+}
+
+static int close_out(const char *path, jam_dat *d) {
+  if (jam_dat_close(d) != JAM_OK) {
+    jam_cli_error(CMD, "cannot write '%s': %s", path ? path : "standard output", strerror(errno));
+    return JAM_EXIT_FAILURE;
+  }
+  if (!path && jam_cli_close_stdout(CMD))
+    return JAM_EXIT_FAILURE;
+  return JAM_EXIT_OK;
+}
+
+static int replica_task(void *ctx, int64_t r, void *result) {
+  return jam_platoon_replica(ctx, r, result);
+}
+
+static int cmp_i64(const void *a, const void *b) {
+  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+  return (x > y) - (x < y);
+}
+
+/* Least-squares power law of the histogram over [lo, hi]: per unit tau
+   (n_tau) when per_unit, else per logarithmic bin (count). */
+static jam_powerfit hist_fit(const jam_loghist *h, double lo, double hi, int per_unit) {
+  double *x = malloc((size_t)h->nbins * sizeof *x), *y = malloc((size_t)h->nbins * sizeof *y);
+  int n = 0;
+  jam_powerfit f = {0, NAN, NAN, NAN, NAN};
+  if (x && y) {
+    for (int k = 0; k < h->nbins; k++) {
+      double mid = sqrt((double)h->lo[k] * (double)h->hi[k]);
+      if (mid < lo || mid > hi || h->count[k] == 0)
+        continue;
+      x[n] = mid;
+      y[n++] = per_unit ? (double)h->count[k] / (double)(h->hi[k] - h->lo[k] + 1)
+                        : (double)h->count[k];
+    }
+    jam_stats_powerfit(x, y, NULL, n, &f);
+  }
+  free(x);
+  free(y);
+  return f;
+}
+
+static int run_histogram(const struct opts *o, const char *cmdline) {
+  jam_platoon_result *res = calloc((size_t)o->replicas, sizeof *res);
+  if (!res) {
+    jam_cli_error(CMD, "out of memory");
+    return JAM_EXIT_FAILURE;
+  }
+  int code = JAM_EXIT_FAILURE;
+  int64_t *all = NULL, n = 0, brakings = 0, episodes = 0;
+  jam_loghist h = {0};
+  int st = jam_ensemble_run(o->replicas, o->threads, replica_task, (void *)&o->spec, res,
+                            sizeof *res, NULL, NULL);
+  if (st == JAM_EINVAL) {
+    jam_cli_error(CMD, "the platoon wrapped onto itself (the leader reached the last car): "
+                       "use a longer --length than %g", o->spec.L);
+    goto out;
+  }
+  if (st != JAM_OK) {
+    jam_cli_error(CMD, "%s", jam_status_string(st));
+    goto out;
+  }
+  for (int64_t r = 0; r < o->replicas; r++) { /* merged in replica order */
+    n += res[r].n;
+    brakings += res[r].brakings;
+    episodes += res[r].episodes;
+  }
+  all = malloc((size_t)(n + 1) * sizeof *all);
+  if (!all) {
+    jam_cli_error(CMD, "out of memory");
+    goto out;
+  }
+  n = 0;
+  for (int64_t r = 0; r < o->replicas; r++)
+    for (int64_t k = 0; k < res[r].n; k++)
+      all[n++] = res[r].tau[k];
+  qsort(all, (size_t)n, sizeof *all, cmp_i64);
+  if (jam_loghist_make(&h, all, n, n ? all[n - 1] : 1, (int)o->per_decade)) {
+    jam_cli_error(CMD, "out of memory");
+    goto out;
+  }
+  jam_powerfit ls = hist_fit(&h, o->fit_min, o->fit_max, 1);
+  jam_powerfit lsb = hist_fit(&h, o->fit_min, o->fit_max, 0);
+  jam_plfit ml = {0, 0, NAN, NAN, NAN, NAN};
+  jam_rng rng;
+  jam_rng_init(&rng, o->spec.seed, UINT64_C(0xB007));
+  if (n > 0)
+    jam_stats_plfit(all, n, 50, o->xmin_max, (int)o->boot, &rng, &ml);
+  jam_dat *d;
+  if ((code = open_out(o->output, &d)) != JAM_EXIT_OK)
+    goto out;
+  params_header(d, o, cmdline);
+  jam_dat_printf(d, "# tau: steps from the end of one braking episode of the last car to the "
+                    "start of its next (the steps in between); intervals: %lld, braking steps: "
+                    "%lld, episodes: %lld\n", (long long)n, (long long)brakings,
+                 (long long)episodes);
+  jam_dat_printf(d, "# fit ls_n_tau %.6g %.6g (least squares of log n_tau on log tau over "
+                    "bins with %g <= tau_mid <= %g, %d bins: n(tau) ~ tau^-a, a = -slope)\n",
+                 -ls.exponent, ls.exponent_err, o->fit_min, o->fit_max, ls.n);
+  jam_dat_printf(d, "# fit ls_count %.6g %.6g (the same for the count per logarithmic bin, "
+                    "which is ~ tau n(tau): its slope is 1 - a)\n",
+                 -lsb.exponent, lsb.exponent_err);
+  jam_dat_printf(d, "# fit mle %.6g %.6g (discrete power law, xmin %lld, %lld intervals >= xmin, "
+                    "KS distance %.4g, p-value %.3g from %lld synthetic tails)\n",
+                 ml.alpha, ml.alpha_err, (long long)ml.xmin, (long long)ml.ntail, ml.ks,
+                 ml.p_value, (long long)o->boot);
+  jam_dat_columns(d, "tau_lo tau_hi tau_mid count n_tau pdf");
+  for (int k = 0; k < h.nbins; k++) {
+    double w = (double)(h.hi[k] - h.lo[k] + 1), nt = (double)h.count[k] / w;
+    jam_dat_printf(d, "%lld %lld %.6g %lld %.6g %.6g\n", (long long)h.lo[k], (long long)h.hi[k],
+                   sqrt((double)h.lo[k] * (double)h.hi[k]), (long long)h.count[k], nt,
+                   h.total ? nt / (double)h.total : 0.0);
+  }
+  code = close_out(o->output, d);
+out:
+  for (int64_t r = 0; r < o->replicas; r++)
+    free(res[r].tau);
+  free(res);
+  free(all);
+  jam_loghist_free(&h);
+  return code;
+}
+
+/* --trace: replica 0's positions every K steps, and the leader's. */
+static int run_trace(const struct opts *o, const char *cmdline) {
+  const jam_platoon_spec *s = &o->spec;
+  jam_cont *c;
+  int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
+  double *x = malloc((size_t)s->N * sizeof *x);
+  jam_dat *d = NULL;
+  if (st != JAM_OK || !x) {
+    jam_cont_free(c);
+    free(x);
+    jam_cli_error(CMD, "%s", jam_status_string(st != JAM_OK ? st : JAM_ENOMEM));
+    return JAM_EXIT_FAILURE;
+  }
+  int code = st == JAM_OK && jam_dat_open(&d, o->trace) == JAM_OK ? JAM_EXIT_OK : JAM_EXIT_FAILURE;
+  if (code != JAM_EXIT_OK) {
+    jam_cli_error(CMD, "cannot write '%s': %s", o->trace, strerror(errno));
+    jam_cont_free(c);
+    free(x);
+    return code;
+  }
+  params_header(d, o, cmdline);
+  jam_dat_printf(d, "# t: step; car: 0 = the last car, N-1 = the leader; x: position on the "
+                    "ring after step t; behind: distance behind the leader\n");
+  jam_dat_columns(d, "t car x behind");
+  int ok = 1;
+  for (int64_t t = 0; t <= s->steps && ok; t++) {
+    if (t > 0)
+      jam_cont_step(c, &ok);
+    if (t % o->trace_every)
+      continue;
+    jam_cont_get(c, x, NULL);
+    FILE *f = jam_dat_stream(d);
+    for (int32_t i = 0; i < s->N; i++) {
+      double b = x[s->N - 1] - x[i];
+      fprintf(f, "%lld %d %.6f %.6f\n", (long long)t, i, x[i], b < 0 ? b + s->L : b);
+    }
+  }
+  jam_cont_free(c);
+  free(x);
+  if (!ok) {
+    jam_dat_discard(d);
+    jam_cli_error(CMD, "the platoon wrapped onto itself: use a longer --length");
+    return JAM_EXIT_FAILURE;
+  }
+  return close_out(o->trace, d) == JAM_EXIT_OK && jam_cli_close_stdout(CMD) == 0
+             ? JAM_EXIT_OK
+             : JAM_EXIT_FAILURE;
+}
+
+/* RMS difference of the distances behind the leader of two platoons. */
+static double distance(const jam_cont *a, const jam_cont *b, double *xa, double *xb) {
+  int32_t N = jam_cont_n(a);
+  jam_cont_get(a, xa, NULL);
+  jam_cont_get(b, xb, NULL);
+  double s = 0, La = jam_cont_length(a), Lb = jam_cont_length(b);
+  for (int32_t i = 0; i < N; i++) {
+    double da = xa[N - 1] - xa[i], db = xb[N - 1] - xb[i];
+    da += da < 0 ? La : 0;
+    db += db < 0 ? Lb : 0;
+    s += (da - db) * (da - db);
+  }
+  return sqrt(s / N);
+}
+
+/* Growth rate: the slope of ln d against t over 1e-9 < d < 1e-1 (per step). */
+struct growth {
+  double n, st, sy, stt, sty;
+};
+
+static void growth_add(struct growth *g, double t, double d) {
+  if (!(d > 1e-9 && d < 1e-1))
+    return;
+  double y = log(d);
+  g->n++;
+  g->st += t;
+  g->sy += y;
+  g->stt += t * t;
+  g->sty += t * y;
+}
+
+static double growth_rate(const struct growth *g) {
+  double den = g->n * g->stt - g->st * g->st;
+  return g->n >= 3 && den > 0 ? (g->n * g->sty - g->st * g->sy) / den : NAN;
+}
+
+static int run_chaos(const struct opts *o, const char *cmdline) {
+  const jam_platoon_spec *s = &o->spec;
+  jam_cont *dbl = NULL, *flt = NULL, *lng = NULL;
+  double *xa = malloc((size_t)s->N * sizeof *xa), *xb = malloc((size_t)s->N * sizeof *xb);
+  int st = jam_cont_alloc(&dbl, s->N, s->L, JAM_CONT_DOUBLE, &s->p);
+  if (st == JAM_OK)
+    st = jam_cont_alloc(&flt, s->N, s->L, JAM_CONT_FLOAT, &s->p);
+  if (st == JAM_OK)
+    st = jam_cont_alloc(&lng, s->N, s->L + s->dL, JAM_CONT_DOUBLE, &s->p);
+  jam_dat *d = NULL;
+  int code = JAM_EXIT_FAILURE;
+  if (st != JAM_OK || !xa || !xb) {
+    jam_cli_error(CMD, "%s", jam_status_string(st != JAM_OK ? st : JAM_ENOMEM));
+    goto out;
+  }
+  if (jam_dat_open(&d, o->chaos) != JAM_OK) {
+    jam_cli_error(CMD, "cannot write '%s': %s", o->chaos, strerror(errno));
+    goto out;
+  }
+  params_header(d, o, cmdline);
+  struct growth gp = {0}, gl = {0};
+  int64_t every = o->trace_every;
+  /* the rows are written after the run, so the growth rates can head them */
+  int64_t rows = s->steps / every + 1, k = 0;
+  double *dp = malloc((size_t)rows * sizeof *dp), *dl = malloc((size_t)rows * sizeof *dl);
+  int ok1 = 1, ok2 = 1, ok3 = 1;
+  if (!dp || !dl) {
+    free(dp);
+    free(dl);
+    jam_dat_discard(d);
+    jam_cli_error(CMD, "out of memory");
+    goto out;
+  }
+  for (int64_t t = 0; t <= s->steps && ok1 && ok2 && ok3; t++) {
+    if (t > 0) {
+      jam_cont_step(dbl, &ok1);
+      jam_cont_step(flt, &ok2);
+      jam_cont_step(lng, &ok3);
+    }
+    if (t % every)
+      continue;
+    dp[k] = distance(dbl, flt, xa, xb);
+    dl[k] = distance(dbl, lng, xa, xb);
+    growth_add(&gp, (double)t, dp[k]);
+    growth_add(&gl, (double)t, dl[k]);
+    k++;
+  }
+  if (!(ok1 && ok2 && ok3)) {
+    free(dp);
+    free(dl);
+    jam_dat_discard(d);
+    jam_cli_error(CMD, "the platoon wrapped onto itself: use a longer --length");
+    goto out;
+  }
+  jam_dat_printf(d, "# d_precision: RMS difference of the distances behind the leader between "
+                    "the double and the float run on L; d_length: between double runs on L and "
+                    "L + delta_length\n");
+  jam_dat_printf(d, "# fit growth_precision %.6g (slope of ln d per step while 1e-9 < d < 0.1)\n",
+                 growth_rate(&gp));
+  jam_dat_printf(d, "# fit growth_length %.6g\n", growth_rate(&gl));
+  jam_dat_columns(d, "t d_precision d_length");
+  for (int64_t r = 0; r < k; r++)
+    jam_dat_printf(d, "%lld %.6g %.6g\n", (long long)(r * every), dp[r], dl[r]);
+  free(dp);
+  free(dl);
+  code = close_out(o->chaos, d);
+  if (code == JAM_EXIT_OK && jam_cli_close_stdout(CMD))
+    code = JAM_EXIT_FAILURE;
+out:
+  jam_cont_free(dbl);
+  jam_cont_free(flt);
+  jam_cont_free(lng);
+  free(xa);
+  free(xb);
+  return code;
+}
+
+static int exec_platoon(int argc, char **argv) {
+  struct opts o;
+  int code = parse(argc, argv, &o);
+  if (code >= 0)
+    return code;
+  char *cmdline = jam_cli_cmdline(argc, argv);
+  if (!cmdline) {
+    jam_cli_error(CMD, "out of memory");
+    return JAM_EXIT_FAILURE;
+  }
+  code = o.trace ? run_trace(&o, cmdline) : o.chaos ? run_chaos(&o, cmdline)
+                                                    : run_histogram(&o, cmdline);
+  free(cmdline);
+  return code;
+}
+
+const struct jam_cmd jam_cmd_platoon = {
+    "platoon", "continuous model: platoon behind a slow leader, braking intervals (Figs 10-12)",
+    exec_platoon};
