@@ -133,6 +133,20 @@ int64_t jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked) {
   return ok ? count : -1;
 }
 
+void jam_cont_set(jam_cont *c, const double *x, const double *v) {
+  for (int32_t i = 0; i < c->N; i++) {
+    double y = fmod(x[i], c->L);
+    y += y < 0 ? c->L : 0;
+    if (c->prec == JAM_CONT_FLOAT) {
+      ((float *)c->x)[i] = (float)y;
+      ((float *)c->v)[i] = (float)v[i];
+    } else {
+      ((double *)c->x)[i] = y;
+      ((double *)c->v)[i] = v[i];
+    }
+  }
+}
+
 void jam_cont_get(const jam_cont *c, double *x, double *v) {
   for (int32_t i = 0; i < c->N; i++) {
     if (x)

@@ -9,6 +9,17 @@ double jam_platoon_min_length(const jam_platoon_spec *s) {
   return s->N * (s->p.v_lead + s->p.alpha) + s->p.vmax + s->p.beta + 2;
 }
 
+int64_t jam_brakes_observe(jam_brakes *k, int64_t t, int b) {
+  int64_t tau = 0;
+  if (b) {
+    if (!k->in_episode && k->last_end >= 0)
+      tau = t - k->last_end - 1;
+    k->last_end = t;
+  }
+  k->in_episode = b;
+  return tau;
+}
+
 int jam_platoon_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result *res) {
   *res = (jam_platoon_result){.status = JAM_OK};
   jam_cont *c;
@@ -20,8 +31,9 @@ int jam_platoon_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result
     jam_rng_init(&rng, s->seed, (uint64_t)r);
     jam_cont_perturb(c, &rng, s->eps);
   }
-  int64_t cap = 1024, last_end = -1;
-  int in_episode = 0, ok = 1;
+  int64_t cap = 1024;
+  int ok = 1;
+  jam_brakes k = JAM_BRAKES_ZERO;
   res->tau = malloc((size_t)cap * sizeof *res->tau);
   if (!res->tau) {
     jam_cont_free(c);
@@ -29,30 +41,25 @@ int jam_platoon_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result
   }
   for (int64_t t = 0; t < s->transient + s->steps && ok; t++) {
     int b = jam_cont_step(c, &ok);
-    if (t < s->transient) {
-      in_episode = b; /* an episode may run into the measured steps */
+    if (t < s->transient) { /* an episode may run on into the measured steps */
+      k.in_episode = b;
       continue;
     }
-    if (b) {
-      res->brakings++;
-      if (!in_episode) {
-        res->episodes++;
-        if (last_end >= 0) {
-          if (res->n == cap) {
-            cap *= 2;
-            int64_t *w = realloc(res->tau, (size_t)cap * sizeof *w);
-            if (!w) {
-              st = JAM_ENOMEM;
-              break;
-            }
-            res->tau = w;
-          }
-          res->tau[res->n++] = t - last_end - 1;
+    res->brakings += b;
+    res->episodes += b && !k.in_episode;
+    int64_t tau = jam_brakes_observe(&k, t, b);
+    if (tau > 0) {
+      if (res->n == cap) {
+        cap *= 2;
+        int64_t *w = realloc(res->tau, (size_t)cap * sizeof *w);
+        if (!w) {
+          st = JAM_ENOMEM;
+          break;
         }
+        res->tau = w;
       }
-      last_end = t;
+      res->tau[res->n++] = tau;
     }
-    in_episode = b;
   }
   jam_cont_free(c);
   if (st == JAM_OK && !ok)

@@ -34,6 +34,19 @@ typedef struct jam_platoon_result {
   int64_t *tau;     /* n intervals, malloc'ed, owned by the caller */
 } jam_platoon_result;
 
+/* The interval bookkeeping, step by step (start from JAM_BRAKES_ZERO). */
+typedef struct jam_brakes {
+  int in_episode;   /* the last car braked in the previous step */
+  int64_t last_end; /* the last braking step seen, -1 before the first */
+} jam_brakes;
+
+#define JAM_BRAKES_ZERO ((jam_brakes){0, -1})
+
+/* jam_brakes_observe: step t (increasing) had braking flag b. Returns the
+   interval that ends with it (a braking step after at least one step
+   without braking, with an earlier braking seen): tau >= 1; else 0. */
+int64_t jam_brakes_observe(jam_brakes *k, int64_t t, int b);
+
 /* jam_platoon_replica: run replica r of spec into *res (res->tau to be freed
    by the caller, also on failure). Returns res->status. */
 int jam_platoon_replica(const jam_platoon_spec *spec, int64_t r, jam_platoon_result *res);

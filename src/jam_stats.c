@@ -96,14 +96,16 @@ int jam_stats_powerfit(const double *x, const double *y, const double *yerr, int
 }
 
 double jam_stats_hurwitz_zeta(double s, double q) {
-  const int K = 12;
+  const int K = 16;
   double sum = 0;
   for (int k = 0; k < K; k++)
     sum += pow(q + k, -s);
   double a = q + K, a_s = pow(a, -s);
-  /* Euler-Maclaurin: integral, half the first term, two Bernoulli terms */
+  /* Euler-Maclaurin: integral, half the first term, three Bernoulli terms */
+  double a2 = a * a;
   sum += a * a_s / (s - 1) + 0.5 * a_s + s * a_s / (12 * a) -
-         s * (s + 1) * (s + 2) * a_s / (720 * a * a * a);
+         s * (s + 1) * (s + 2) * a_s / (720 * a2 * a) +
+         s * (s + 1) * (s + 2) * (s + 3) * (s + 4) * a_s / (30240 * a2 * a2 * a);
   return sum;
 }
 

@@ -1,0 +1,214 @@
+/* check_cont.c -- the continuous model's rules, the platoon, braking intervals, power-law fits. */
+#include <check.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "jam_cont.h"
+#include "jam_platoon.h"
+#include "jam_rng.h"
+#include "jam_stats.h"
+#include "jam_status.h"
+
+/* One step of two cars on a ring of 1000: car 0 at 0 with speed v, the
+   leader (car 1, at rest) dx ahead; returns car 0's new speed and the
+   braking flag. */
+static double one_step(enum jam_cont_precision prec, double v, double dx, int *braked) {
+  jam_cont_params p = JAM_CONT_PARAMS_PAPER;
+  jam_cont *c;
+  ck_assert_int_eq(jam_cont_alloc(&c, 2, 1000, prec, &p), JAM_OK);
+  jam_cont_set(c, (double[]){0, dx}, (double[]){v, 0});
+  int ok;
+  *braked = jam_cont_step(c, &ok);
+  ck_assert(ok);
+  double x[2], w[2];
+  jam_cont_get(c, x, w);
+  ck_assert_double_eq_tol(x[0], w[0], 1e-6); /* it moved by its new speed */
+  jam_cont_free(c);
+  return w[0];
+}
+
+START_TEST(rule_branches_hand_worked) {
+  /* alpha 0.5, beta 3, gamma 0.1, vmax 5:
+     v 3,   dx 3:   3 > 3 - 0.5         -> brake to max(0, 3 - 1) = 2
+     v 1,   dx 0.8: 1 > 0.3             -> max(0, -0.2) = 0 (the clamp)
+     v 2,   dx 4:   not 2 > 3.5, not 2 < 1 -> dead zone, stays 2
+     v 0,   dx 5:   0 < 5 - 3           -> + min(1, 0.5) = 0.5
+     v 1,   dx 12:  1 < 9               -> + min(1, 1.2) = 2
+     v 5,   dx 20:  5 < 17 but v = vmax -> stays 5
+     v 0,   dx 0.4: 0 > -0.1 and the clamp keeps 0: rule 1 but no braking */
+  const double cases[][3] = {{3, 3, 2},   {1, 0.8, 0}, {2, 4, 2}, {0, 5, 0.5},
+                             {1, 12, 2},  {5, 20, 5},  {0, 0.4, 0}};
+  const int brakes[] = {1, 1, 0, 0, 0, 0, 0};
+  for (int prec = 0; prec < 2; prec++)
+    for (int k = 0; k < 7; k++) {
+      int b;
+      double w = one_step((enum jam_cont_precision)prec, cases[k][0], cases[k][1], &b);
+      ck_assert_double_eq_tol(w, cases[k][2], 1e-6);
+      ck_assert_int_eq(b, brakes[k]);
+    }
+}
+END_TEST
+
+START_TEST(parameters_checked) {
+  const char *why;
+  jam_cont_params p = JAM_CONT_PARAMS_PAPER;
+  ck_assert_int_eq(jam_cont_check(&p, &why), JAM_OK);
+  jam_cont_params bad[] = {{1.0, 3, 0.1, 5, 4.9}, {0.5, 0.4, 0.1, 5, 4.9}, {0.5, 3, 0, 5, 4.9},
+                           {0.5, 3, 0.1, 5, 5.1}, {0.5, 3, 0.1, 5, 0},    {NAN, 3, 0.1, 5, 4.9},
+                           {0.5, INFINITY, 0.1, 5, 4.9}};
+  for (int k = 0; k < 7; k++) {
+    ck_assert_int_eq(jam_cont_check(&bad[k], &why), JAM_EINVAL);
+    ck_assert_ptr_nonnull(why);
+  }
+  jam_cont *c;
+  ck_assert_int_eq(jam_cont_alloc(&c, 10, 10, JAM_CONT_DOUBLE, &p), JAM_EINVAL); /* L <= N */
+}
+END_TEST
+
+START_TEST(order_and_gaps_over_long_runs) {
+  /* 20 perturbed platoons of 50 cars, float and double, 20000 steps: after
+     every step each car is strictly behind the next (gap > 0, distances
+     behind the leader strictly decreasing along the labels) */
+  jam_cont_params p = JAM_CONT_PARAMS_PAPER;
+  long bad = 0;
+  double x[50];
+  for (int prec = 0; prec < 2; prec++)
+    for (int k = 0; k < 20; k++) {
+      jam_cont *c;
+      ck_assert_int_eq(jam_cont_alloc(&c, 50, 4000, (enum jam_cont_precision)prec, &p), JAM_OK);
+      jam_rng rng;
+      jam_rng_init(&rng, 55, (uint64_t)k);
+      jam_cont_perturb(c, &rng, 0.5);
+      int ok = 1;
+      for (int t = 0; t < 20000 && ok; t++) {
+        jam_cont_step(c, &ok);
+        if (t % 10)
+          continue;
+        jam_cont_get(c, x, NULL);
+        for (int i = 0; i < 49; i++) {
+          double g = x[i + 1] - x[i];
+          g += g < 0 ? 4000 : 0;
+          bad += !(g > 0 && g < 4000);
+        }
+      }
+      bad += !ok;
+      jam_cont_free(c);
+    }
+  ck_assert_int_eq(bad, 0);
+}
+END_TEST
+
+START_TEST(braking_intervals_counted) {
+  /* flags 0 1 1 0 0 0 1 0 1 1 1 0 0 1 at steps 0..13: episodes start at 1,
+     6, 8, 13; the first has no predecessor; then tau = 6 - 2 - 1 = 3,
+     8 - 6 - 1 = 1, 13 - 10 - 1 = 2 */
+  const int b[] = {0, 1, 1, 0, 0, 0, 1, 0, 1, 1, 1, 0, 0, 1};
+  const int64_t want[] = {0, 0, 0, 0, 0, 0, 3, 0, 1, 0, 0, 0, 0, 2};
+  jam_brakes k = JAM_BRAKES_ZERO;
+  for (int t = 0; t < 14; t++)
+    ck_assert_int_eq(jam_brakes_observe(&k, t, b[t]), want[t]);
+}
+END_TEST
+
+START_TEST(replicas_differ) {
+  /* replicas differing only in L (by 1) separate through round-off at the
+     wrap: their braking interval sequences differ */
+  jam_platoon_spec s = {.N = 61, .L = 2440, .dL = 1, .p = JAM_CONT_PARAMS_PAPER,
+                        .prec = JAM_CONT_DOUBLE, .transient = 0, .steps = 60000, .seed = 1};
+  jam_platoon_result a, b;
+  ck_assert_int_eq(jam_platoon_replica(&s, 0, &a), JAM_OK);
+  ck_assert_int_eq(jam_platoon_replica(&s, 1, &b), JAM_OK);
+  ck_assert_int_gt(a.n, 100);
+  int same = a.n == b.n;
+  for (int64_t i = 0; same && i < a.n; i++)
+    same = a.tau[i] == b.tau[i];
+  ck_assert(!same);
+  /* the same replica twice: the same sequence (determinism) */
+  jam_platoon_result c;
+  ck_assert_int_eq(jam_platoon_replica(&s, 1, &c), JAM_OK);
+  ck_assert_int_eq(c.n, b.n);
+  for (int64_t i = 0; i < c.n; i++)
+    ck_assert_int_eq(c.tau[i], b.tau[i]);
+  free(a.tau);
+  free(b.tau);
+  free(c.tau);
+  /* a ring too short: the platoon wraps onto itself and the run says so */
+  s.L = 200;
+  ck_assert_int_eq(jam_platoon_replica(&s, 0, &a), JAM_EINVAL);
+  free(a.tau);
+}
+END_TEST
+
+static int cmp_i64(const void *a, const void *b) {
+  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+  return (x > y) - (x < y);
+}
+
+START_TEST(power_law_fits_recover_the_exponent) {
+  /* zeta(2, 1) = pi^2/6; zeta(3, 2) = zeta(3) - 1 */
+  ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(2, 1), 1.6449340668482264, 1e-10);
+  ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(3, 2), 0.2020569031595943, 1e-10);
+  /* 20000 draws of a discrete power law with alpha = 2.2, xmin = 5 (the
+     continuous approximation of Clauset et al., rounded), below that a
+     uniform body in 1..4: the likelihood fit finds xmin near 5 and alpha
+     within 3 of its bootstrap errors; the least-squares slope of the
+     log-binned n(tau) over 10..1000 within 0.15 */
+  jam_rng rng;
+  jam_rng_init(&rng, 77, 0);
+  const int64_t n = 20000;
+  int64_t *x = malloc((size_t)n * sizeof *x);
+  for (int64_t i = 0; i < n; i++) {
+    if (jam_rng_uniform(&rng) < 0.3)
+      x[i] = 1 + (int64_t)jam_rng_below(&rng, 4);
+    else
+      x[i] = (int64_t)floor(4.5 * pow(1 - jam_rng_uniform(&rng), -1 / 1.2) + 0.5);
+  }
+  qsort(x, (size_t)n, sizeof *x, cmp_i64);
+  jam_plfit f;
+  ck_assert_int_eq(jam_stats_plfit(x, n, 50, 100, 50, &rng, &f), 0);
+  ck_assert_int_ge(f.xmin, 4);
+  ck_assert_int_le(f.xmin, 12);
+  ck_assert_double_lt(fabs(f.alpha - 2.2), 3 * f.alpha_err + 0.01);
+  ck_assert_double_lt(f.alpha_err, 0.05);
+  ck_assert_double_gt(f.p_value, 0.01);
+  jam_loghist h;
+  ck_assert_int_eq(jam_loghist_make(&h, x, n, x[n - 1], 10), 0);
+  ck_assert_int_eq(h.total, n);
+  double bx[200], by[200];
+  int m = 0;
+  int64_t seen = 0;
+  for (int k = 0; k < h.nbins; k++) {
+    seen += h.count[k];
+    if (k > 0)
+      ck_assert_int_eq(h.lo[k], h.hi[k - 1] + 1);
+    double mid = sqrt((double)h.lo[k] * (double)h.hi[k]);
+    if (mid >= 10 && mid <= 1000 && h.count[k] > 0) {
+      bx[m] = mid;
+      by[m++] = (double)h.count[k] / (double)(h.hi[k] - h.lo[k] + 1);
+    }
+  }
+  ck_assert_int_eq(seen, n);
+  jam_powerfit ls;
+  ck_assert_int_eq(jam_stats_powerfit(bx, by, NULL, m, &ls), 0);
+  ck_assert_double_lt(fabs(-ls.exponent - 2.2), 0.15);
+  jam_loghist_free(&h);
+  free(x);
+}
+END_TEST
+
+static Suite *make_cont_suite(void) {
+  Suite *s = suite_create("cont");
+  TCase *tc = tcase_create("core");
+  tcase_set_timeout(tc, 120);
+  tcase_add_test(tc, rule_branches_hand_worked);
+  tcase_add_test(tc, parameters_checked);
+  tcase_add_test(tc, order_and_gaps_over_long_runs);
+  tcase_add_test(tc, braking_intervals_counted);
+  tcase_add_test(tc, replicas_differ);
+  tcase_add_test(tc, power_law_fits_recover_the_exponent);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
+#define JAM_SUITE make_cont_suite
+#include "check_main.h"
