@@ -10,6 +10,15 @@ FIG07_ARGS = open --inject none --forced none --init jam --length 100 --jam 50 -
 FIG08_ARGS = open --inject outside --forced none --init jam --length 100 --steps 200 --point 50 --measure-from 120
 FIG09_ARGS = open --inject outside --forced leftmost --init jam --length 100 --steps 260 --point 60 --measure-from 130 --disturb 180
 OPENVAR_ARGS = open --variants --length 400 --steps 2000 --samples 20 --seed 10
+# The continuous model. SCALE=paper runs Fig. 12 for N = 1900 at the paper's
+# statistics (256 replicas, 3e5 transient + 1.1e6 measured steps; about 150 s on 2 cores).
+FIG10_ARGS = platoon --cars 61 --length 1024 --steps 5600 --trace-every 4
+FIG11_ARGS = platoon --cars 61 --length 1024 --steps 4200 --trace-every 3
+FIG12_190_ARGS = platoon --cars 190 --replicas 32 --transient 100000 --steps 1000000 --seed 12
+FIG12_1900_ARGS = platoon --cars 1900 $(if $(filter paper,$(SCALE)),--replicas 256 --transient 300000 --steps 1100000,--replicas 16 --transient 100000 --steps 400000) --seed 12
+CHAOS_ARGS = platoon --cars 61 --length 1024 --steps 2000
+CLOSED_ARGS = platoon --cars 61 --steps 100000 --trace-every 100 --perturb 0.5 --seed 14
+ROBUST_ARGS = --cars 190 --replicas 16 --transient 50000 --steps 500000 --boot 50 --seed 13
 FIG_SIZES = 100,200,400,800,1600
 FIG03_ARGS = transient --update parallel --vmax inf --length $(FIG_SIZES) --density 0.02:0.9:0.02 --samples 2000 --seed 3
 FIG03L_ARGS = transient --update parallel --vmax inf --length 1600,6400,25600 --density 0.01,0.02,0.04,0.08,0.16,0.32 --samples 1000 --seed 3
@@ -24,17 +33,19 @@ FLOW_PI_ARGS = flow --update parallel --vmax inf --length 1000 --density 0.02:0.
 FLOW_LI_ARGS = flow --update left --vmax inf --length 1000 --density 0.02:0.16:0.02,0.16666666666666666,0.18:0.98:0.02 --samples 50 --seed 9
 
 SPACETIME_FIGS = fig01 fig02 fig05 fig07 fig08 fig09
-PLOT_FIGS = fig03 fig04 fig06 fss left5 flow
+PLOT_FIGS = fig03 fig04 fig06 fss left5 flow fig10 fig11 fig12 chaos robust
 ALL_FIGS = $(SPACETIME_FIGS) $(PLOT_FIGS)
 FIG_TABLES = data/fig03.dat data/fig03L.dat data/fig04.dat data/fig06.dat data/fss.dat \
 	data/left5.dat data/flow_p5.dat data/flow_r5.dat data/flow_l5.dat data/flow_pi.dat \
-	data/flow_li.dat data/open_variants.dat data/fig07_m.dat data/fig08_m.dat data/fig09_m.dat
+	data/flow_li.dat data/open_variants.dat data/fig07_m.dat data/fig08_m.dat data/fig09_m.dat \
+	data/fig10.dat data/fig11.dat data/fig12_190.dat data/fig12_1900.dat data/chaos.dat \
+	data/robust.dat data/closed_1024.dat data/closed_400.dat
 FIG_FITS = data/fig03_fit_t.dat data/fig03_fit_d.dat data/fig03_fit_th.dat data/fig03_fit_dh.dat data/fss_fit_t.dat data/fss_fit_d.dat \
 	data/left5_fit.dat
 FIG_DATA_FILES = $(SPACETIME_FIGS:%=data/%.dat) $(SPACETIME_FIGS:%=data/%.txt) $(FIG_TABLES) $(FIG_FITS)
 FIG_IMAGE_FILES = $(ALL_FIGS:%=figures/%.png) $(ALL_FIGS:%=figures/%.pdf)
 dist_pkgdata_DATA = plots/spacetime.gp plots/render.gp plots/common.gp $(ALL_FIGS:%=plots/%.gp)
-EXTRA_DIST += plots/report.sh
+EXTRA_DIST += plots/report.sh plots/robust.sh
 
 .PHONY: figures figures-data
 figures-data: $(FIG_DATA_FILES)
@@ -61,6 +72,22 @@ data/fig07_m.dat data/fig08_m.dat data/fig09_m.dat: data/%_m.dat: data/%.dat
 	@test -f $@ || { rm -f $<; $(MAKE) $(AM_MAKEFLAGS) $<; }
 data/open_variants.dat: jamlab$(EXEEXT)
 	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(OPENVAR_ARGS) -o $@
+
+# The continuous model.
+data/fig10.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG10_ARGS) --trace $@
+data/fig11.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG11_ARGS) --trace $@
+data/fig12_190.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG12_190_ARGS) -o $@
+data/fig12_1900.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(FIG12_1900_ARGS) -o $@
+data/chaos.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(CHAOS_ARGS) --chaos $@
+data/closed_1024.dat data/closed_400.dat: data/closed_%.dat: jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) data && $(JAMLAB_RUN) $(CLOSED_ARGS) --length $* --closed $@
+data/robust.dat: jamlab$(EXEEXT) $(srcdir)/plots/robust.sh
+	$(AM_V_GEN)$(MKDIR_P) data && $(SHELL) $(srcdir)/plots/robust.sh $(JAMLAB_RUN) $@ $(ROBUST_ARGS)
 
 # Ensemble tables.
 data/fig03.dat: jamlab$(EXEEXT)
@@ -117,6 +144,11 @@ figures/fig04.png: data/fig04.dat
 figures/fig06.png: data/fig06.dat
 figures/fss.png: data/fss.dat data/fss_fit_t.dat data/fss_fit_d.dat
 figures/left5.png: data/left5.dat data/left5_fit.dat
+figures/fig10.png: data/fig10.dat
+figures/fig11.png: data/fig11.dat
+figures/fig12.png: data/fig12_190.dat data/fig12_1900.dat
+figures/chaos.png: data/chaos.dat
+figures/robust.png: data/robust.dat
 figures/flow.png: data/flow_p5.dat data/flow_r5.dat data/flow_l5.dat data/flow_pi.dat data/flow_li.dat
 $(PLOT_FIGS:%=figures/%.png): figures/%.png: $(srcdir)/plots/%.gp
 	@$(GNUPLOT_CHECK)

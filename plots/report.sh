@@ -124,6 +124,39 @@ echo "| 15 | forced acceleration of the first car restores the critical state (F
 r=$(awk "$AWKLIB"' !/^#/ && NF { printf "slow-down wave %.3g cells/step, gap %.3g cells/step (least-squares slopes of their positions)@%s", $col("wave_speed"), $col("gap_speed"), ($col("wave_speed") < 0 && $col("gap_speed") > 0) ? "agrees" : "differs" }' "$d/fig09_m.dat")
 echo "| 16 | in the critical state a disturbance travels at constant speed to the left boundary, the gap it leaves at constant speed to the right | ${r%@*} | ${r#*@} | fig09 | fig09_m.dat |"
 
+# 17-21. the continuous model (section 6)
+fit12() { # FILE: "MLE alpha ± err (xmin, ntail, KS p); LS a ± err"
+  awk '/^# fit mle / { m = $4; e = $5; x = $10; sub(/,/, "", x); p = $NF; k = $0; sub(/.*p-value /, "", k); sub(/ .*/, "", k) }
+       /^# fit ls_n_tau / { a = $4; ae = $5 } /^# fit ls_count / { c = $4; ce = $5 }
+       /^# param replicas = / { R = $5 } /^# param steps = / { T = $5 } /^# param transient = / { T0 = $5 }
+       END { printf "maximum likelihood alpha = %.3f ± %.3f (xmin %s, KS p-value %s); least squares of n(tau) over 3..3000: %.2f ± %.2f; %s replicas × (%s + %s) steps", m, e, x, k, a, ae, R, T0, T }' "$1"
+}
+verdict12() { # FILE: agrees when the MLE is within 0.1 (the paper's error) of 2.2
+  awk '/^# fit mle / { d = $4 - 2.2; if (d < 0) d = -d; print (d <= 0.1 + 2 * $5) ? "agrees" : "differs" }' "$1"
+}
+echo "| 17 | continuous platoon, N = 190: n(tau) ∝ tau^-alpha, alpha = 2.2 ± 0.1 (the paper writes -2.2) | $(fit12 "$d/fig12_190.dat") | $(verdict12 "$d/fig12_190.dat") (the KS p-value is the power-law test: below 0.1 the law is rejected at these statistics) | fig12 | fig12_190.dat |"
+echo "| 18 | continuous platoon, N = 1900: the same law | $(fit12 "$d/fig12_1900.dat") | $(verdict12 "$d/fig12_1900.dat") | fig12 | fig12_1900.dat |"
+cnt=$(awk '/^# fit ls_count / { printf "%.2f ± %.2f", -$4, $5 }' "$d/fig12_1900.dat")
+echo "| 19 | Fig. 12's y axis is ∝ tau n(tau) (logarithmic bins) | the count per logarithmic bin has slope $cnt (N = 1900), i.e. 1 - alpha: the paper's 2.2 matches the slope of n(tau) itself, not of the plotted tau n(tau) (which would mean n(tau) ∝ tau^-3.2, far from every fit here) | the 2.2 is the exponent of n(tau) | fig12 | fig12_1900.dat |"
+ch=$(awk '/^# fit / { v[$3] = $4 } END { printf "float vs double: first differ at step %d, exceed 0.1 at step %d (%d steps later), log growth %.3f per step; L = 1024 vs 1025: first differ at step %d (the first wrap), exceed 0.1 at step %d (%d steps later), log growth %.3f per step",
+  v["onset_precision"], v["macro_precision"], v["macro_precision"] - v["onset_precision"], v["growth_precision"], v["onset_length"], v["macro_length"], v["macro_length"] - v["onset_length"], v["growth_length"] }' "$d/chaos.dat")
+echo "| 20 | float and double runs (and runs of slightly different L) diverge at the same speed: chaos, not round-off | $ch | agrees in the time from the first difference to a macroscopic one (the step counts above); the exponential rates differ, as float round-off enters at every step while the L difference enters once, at about 1e-16 | chaos | chaos.dat |"
+rb=$(awk '!/^#/ && NF { if ($1 == "v-lead" && $2 + 0 < 4.99) { printf "%sv_lead = %s: %.2f ± %.2f", sep2, $2, $3, $4; sep2 = "; "; if ($3 > 3 || $3 < 1.5) off = 1 } else { if (!n++ || $3 < lo) lo = $3; if ($3 > hi) hi = $3 } }
+  END { printf "@%.2f–%.2f@%s", lo, hi, off ? "agrees for alpha, beta, gamma (a power law with exponent near 2); differs for the slower leaders listed (an exponent far from 2, or at the fit'"'"'s bound 8: no power law)" : "agrees" }' "$d/robust.dat")
+rbv=${rb##*@}
+rb=${rb%@*}
+echo "| 21 | the behaviour is the same for 0.1 ≤ alpha ≤ 0.6, 2 ≤ beta ≤ 5, 0.08 ≤ gamma ≤ 0.12, 4.5 ≤ v_lead ≤ 4.99999 | maximum-likelihood exponent ${rb#*@} over the alpha, beta and gamma ranges (N = 190, one parameter changed at a time); but ${rb%@*} | $rbv | robust | robust.dat |"
+
+cl() { # FILE: "settled from step S" or "not settled: spread X at the end"
+  awk '/^# fit settled_at / { s = $4 } /^# param length = / { L = $5 } !/^#/ && NF { sp = $2 }
+       END { if (s >= 0) printf "L = %s: every speed within 1e-9 of the others from step %s on", L, s; else printf "L = %s: not settled, speed spread %.3g at the end", L, sp }' "$1"
+}
+c1=$(cl "$d/closed_1024.dat")
+c4=$(cl "$d/closed_400.dat")
+v22="agrees only where the start is already nearly uniform and free"
+grep -q '^# fit settled_at -1' "$d/closed_400.dat" || v22="agrees"
+echo "| 22 | closed systems without a slow car settle to an 'imitate your leader' state | closed ring of 61 cars, evenly spaced at rest and shifted by up to ±0.25, 10^5 steps: $c1; $c4 | $v22 | - | closed_1024.dat, closed_400.dat |"
+
 cat <<TAIL
 
 ## Open-road boundary rules
@@ -151,7 +184,7 @@ cat <<TAIL
 Each table was made by the command in its header:
 
 TAIL
-for f in fig03 fig03L fig04 fig06 fss left5 flow_p5 flow_r5 flow_l5 flow_pi flow_li fig07 fig08 fig09 open_variants; do
+for f in fig03 fig03L fig04 fig06 fss left5 flow_p5 flow_r5 flow_l5 flow_pi flow_li fig07 fig08 fig09 open_variants fig12_190 fig12_1900 chaos robust closed_1024 closed_400; do
   printf -- '- `%s.dat`: `%s`\n' "$f" "$(cmd "$d/$f.dat")"
 done
 cat <<TAIL

@@ -13,6 +13,7 @@
 #include "jam_cli.h"
 #include "jam_cmd.h"
 #include "jam_dat.h"
+#include "jam_cont.h"
 #include "jam_ensemble.h"
 #include "jam_gridcli.h"
 #include "jam_ring.h"
@@ -42,7 +43,9 @@ static void usage(void) {
          "and 'left-steady' time transient runs (random start, then stepping with\n"
          "steady-state detection) against the same start and plain stepping of the\n"
          "same number of steps (column detect_overhead): 256 runs of 1000 cells at\n"
-         "density 0.2, and 32 of 6000 cells at rho_c = 1/6 (long transients).\n\n"
+         "density 0.2, and 32 of 6000 cells at rho_c = 1/6 (long transients).\n"
+         "Rows 'continuous-double' and 'continuous-float': 16 platoons of 1900 cars\n"
+         "of the continuous model over the threads.\n\n"
          "  -r, --reps=R           repetitions per row (default 5)\n"
          "      --seconds=S        target seconds per repetition (default 0.3)\n"
          "  -j, --threads=N        the 'all threads' count (default: OMP_NUM_THREADS or\n"
@@ -243,6 +246,56 @@ static void steady_rows(jam_dat *d, const struct opts *o) {
   steady_row(d, o, JAM_UPDATE_PARALLEL, 6000, 1000, 32, "transient-rhoc-L6000");
 }
 
+/* The continuous kernel: platoons of 1900 cars in both precisions, one per
+   ensemble sample (16 of them over the threads), timed like the integer
+   kernels. */
+struct cont_work {
+  jam_cont **c;
+  int64_t steps;
+};
+
+static int step_platoon(void *ctx, int64_t i, void *result) {
+  const struct cont_work *w = ctx;
+  (void)result;
+  return jam_cont_run(w->c[i], w->steps, NULL) < 0 ? JAM_EINVAL : JAM_OK;
+}
+
+static void cont_rows(jam_dat *d, const struct opts *o, int all) {
+  const jam_cont_params p = JAM_CONT_PARAMS_PAPER;
+  for (int prec = 0; prec < 2; prec++) {
+    jam_cont *c[16] = {NULL};
+    int ok = 1;
+    for (int i = 0; i < 16; i++) /* long rings: the platoons never wrap in a benchmark */
+      ok &= jam_cont_alloc(&c[i], 1900, 1e7 + i, (enum jam_cont_precision)prec, &p) == JAM_OK;
+    const int counts[2] = {1, all};
+    for (int k = 0; ok && k < (all > 1 ? 2 : 1); k++) {
+      struct cont_work w = {c, 1};
+      double t[1000];
+      char dummy[1];
+      /* calibrate to the target time, then the median of the repetitions */
+      for (;;) {
+        double t0 = now_seconds();
+        jam_ensemble_run(16, counts[k], step_platoon, &w, dummy, 0, NULL, NULL);
+        if (now_seconds() - t0 > 0.1 * o->seconds || w.steps > (INT64_C(1) << 30))
+          break;
+        w.steps *= 2;
+      }
+      w.steps = (int64_t)((double)w.steps * 10);
+      for (int64_t r = 0; r < o->reps; r++) {
+        double t0 = now_seconds();
+        jam_ensemble_run(16, counts[k], step_platoon, &w, dummy, 0, NULL, NULL);
+        t[r] = now_seconds() - t0;
+      }
+      qsort(t, (size_t)o->reps, sizeof t[0], cmp_double);
+      double sec = t[o->reps / 2];
+      row(d, prec ? "continuous-float" : "continuous-double", "platoons16-N1900", counts[k],
+          o->reps, 16.0 * 1900 * (double)w.steps, sec, NAN);
+    }
+    for (int i = 0; i < 16; i++)
+      jam_cont_free(c[i]);
+  }
+}
+
 static int exec_bench(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
@@ -272,6 +325,7 @@ static int exec_bench(int argc, char **argv) {
   jam_dat_param(d, "all_threads", "%d", all);
   jam_dat_printf(d, "# car_updates_per_s = cars x steps / median seconds; rings64: 64 rings of "
                     "1000 cells over the threads; ring1e6: one ring of 10^6 cells per thread; "
+                    "platoons16-N1900: 16 platoons of 1900 cars (continuous model) over the threads; "
                     "transient-*: transient runs (drawing the start included), detect_overhead "
                     "= time with detection / time of plain stepping of the same steps - 1\n");
   jam_dat_columns(d, "kernel workload threads reps car_updates_per_s median_seconds "
@@ -279,6 +333,7 @@ static int exec_bench(int argc, char **argv) {
   kernel_rows(d, &o, "rings64", small, 0, 1000, all);
   kernel_rows(d, &o, "ring1e6", big, 1, 1000000, all);
   steady_rows(d, &o);
+  cont_rows(d, &o, all);
   if (jam_dat_close(d) != JAM_OK) {
     jam_cli_error(CMD, "cannot write '%s': %s", o.output ? o.output : "standard output",
                   strerror(errno));

@@ -26,7 +26,7 @@ struct opts {
   int64_t replicas, xmin_max, boot, per_decade, trace_every;
   double fit_min, fit_max;
   int threads;
-  const char *output, *trace, *chaos;
+  const char *output, *trace, *chaos, *closed;
 };
 
 static void usage(void) {
@@ -61,13 +61,17 @@ static void usage(void) {
       "      --trace-every=K    (default 1)\n"
       "      --chaos=FILE       instead: the distance between runs in float and double,\n"
       "                         and on L and L + D, against time, with growth rates\n"
+      "      --closed=FILE      instead: a closed ring without a slow leader (the leader\n"
+      "                         follows the rules too), cars evenly spaced at rest\n"
+      "                         (shifted by --perturb): the spread of the speeds\n"
+      "                         against time, and the step from which it stays below 1e-9\n"
       "  -h, --help             show this help and exit\n"
       "  -V, --version          show the version and exit\n");
 }
 
 static int parse(int argc, char **argv, struct opts *o) {
   enum { O_DL = 256, O_ALPHA, O_BETA, O_GAMMA, O_VMAX, O_VLEAD, O_PREC, O_TRANS, O_PERT, O_PD,
-         O_FMIN, O_FMAX, O_XMAX, O_BOOT, O_TRACE, O_TEVERY, O_CHAOS };
+         O_FMIN, O_FMAX, O_XMAX, O_BOOT, O_TRACE, O_TEVERY, O_CHAOS, O_CLOSED };
   static const struct option longopts[] = {
       {"cars", required_argument, NULL, 'N'},         {"length", required_argument, NULL, 'L'},
       {"delta-length", required_argument, NULL, O_DL}, {"alpha", required_argument, NULL, O_ALPHA},
@@ -81,7 +85,8 @@ static int parse(int argc, char **argv, struct opts *o) {
       {"boot", required_argument, NULL, O_BOOT},      {"threads", required_argument, NULL, 'j'},
       {"output", required_argument, NULL, 'o'},       {"trace", required_argument, NULL, O_TRACE},
       {"trace-every", required_argument, NULL, O_TEVERY},
-      {"chaos", required_argument, NULL, O_CHAOS},    {"help", no_argument, NULL, 'h'},
+      {"chaos", required_argument, NULL, O_CHAOS},    {"closed", required_argument, NULL, O_CLOSED},
+      {"help", no_argument, NULL, 'h'},
       {"version", no_argument, NULL, 'V'},            {NULL, 0, NULL, 0}};
   int64_t N = 190, n;
   *o = (struct opts){.replicas = 8, .xmin_max = 300, .boot = 100, .per_decade = 10,
@@ -135,6 +140,7 @@ static int parse(int argc, char **argv, struct opts *o) {
     case O_TRACE: o->trace = optarg; break;
     case O_TEVERY: bad = jam_cli_int(CMD, "--trace-every", optarg, 1, INT64_C(1) << 40, &o->trace_every); break;
     case O_CHAOS: o->chaos = optarg; break;
+    case O_CLOSED: o->closed = optarg; break;
     default: return jam_cli_other_option(CMD, c, argv, usage);
     }
     if (bad)
@@ -153,7 +159,7 @@ static int parse(int argc, char **argv, struct opts *o) {
                   p->alpha, p->beta, p->gamma, p->vmax, p->v_lead);
     return JAM_EXIT_USAGE;
   }
-  double need = jam_platoon_min_length(&o->spec);
+  double need = o->closed ? N + 1 : jam_platoon_min_length(&o->spec);
   if (o->spec.L < need) {
     jam_cli_error(CMD, "--length: a ring of %g cannot hold %d cars at cruising speed with the "
                        "leader clear of the last car (need more than %g)",
@@ -164,8 +170,8 @@ static int parse(int argc, char **argv, struct opts *o) {
     jam_cli_error(CMD, "--fit-min %g must be below --fit-max %g", o->fit_min, o->fit_max);
     return JAM_EXIT_USAGE;
   }
-  if (o->trace && o->chaos) {
-    jam_cli_error(CMD, "give --trace or --chaos, not both");
+  if (!!o->trace + !!o->chaos + !!o->closed > 1) {
+    jam_cli_error(CMD, "give one of --trace, --chaos and --closed");
     return JAM_EXIT_USAGE;
   }
   if ((double)N * (double)(o->spec.transient + o->spec.steps) * (double)o->replicas > 1e15) {
@@ -466,9 +472,24 @@ static int run_chaos(const struct opts *o, const char *cmdline) {
   jam_dat_printf(d, "# d_precision: RMS difference of the distances behind the leader between "
                     "the double and the float run on L; d_length: between double runs on L and "
                     "L + delta_length\n");
+  /* when the runs first differ, and when the difference is macroscopic */
+  int64_t on_p = -1, on_l = -1, mac_p = -1, mac_l = -1;
+  for (int64_t r = 0; r < k; r++) {
+    if (on_p < 0 && dp[r] > 0)
+      on_p = r * every;
+    if (on_l < 0 && dl[r] > 0)
+      on_l = r * every;
+    if (mac_p < 0 && dp[r] > 0.1)
+      mac_p = r * every;
+    if (mac_l < 0 && dl[r] > 0.1)
+      mac_l = r * every;
+  }
   jam_dat_printf(d, "# fit growth_precision %.6g (slope of ln d per step while 1e-9 < d < 0.1)\n",
                  growth_rate(&gp));
   jam_dat_printf(d, "# fit growth_length %.6g\n", growth_rate(&gl));
+  jam_dat_printf(d, "# fit onset_precision %lld (first step with d > 0)\n# fit onset_length %lld\n"
+                    "# fit macro_precision %lld (first step with d > 0.1)\n# fit macro_length %lld\n",
+                 (long long)on_p, (long long)on_l, (long long)mac_p, (long long)mac_l);
   jam_dat_columns(d, "t d_precision d_length");
   for (int64_t r = 0; r < k; r++)
     jam_dat_printf(d, "%lld %.6g %.6g\n", (long long)(r * every), dp[r], dl[r]);
@@ -486,6 +507,81 @@ out:
   return code;
 }
 
+/* --closed: no held leader; the spread of the speeds every K steps. */
+static int run_closed(const struct opts *o, const char *cmdline) {
+  const jam_platoon_spec *s = &o->spec;
+  jam_cont *c;
+  int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
+  double *v = malloc((size_t)s->N * sizeof *v);
+  int64_t rows = s->steps / o->trace_every + 1, k = 0, settled = -1;
+  double *spread = malloc((size_t)rows * sizeof *spread), *mean = malloc((size_t)rows * sizeof *mean);
+  int code = JAM_EXIT_FAILURE;
+  jam_dat *d = NULL;
+  if (st != JAM_OK || !v || !spread || !mean) {
+    jam_cli_error(CMD, "%s", jam_status_string(st != JAM_OK ? st : JAM_ENOMEM));
+    goto out;
+  }
+  jam_cont_release_leader(c);
+  for (int32_t i = 0; i < s->N; i++) { /* evenly spaced, at rest */
+    v[i] = (double)i * s->L / s->N;
+    spread[0] = 0;
+  }
+  {
+    double *w = calloc((size_t)s->N, sizeof *w);
+    if (!w) {
+      jam_cli_error(CMD, "out of memory");
+      goto out;
+    }
+    jam_cont_set(c, v, w);
+    free(w);
+  }
+  if (s->eps > 0) {
+    jam_rng rng;
+    jam_rng_init(&rng, s->seed, 0);
+    jam_cont_perturb(c, &rng, s->eps);
+  }
+  for (int64_t t = 0; t <= s->steps; t++) {
+    int ok;
+    if (t > 0)
+      jam_cont_step(c, &ok); /* on a closed ring the leader meets the tail by design */
+    jam_cont_get(c, NULL, v);
+    double lo = v[0], hi = v[0], sum = 0;
+    for (int32_t i = 0; i < s->N; i++) {
+      lo = fmin(lo, v[i]);
+      hi = fmax(hi, v[i]);
+      sum += v[i];
+    }
+    if (hi - lo >= 1e-9)
+      settled = -1;
+    else if (settled < 0)
+      settled = t;
+    if (t % o->trace_every == 0) {
+      spread[k] = hi - lo;
+      mean[k++] = sum / s->N;
+    }
+  }
+  if (jam_dat_open(&d, o->closed) != JAM_OK) {
+    jam_cli_error(CMD, "cannot write '%s': %s", o->closed, strerror(errno));
+    goto out;
+  }
+  params_header(d, o, cmdline);
+  jam_dat_printf(d, "# closed ring: no car is held; spread = largest minus smallest speed\n"
+                    "# fit settled_at %lld (first step from which the spread stays below 1e-9; "
+                    "-1: not within the run)\n", (long long)settled);
+  jam_dat_columns(d, "t spread mean_speed");
+  for (int64_t r = 0; r < k; r++)
+    jam_dat_printf(d, "%lld %.6g %.10g\n", (long long)(r * o->trace_every), spread[r], mean[r]);
+  code = close_out(o->closed, d);
+  if (code == JAM_EXIT_OK && jam_cli_close_stdout(CMD))
+    code = JAM_EXIT_FAILURE;
+out:
+  jam_cont_free(c);
+  free(v);
+  free(spread);
+  free(mean);
+  return code;
+}
+
 static int exec_platoon(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
@@ -496,8 +592,10 @@ static int exec_platoon(int argc, char **argv) {
     jam_cli_error(CMD, "out of memory");
     return JAM_EXIT_FAILURE;
   }
-  code = o.trace ? run_trace(&o, cmdline) : o.chaos ? run_chaos(&o, cmdline)
-                                                    : run_histogram(&o, cmdline);
+  code = o.trace    ? run_trace(&o, cmdline)
+         : o.chaos  ? run_chaos(&o, cmdline)
+         : o.closed ? run_closed(&o, cmdline)
+                    : run_histogram(&o, cmdline);
   free(cmdline);
   return code;
 }

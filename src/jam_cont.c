@@ -133,6 +133,8 @@ int64_t jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked) {
   return ok ? count : -1;
 }
 
+void jam_cont_release_leader(jam_cont *c) { c->p.v_lead = HUGE_VAL; }
+
 void jam_cont_set(jam_cont *c, const double *x, const double *v) {
   for (int32_t i = 0; i < c->N; i++) {
     double y = fmod(x[i], c->L);

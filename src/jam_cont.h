@@ -55,6 +55,10 @@ int jam_cont_step(jam_cont *c, int *wrap_ok);
    braking steps, or -1 if the platoon wrapped onto itself. */
 int64_t jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked);
 
+/* jam_cont_release_leader: from now on the leader follows the rules like
+   every car (a closed ring without a slow leader). */
+void jam_cont_release_leader(jam_cont *c);
+
 /* jam_cont_set: put the cars at positions x[] (wrapped into [0, L)) with
    speeds v[] (converted to the precision). */
 void jam_cont_set(jam_cont *c, const double *x, const double *v);
