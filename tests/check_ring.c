@@ -63,20 +63,19 @@ START_TEST(random_start_is_valid_and_uniform) {
   ck_assert_int_eq(jam_ring_alloc(&r, 20, 5, JAM_VMAX_INF), JAM_OK);
   jam_rng rng;
   jam_rng_init(&rng, 11, 0);
-  long occupied[20] = {0};
+  long occupied[20] = {0}, bad = 0;
   double vsum = 0;
   const int samples = 20000;
   for (int s = 0; s < samples; s++) {
     jam_ring_random(r, &rng, JAM_VINIT_RING);
     for (int i = 0; i < 5; i++) {
-      if (i > 0)
-        ck_assert_int_lt(r->x[i - 1], r->x[i]);
-      ck_assert(r->v[i] >= 0 && r->v[i] <= 19);
+      bad += (i > 0 && r->x[i - 1] >= r->x[i]) || r->v[i] < 0 || r->v[i] > 19;
       occupied[r->x[i]]++;
       vsum += r->v[i];
     }
-    ck_assert_int_eq(jam_ring_check(r), JAM_OK);
+    bad += jam_ring_check(r) != JAM_OK;
   }
+  ck_assert_int_eq(bad, 0);
   for (int c = 0; c < 20; c++)
     ck_assert_double_eq_tol(occupied[c] / (double)samples, 0.25, 0.02);
   ck_assert_double_eq_tol(vsum / (5.0 * samples), 9.5, 0.2);
@@ -89,16 +88,15 @@ START_TEST(random_start_vmax_speeds) {
   ck_assert_int_eq(jam_ring_alloc(&r, 50, 10, 3), JAM_OK);
   jam_rng rng;
   jam_rng_init(&rng, 12, 0);
-  int seen[4] = {0};
+  int seen[5] = {0}; /* seen[4]: out of range */
   for (int s = 0; s < 1000; s++) {
     jam_ring_random(r, &rng, JAM_VINIT_VMAX);
-    for (int i = 0; i < 10; i++) {
-      ck_assert(r->v[i] >= 0 && r->v[i] <= 3);
-      seen[r->v[i]] = 1;
-    }
+    for (int i = 0; i < 10; i++)
+      seen[r->v[i] >= 0 && r->v[i] <= 3 ? r->v[i] : 4] = 1;
   }
+  ck_assert_int_eq(seen[4], 0);
   for (int k = 0; k < 4; k++)
-    ck_assert(seen[k]);
+    ck_assert_int_eq(seen[k], 1);
   jam_ring_free(r);
 }
 END_TEST

@@ -33,13 +33,13 @@ START_TEST(below_is_in_range_and_uniform) {
   /* chi-square of 10^6 draws in 7 bins; 7 bins (6 dof): P(chi2 > 22.5) ~ 0.001 */
   jam_rng r;
   jam_rng_init(&r, 3, 0);
-  long count[7] = {0};
+  long count[8] = {0}; /* count[7]: out of range (a Check assertion per draw is too slow) */
   const long n = 1000000;
   for (long i = 0; i < n; i++) {
     uint64_t k = jam_rng_below(&r, 7);
-    ck_assert_uint_lt(k, 7);
-    count[k]++;
+    count[k < 7 ? k : 7]++;
   }
+  ck_assert_int_eq(count[7], 0);
   double chi2 = 0, e = n / 7.0;
   for (int k = 0; k < 7; k++)
     chi2 += (count[k] - e) * (count[k] - e) / e;
@@ -53,12 +53,14 @@ START_TEST(uniform_in_unit_interval) {
   jam_rng r;
   jam_rng_init(&r, 4, 9);
   double sum = 0;
+  long outside = 0;
   const int n = 1000000;
   for (int i = 0; i < n; i++) {
     double u = jam_rng_uniform(&r);
-    ck_assert(u >= 0.0 && u < 1.0);
+    outside += !(u >= 0.0 && u < 1.0);
     sum += u;
   }
+  ck_assert_int_eq(outside, 0);
   /* mean 1/2, standard error sqrt(1/12/n) = 2.9e-4: allow 5 sigma */
   ck_assert_double_eq_tol(sum / n, 0.5, 1.5e-3);
 }
