@@ -30,7 +30,7 @@ struct opts {
   int variants, have_measure, have_density, have_jam;
   int64_t samples;
   int threads;
-  const char *text, *dat, *gnuplot, *output;
+  const char *text, *dat, *gnuplot, *output, *headways;
 };
 
 static void usage(void) {
@@ -66,6 +66,8 @@ static void usage(void) {
       "      --dat=FILE         one row per car and step: t car x v\n"
       "      --gnuplot=FILE     a gnuplot script that draws the --dat file\n"
       "  -o, --output=FILE      the measurements as a .dat table\n"
+      "      --headways=FILE    the distribution of the headways at cell P (columns\n"
+      "                         headway count fraction)\n"
       "      --variants         instead: every inject and forced rule over --samples\n"
       "                         random starts (density 0.3-1), the table to -o/stdout\n"
       "  -n, --samples=S        random starts per rule pair with --variants (default 20)\n"
@@ -76,7 +78,7 @@ static void usage(void) {
 
 static int parse(int argc, char **argv, struct opts *o) {
   enum { O_VMAX = 256, O_INJ, O_FORCED, O_INIT, O_JAM, O_MEAS, O_POINT, O_DIST, O_TEXT, O_DAT,
-         O_GP, O_VAR };
+         O_GP, O_VAR, O_HEAD };
   static const struct option longopts[] = {
       {"length", required_argument, NULL, 'L'},    {"vmax", required_argument, NULL, O_VMAX},
       {"inject", required_argument, NULL, O_INJ},  {"forced", required_argument, NULL, O_FORCED},
@@ -88,6 +90,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       {"dat", required_argument, NULL, O_DAT},     {"gnuplot", required_argument, NULL, O_GP},
       {"output", required_argument, NULL, 'o'},    {"variants", no_argument, NULL, O_VAR},
       {"samples", required_argument, NULL, 'n'},   {"threads", required_argument, NULL, 'j'},
+      {"headways", required_argument, NULL, O_HEAD},
       {"help", no_argument, NULL, 'h'},            {"version", no_argument, NULL, 'V'},
       {NULL, 0, NULL, 0}};
   int64_t L = 100, vmax = 5, jam = 0, T = 100, T0 = 0, P = 0, D = -1, n;
@@ -147,6 +150,7 @@ static int parse(int argc, char **argv, struct opts *o) {
     case O_GP: o->gnuplot = optarg; break;
     case 'o': o->output = optarg; break;
     case O_VAR: o->variants = 1; break;
+    case O_HEAD: o->headways = optarg; break;
     case 'n': bad = jam_cli_int(CMD, "--samples", optarg, 1, 1000000, &o->samples); break;
     case 'j':
       bad = jam_cli_int(CMD, "--threads", optarg, 1, 4096, &n);
@@ -183,8 +187,8 @@ static int parse(int argc, char **argv, struct opts *o) {
     jam_cli_error(CMD, "--gnuplot needs --dat (the script draws that file)");
     return JAM_EXIT_USAGE;
   }
-  if (o->variants && (o->text || o->dat || o->gnuplot)) {
-    jam_cli_error(CMD, "--variants writes a table only: no --text, --dat or --gnuplot");
+  if (o->variants && (o->text || o->dat || o->gnuplot || o->headways)) {
+    jam_cli_error(CMD, "--variants writes a table only: no --text, --dat, --gnuplot or --headways");
     return JAM_EXIT_USAGE;
   }
   o->spec.L = (int32_t)L;
@@ -297,8 +301,8 @@ static int run_single(const struct opts *o, const char *cmdline) {
   }
   jam_rng rng;
   jam_rng_init(&rng, o->seed, 0);
-  jam_openrun_result r;
-  int st = jam_openrun_run(&o->spec, &rng, draw, &d, &r);
+  jam_openrun_result r = {0};
+  int st = jam_openrun_run(&o->spec, &rng, draw, &d, o->headways != NULL, &r);
   if (st != JAM_OK) {
     jam_cli_error(CMD, "%s", jam_status_string(st));
     jam_dat_discard(d.dat);
@@ -347,6 +351,27 @@ static int run_single(const struct opts *o, const char *cmdline) {
       goto out;
     }
   }
+  if (o->headways) {
+    jam_dat *h;
+    if (jam_dat_open(&h, o->headways) != JAM_OK) {
+      code = fail_write(o->headways, text, NULL);
+      text = NULL;
+      goto out;
+    }
+    header(h, o, cmdline);
+    jam_dat_printf(h, "# headway: cells from a car passing cell %d to the car ahead, over the "
+                      "measured steps; %lld cars\n", o->spec.point, (long long)r.headways);
+    jam_dat_columns(h, "headway count fraction");
+    for (int32_t k = 0; k <= o->spec.L; k++)
+      if (r.headway_counts[k])
+        jam_dat_printf(h, "%d %lld %.6g\n", k, (long long)r.headway_counts[k],
+                       (double)r.headway_counts[k] / (double)r.headways);
+    if (jam_dat_close(h) != JAM_OK) {
+      code = fail_write(o->headways, text, NULL);
+      text = NULL;
+      goto out;
+    }
+  }
   if (text && jam_dat_close(text) != JAM_OK) {
     text = NULL;
     code = fail_write(o->text, NULL, NULL);
@@ -355,6 +380,7 @@ static int run_single(const struct opts *o, const char *cmdline) {
   text = NULL;
   code = JAM_EXIT_OK;
 out:
+  free(r.headway_counts);
   jam_dat_discard(text);
   free(d.line);
   free(d.x);
@@ -380,7 +406,7 @@ static int variant_task(void *ctx, int64_t k, void *result) {
   jam_rng rng;
   jam_rng_init(&rng, w->o->seed, (uint64_t)k);
   s.density = 0.3 + 0.7 * jam_rng_uniform(&rng);
-  return jam_openrun_run(&s, &rng, NULL, NULL, result);
+  return jam_openrun_run(&s, &rng, NULL, NULL, 0, result);
 }
 
 static int run_variants(const struct opts *o, const char *cmdline) {

@@ -7,6 +7,12 @@
 #include "jam_rng.h"
 #include "jam_status.h"
 
+/* The kernel's inputs are validated (jam_cont_check, finite positions), so
+   for the kernel alone gcc may assume no NaN, no signed zeros and no traps:
+   that lets it use min/max instructions for the rules' selects. (Not for
+   the rest of the file: jam_cont_check must still see NaNs.) */
+#pragma GCC push_options
+#pragma GCC optimize("finite-math-only", "no-signed-zeros", "no-trapping-math")
 #define JAM_REAL double
 #define JAM_FN(name) name##_double
 #include "jam_cont_impl.h"
@@ -17,6 +23,7 @@
 #include "jam_cont_impl.h"
 #undef JAM_REAL
 #undef JAM_FN
+#pragma GCC pop_options
 
 struct jam_cont {
   int32_t N;

@@ -25,7 +25,7 @@ static double slope_value(const struct slope *s) {
 }
 
 int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observer observer,
-                    void *arg, jam_openrun_result *res) {
+                    void *arg, int keep_headways, jam_openrun_result *res) {
   jam_open *o;
   int st = jam_open_alloc(&o, sp->L, sp->vmax, sp->inject, sp->forced);
   if (st != JAM_OK)
@@ -113,6 +113,10 @@ int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observ
     res->entered = o->entered;
     res->exited = o->exited;
     res->on_road = o->n;
+  }
+  if (st == JAM_OK && keep_headways) {
+    res->headway_counts = hist;
+    hist = NULL;
   }
   free(hist);
   jam_open_free(o);

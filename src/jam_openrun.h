@@ -40,6 +40,9 @@ typedef struct jam_openrun_result {
   double gap_speed;      /* cells/step of the gap the disturbance leaves */
   int64_t entered, exited, on_road; /* car balance: entered + initial = exited + on_road */
   int64_t initial;
+  int64_t *headway_counts; /* headway_counts[d]: cars that passed `point` at
+                              distance d from the car ahead, d = 0..L; NULL
+                              unless asked for (then owned by the caller) */
 } jam_openrun_result;
 
 /* Per-step observer: called after every step with the road (x_old, v_old
@@ -47,10 +50,11 @@ typedef struct jam_openrun_result {
 typedef int (*jam_openrun_observer)(void *arg, const jam_open *o);
 
 /* jam_openrun_run: build the road of spec, draw the random start (if any)
-   from rng, run it, measure. observer (with arg) sees every step; a
+   from rng, run it, measure. If keep_headways, res->headway_counts is the
+   whole histogram of the headways (L+1 entries, the caller frees it). observer (with arg) sees every step; a
    non-zero return from it stops the run with that status. Returns JAM_OK,
    JAM_EINVAL, JAM_ENOMEM or the observer's status. */
 int jam_openrun_run(const jam_openrun_spec *spec, jam_rng *rng, jam_openrun_observer observer,
-                    void *arg, jam_openrun_result *res);
+                    void *arg, int keep_headways, jam_openrun_result *res);
 
 #endif

@@ -126,7 +126,7 @@ START_TEST(jam_outflow_is_critical) {
   jam_rng rng;
   jam_rng_init(&rng, 1, 0);
   jam_openrun_result r;
-  ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, &r), JAM_OK);
+  ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, 0, &r), JAM_OK);
   ck_assert_int_eq(r.headway_min, 6);
   ck_assert_int_eq(r.headway_max, 6);
   ck_assert_double_eq_tol(r.point_flow, 5.0 / 6, 1e-12);
@@ -155,7 +155,7 @@ START_TEST(boundary_rules_measured) {
     jam_rng rng;
     jam_rng_init(&rng, 1, 0);
     jam_openrun_result r;
-    ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, &r), JAM_OK);
+    ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, 0, &r), JAM_OK);
     ck_assert_double_eq_tol(r.exit_flow, cases[k].flow, 1e-12);
     if (k == 2) {
       ck_assert_double_eq_tol(r.bulk_density, 1.0 / 6, 0.002);
@@ -163,7 +163,7 @@ START_TEST(boundary_rules_measured) {
       s.disturb_at = 1000;
       s.steps = 1100;
       s.measure_from = 950;
-      ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, &r), JAM_OK);
+      ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, 0, &r), JAM_OK);
       ck_assert_double_eq_tol(r.wave_speed, -1, 1e-9);
       ck_assert_double_eq_tol(r.gap_speed, 5, 1e-9);
     }

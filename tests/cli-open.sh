@@ -13,6 +13,10 @@ awk '/^# columns:/ { for (i = 3; i <= NF; i++) c[$i] = i - 2 } !/^#/ {
   if ($c["initial"] + $c["entered"] != $c["exited"] + $c["on_road"]) exit 1 }' m.dat \
   || fail "open: jam outflow headways or car balance: $(cat m.dat)"
 grep -q '^# columns: t car x v$' o.dat || fail "open: .dat columns"
+# the headway distribution of the jam outflow: all at 6 cells
+expect_status 0 "headways" -- open --inject none --forced none --length 100 --jam 50 \
+  --steps 60 --point 75 --measure-from 10 --headways h.dat
+[ "$(grep -v '^#' h.dat)" = "6 42 1" ] || fail "open: headway distribution $(grep -v '^#' h.dat)"
 checks=$((checks + 1))
 
 # --variants: the same bytes on 1 and 3 threads; one critical rule pair.
