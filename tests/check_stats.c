@@ -35,7 +35,7 @@ START_TEST(merge_equals_one_pass) {
   for (int i = 0; i < 100000; i++) {
     double x = 1e9 + jam_rng_uniform(&rng);
     jam_moments_add(&all, x);
-    jam_moments_add(&part[(i * i) % 7], x);
+    jam_moments_add(&part[(int)(((long)i * i) % 7)], x);
   }
   for (int k = 0; k < 7; k++)
     jam_moments_merge(&merged, &part[k]);
