@@ -25,7 +25,7 @@ struct jam_steady {
    STRIDE_MIN to STRIDE (t/8), so that the replay stays a small part of
    short and of long transients alike; Brent's cycle search runs on every
    STRIDE-th configuration once the stride has reached STRIDE. */
-#define STRIDE_MIN 4
+#define STRIDE_MIN 8
 #define STRIDE 64
 
 /* The splitmix64 finalizer mixes the fingerprint terms; inlined here so the

@@ -46,14 +46,14 @@ END_TEST
 
 START_TEST(single_car_settles_at_L_minus_1) {
   /* one car from rest on 10 cells: v(t) = min(t, 9), so C(9) ~ C(10) first:
-     tau = 9; the run checks every 4 steps at first (C(3)/C(4), C(7)/C(8),
-     C(11)/C(12)), so it stops after step 12 and replays to find tau */
+     tau = 9; the run checks every 8 steps at first (C(7)/C(8), C(15)/C(16)),
+     so it stops after step 16 and replays to find tau */
   jam_ring *r = ring_of(10, 1, JAM_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
   jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000);
   ck_assert_int_eq(res.outcome, JAM_SETTLED);
   ck_assert_int_eq(res.tau, 9);
   ck_assert_int_eq(res.period, 1);
-  ck_assert_int_eq(res.steps, 12);
+  ck_assert_int_eq(res.steps, 16);
   ck_assert_int_eq(r->v[0], 9);
   jam_ring_free(r);
 }
