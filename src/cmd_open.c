@@ -417,8 +417,12 @@ static int run_variants(const struct opts *o, const char *cmdline) {
     return JAM_EXIT_FAILURE;
   }
   struct variants w = {o, o->samples};
-  int st = jam_ensemble_run(pairs * o->samples, o->threads, variant_task, &w, res, sizeof *res,
-                            NULL, NULL);
+  int st = jam_ensemble_run_stoppable(pairs * o->samples, o->threads, variant_task, &w, res,
+                                      sizeof *res, NULL, NULL, jam_cli_catch_stop());
+  if (st == JAM_ECANCELED) {
+    free(res);
+    return jam_cli_stopped(CMD);
+  }
   if (st != JAM_OK) {
     free(res);
     jam_cli_error(CMD, "%s", jam_status_string(st));

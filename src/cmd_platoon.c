@@ -258,8 +258,14 @@ static int run_histogram(const struct opts *o, const char *cmdline) {
   int code = JAM_EXIT_FAILURE;
   int64_t *all = NULL, n = 0, brakings = 0, episodes = 0;
   jam_loghist h = {0};
-  int st = jam_ensemble_run(o->replicas, o->threads, replica_task, (void *)&o->spec, res,
-                            sizeof *res, NULL, NULL);
+  jam_platoon_spec spec = o->spec;
+  spec.stop = jam_cli_catch_stop();
+  int st = jam_ensemble_run_stoppable(o->replicas, o->threads, replica_task, &spec, res,
+                                      sizeof *res, NULL, NULL, spec.stop);
+  if (st == JAM_ECANCELED || (spec.stop && *spec.stop)) {
+    code = jam_cli_stopped(CMD);
+    goto out;
+  }
   if (st == JAM_EINVAL) {
     jam_cli_error(CMD, "the platoon wrapped onto itself (the leader reached the last car): "
                        "use a longer --length than %g", o->spec.L);

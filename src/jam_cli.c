@@ -1,8 +1,10 @@
 /* jam_cli.c -- option parsing and messages shared by the jamlab commands. */
+#define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
 #include <errno.h>
 #include <getopt.h>
+#include <signal.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -226,6 +228,28 @@ int jam_cli_close_stdout(const char *cmd) {
     return -1;
   }
   return 0;
+}
+
+/* The signal that stopped the run (0: none). The one mutable static of the
+   program: a signal handler can reach nothing else. */
+static volatile sig_atomic_t stop_signal = 0;
+
+static void on_stop(int sig) { stop_signal = sig; }
+
+const volatile sig_atomic_t *jam_cli_catch_stop(void) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_stop;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  return &stop_signal;
+}
+
+int jam_cli_stopped(const char *cmd) {
+  int sig = stop_signal ? (int)stop_signal : SIGINT;
+  jam_cli_error(cmd, "stopped by %s; no output written", sig == SIGTERM ? "SIGTERM" : "SIGINT");
+  return 128 + sig;
 }
 
 int jam_cli_other_option(const char *cmd, int c, char **argv, void (*usage)(void)) {

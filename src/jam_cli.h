@@ -2,6 +2,7 @@
 #ifndef JAM_CLI_H
 #define JAM_CLI_H
 
+#include <signal.h>
 #include <stdint.h>
 
 #include "jam_update.h"
@@ -65,6 +66,17 @@ int jam_cli_close_stdout(const char *cmd);
    value and anything else an unknown option (both exit status 2, with the
    message). Returns the exit status for the command to return. */
 int jam_cli_other_option(const char *cmd, int c, char **argv, void (*usage)(void));
+
+/* jam_cli_catch_stop: catch SIGINT and SIGTERM for a long run: the handler
+   records the signal and the run stops at its next check. Returns the flag
+   to pass to the library (non-zero once a signal came). The command layer
+   keeps this one flag for the whole process, as signal handlers need. */
+const volatile sig_atomic_t *jam_cli_catch_stop(void);
+
+/* jam_cli_stopped: after a stopped run, print "jamlab <cmd>: stopped by
+   SIG...; no output written" and return the exit status 128 + signal
+   (130 for SIGINT, 143 for SIGTERM). */
+int jam_cli_stopped(const char *cmd);
 
 /* jam_cli_version: print "jamlab <version>" and the copyright line. */
 void jam_cli_version(void);

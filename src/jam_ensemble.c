@@ -20,6 +20,14 @@ int jam_ensemble_threads(int requested) {
 int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
                      void *results, size_t result_size,
                      jam_ensemble_progress progress, void *progress_arg) {
+  return jam_ensemble_run_stoppable(n, threads, fn, ctx, results, result_size, progress,
+                                    progress_arg, NULL);
+}
+
+int jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+                               void *results, size_t result_size,
+                               jam_ensemble_progress progress, void *progress_arg,
+                               const volatile sig_atomic_t *stop) {
   int64_t done = 0, first_failed = n;
   int failed_status = JAM_OK;
   char *slots = results;
@@ -27,7 +35,7 @@ int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
   (void)threads;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int64_t i = 0; i < n; i++) {
-    int status = fn(ctx, i, slots + (size_t)i * result_size);
+    int status = stop && *stop ? JAM_ECANCELED : fn(ctx, i, slots + (size_t)i * result_size);
     int64_t now;
 #pragma omp atomic capture
     now = ++done;
@@ -45,5 +53,7 @@ int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
 #endif
       progress(progress_arg, now, n);
   }
+  if (stop && *stop)
+    return JAM_ECANCELED;
   return failed_status;
 }

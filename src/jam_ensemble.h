@@ -2,6 +2,7 @@
 #ifndef JAM_ENSEMBLE_H
 #define JAM_ENSEMBLE_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -28,5 +29,13 @@ int jam_ensemble_threads(int requested);
 int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
                      void *results, size_t result_size,
                      jam_ensemble_progress progress, void *progress_arg);
+
+/* jam_ensemble_run_stoppable: jam_ensemble_run that starts no further
+   sample once *stop is non-zero (set from a signal handler); returns
+   JAM_ECANCELED then. stop may be NULL. */
+int jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+                               void *results, size_t result_size,
+                               jam_ensemble_progress progress, void *progress_arg,
+                               const volatile sig_atomic_t *stop);
 
 #endif

@@ -198,13 +198,19 @@ int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damag
     }
   struct grid_ctx ctx = {specs, o->samples};
   struct progress prog = {cmd, now_seconds(), 0};
-  int status = jam_ensemble_run((int64_t)np * o->samples, o->threads, grid_task, &ctx, res,
-                                sizeof *res, isatty(STDERR_FILENO) ? show_progress : NULL, &prog);
+  const volatile sig_atomic_t *stop = jam_cli_catch_stop();
+  int status = jam_ensemble_run_stoppable((int64_t)np * o->samples, o->threads, grid_task, &ctx,
+                                          res, sizeof *res,
+                                          isatty(STDERR_FILENO) ? show_progress : NULL, &prog, stop);
   if (status == JAM_OK)
     for (k = 0; k < np; k++)
       jam_measure_summarize(&specs[k], res + (size_t)k * (size_t)o->samples, o->samples, &sum[k]);
   free(specs);
   free(res);
+  if (status == JAM_ECANCELED) {
+    free(sum);
+    return jam_cli_stopped(cmd);
+  }
   if (status != JAM_OK) {
     free(sum);
     jam_cli_error(cmd, "%s", jam_status_string(status));

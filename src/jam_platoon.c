@@ -40,6 +40,10 @@ int jam_platoon_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result
     return res->status = JAM_ENOMEM;
   }
   for (int64_t t = 0; t < s->transient + s->steps && ok; t++) {
+    if ((t & 1023) == 0 && s->stop && *s->stop) {
+      st = JAM_ECANCELED;
+      break;
+    }
     int b = jam_cont_step(c, &ok);
     if (t < s->transient) { /* an episode may run on into the measured steps */
       k.in_episode = b;

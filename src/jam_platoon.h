@@ -2,6 +2,7 @@
 #ifndef JAM_PLATOON_H
 #define JAM_PLATOON_H
 
+#include <signal.h>
 #include <stdint.h>
 
 #include "jam_cont.h"
@@ -19,6 +20,7 @@ typedef struct jam_platoon_spec {
   int64_t transient, steps;
   double eps;
   uint64_t seed;
+  const volatile sig_atomic_t *stop; /* checked every 1024 steps; may be NULL */
 } jam_platoon_spec;
 
 /* The braking record of one replica. tau = the number of steps from the end
@@ -27,7 +29,8 @@ typedef struct jam_platoon_spec {
    run of consecutive steps in which rule 1 lowered its speed. Only
    intervals lying wholly in the measured steps count. */
 typedef struct jam_platoon_result {
-  int status;       /* JAM_OK, JAM_EINVAL (the platoon wrapped onto itself), JAM_ENOMEM */
+  int status;       /* JAM_OK, JAM_EINVAL (the platoon wrapped onto itself), JAM_ENOMEM,
+                       JAM_ECANCELED (*stop was set) */
   int64_t brakings; /* braking steps of the last car, measured steps */
   int64_t episodes; /* braking episodes that started in the measured steps */
   int64_t n;        /* intervals */

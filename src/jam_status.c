@@ -9,6 +9,7 @@ const char *jam_status_string(int s) {
   case JAM_EIO: return "input/output error";
   case JAM_ENONE: return "nothing to act on";
   case JAM_EINVARIANT: return "model invariant broken";
+  case JAM_ECANCELED: return "stopped on request";
   default: return "unknown status";
   }
 }

@@ -10,7 +10,8 @@ enum jam_status {
   JAM_EINVAL = 2,    /* an argument is out of its documented range */
   JAM_EIO = 3,       /* reading or writing a file failed (errno is kept) */
   JAM_ENONE = 4,     /* nothing to act on (e.g. no car fast enough to disturb) */
-  JAM_EINVARIANT = 5 /* a model invariant is broken (a bug, never user input) */
+  JAM_EINVARIANT = 5, /* a model invariant is broken (a bug, never user input) */
+  JAM_ECANCELED = 6   /* stopped on request (a signal) before the end */
 };
 
 /* jam_status_string: a short English description of status code s, never NULL;

@@ -10,7 +10,8 @@ LDADD = src/libjam.a $(CHECK_LIBS) $(LIBS)
 EXTRA_DIST += tests/check_main.h
 
 CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
-	tests/cli-ensemble.sh tests/cli-open.sh tests/cli-platoon.sh
+	tests/cli-ensemble.sh tests/cli-open.sh tests/cli-platoon.sh \
+	tests/cli-signals.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh
 AM_TESTS_ENVIRONMENT = \

@@ -1,0 +1,29 @@
+#!/bin/sh
+# cli-signals.sh -- SIGINT and SIGTERM stop a long ensemble within a second, with no output file.
+. "${srcdir:-.}/tests/cli-lib.sh"
+cd "$tmp" || exit 99
+
+# stop_run SIGNAL WANT -- ARGS: start jamlab ARGS -o out.dat, send SIGNAL after
+# half a second, expect exit status WANT within two seconds and no file.
+stop_run() {
+  sig=$1 want=$2; shift 3
+  checks=$((checks + 1))
+  "$JAMLAB" "$@" -o out.dat 2> err &
+  pid=$!
+  sleep 0.5
+  t0=$(date +%s%N)
+  kill "-$sig" "$pid"
+  wait "$pid"
+  got=$?
+  t1=$(date +%s%N)
+  ms=$(( (t1 - t0) / 1000000 ))
+  [ "$got" -eq "$want" ] || fail "$sig to jamlab $1: exit $got, want $want"
+  [ "$ms" -le 2000 ] || fail "$sig to jamlab $1: took $ms ms to stop"
+  ls | grep -q '^out\.dat' && fail "$sig to jamlab $1: left an output file"
+  grep -q "stopped by SIG$sig; no output written" err || fail "$sig to jamlab $1: no message"
+}
+
+stop_run INT 130 -- platoon --cars 1900 --replicas 64 --transient 100000 --steps 1000000
+stop_run TERM 143 -- transient --length 20000 --density 0.1:0.9:0.1 --samples 100000
+stop_run INT 130 -- open --variants --length 20000 --steps 200000 --samples 100
+finish
