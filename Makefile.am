@@ -1,8 +1,8 @@
 ## Makefile.am -- the one non-recursive Automake file of jamlab.
 ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir)/src
-AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(CHECK_CFLAGS)
-AM_LDFLAGS = $(OPENMP_CFLAGS)
+AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(CHECK_CFLAGS) $(SAN_CFLAGS)
+AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_CFLAGS)
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 

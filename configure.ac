@@ -53,6 +53,18 @@ WARN_CFLAGS="-Wall -Wextra"
 AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
 AC_SUBST([WARN_CFLAGS])
 
+dnl --enable-sanitizers builds with AddressSanitizer and UndefinedBehaviorSanitizer
+dnl (errors are fatal, so a finding fails the test that met it; CI runs the
+dnl suite that way too). The multiversioned kernels are then built plainly.
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with ASan and UBSan (for testing)])],
+  [], [enable_sanitizers=no])
+SAN_CFLAGS=
+AS_IF([test "x$enable_sanitizers" = xyes],
+  [SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"])
+AC_SUBST([SAN_CFLAGS])
+AC_SUBST([enable_sanitizers])
+
 dnl Check is the unit-test framework; the pkg-config module is the supported
 dnl way to find it (AM_PATH_CHECK is deprecated).
 PKG_CHECK_MODULES([CHECK], [check >= 0.9.6])

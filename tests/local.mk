@@ -11,9 +11,10 @@ EXTRA_DIST += tests/check_main.h
 
 CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-ensemble.sh tests/cli-open.sh tests/cli-platoon.sh \
-	tests/cli-signals.sh
+	tests/cli-signals.sh tests/cli-valgrind.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh
 AM_TESTS_ENVIRONMENT = \
 	JAMLAB='$(abs_top_builddir)/jamlab$(EXEEXT)'; export JAMLAB; \
-	srcdir='$(srcdir)'; export srcdir;
+	srcdir='$(srcdir)'; export srcdir; \
+	JAM_SANITIZERS='$(enable_sanitizers)'; export JAM_SANITIZERS;
