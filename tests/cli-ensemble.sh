@@ -26,6 +26,10 @@ grep -q '^# columns: L cars density samples settled tau_t tau_t_err tau_t_sd tau
   || fail "transient: columns line"
 [ "$(grep -vc '^#' t1.dat)" -eq 6 ] || fail "transient: not one row per grid point"
 
+# The header records everything needed to re-run: the same bytes again.
+rerun_from_header t1.dat
+rerun_from_header other.dat
+
 # -o writes the table to a file; nothing on stdout.
 expect_status 0 "transient -o" -- transient -L 50 -r 0.2 -n 5 -o out.dat
 [ -s out.dat ] && [ ! -s out ] || fail "transient -o: file missing or stdout used"

@@ -34,6 +34,16 @@ expect_bad_inputs() {
   done
 }
 
+# rerun_from_header FILE: run the command recorded in FILE's "# command:"
+# line (a table written to standard output) and compare the bytes.
+rerun_from_header() {
+  checks=$((checks + 1))
+  line=$(sed -n 's/^# command: jamlab //p' "$1" | head -n 1)
+  [ -n "$line" ] || { fail "$1: no '# command: jamlab' line"; return; }
+  eval "\"\$JAMLAB\" $line" > "$1.rerun" 2>/dev/null || fail "$1: re-running '$line' failed"
+  cmp -s "$1" "$1.rerun" || fail "$1: re-running its recorded command gives other bytes"
+}
+
 finish() {
   echo "$checks checks, $failures failures"
   [ "$failures" -eq 0 ]

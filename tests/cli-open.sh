@@ -25,6 +25,7 @@ OMP_NUM_THREADS=3 "$JAMLAB" open --variants --length 120 --steps 600 --samples 4
 checks=$((checks + 2))
 cmp -s v1.dat v3.dat || fail "open --variants differs between 1 and 3 threads"
 [ "$(awk '!/^#/ && $NF == 1' v1.dat | wc -l)" -eq 1 ] || fail "open --variants: not one critical pair"
+rerun_from_header v1.dat
 
 expect_bad_inputs <<'EOF_CASES'
 unknown injection|open --inject sideways

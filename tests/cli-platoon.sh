@@ -11,6 +11,7 @@ cmp -s p1.dat p3.dat || fail "platoon differs between 1 and 3 threads"
 grep -q '^# columns: tau_lo tau_hi tau_mid count n_tau pdf$' p1.dat || fail "platoon: columns"
 grep -q '^# fit mle [0-9.]* [0-9.]* ' p1.dat || fail "platoon: no likelihood fit"
 grep -q '^# fit ls_n_tau [0-9.]* ' p1.dat || fail "platoon: no least-squares fit"
+rerun_from_header p1.dat
 # the counts add up to the number of intervals
 total=$(sed -n 's/.*intervals: \([0-9]*\),.*/\1/p' p1.dat)
 sum=$(awk '!/^#/ { s += $4 } END { print s }' p1.dat)
