@@ -74,5 +74,8 @@ dnl build, and 'make figures' says what is missing.
 AC_PATH_PROG([GNUPLOT], [gnuplot])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 
+dnl clang builds the libFuzzer target of 'make fuzz' (optional).
+AC_PATH_PROG([CLANG], [clang])
+
 AC_CONFIG_FILES([Makefile])
 AC_OUTPUT

@@ -121,6 +121,17 @@ typedef int32_t jam_v16 __attribute__((vector_size(64)));
 #define VSEL16(m, a, b) (((a) & (m)) | ((b) & ~(m)))
 #define VMIN16(a, b) VSEL16((a) < (b), a, b)
 
+/* lanes moved down by k (lane j takes lane j+k; lanes past 15 take `fill`):
+   gcc's __builtin_shuffle, or clang's __builtin_shufflevector */
+#if defined(__clang__)
+#define SHIFT_SEQ(k)                                                                      \
+  (k), (k) + 1, (k) + 2, (k) + 3, (k) + 4, (k) + 5, (k) + 6, (k) + 7, (k) + 8, (k) + 9,     \
+      (k) + 10, (k) + 11, (k) + 12, (k) + 13, (k) + 14, (k) + 15
+#define SHIFT16(v, fill, k, sel) __builtin_shufflevector(v, fill, SHIFT_SEQ(k))
+#else
+#define SHIFT16(v, fill, k, sel) __builtin_shuffle(v, fill, sel)
+#endif
+
 /* The cars 2..N-1 of the scan, from the top down, given w_N = m.
    Returns w_2 (or m when N <= 2). */
 JAM_KERNEL
@@ -139,13 +150,13 @@ static int32_t left_scan(int32_t N, int32_t L, int32_t cap, int32_t *restrict x,
     jam_v16 U = X + (vL & (X < vx1));
     jam_v16 W = V + 1;
     jam_v16 B = U + VMIN16(W, vcap) - idx;
-    t = __builtin_shuffle(B, inf, s1);
+    t = SHIFT16(B, inf, 1, s1);
     B = VMIN16(B, t);
-    t = __builtin_shuffle(B, inf, s2);
+    t = SHIFT16(B, inf, 2, s2);
     B = VMIN16(B, t);
-    t = __builtin_shuffle(B, inf, s4);
+    t = SHIFT16(B, inf, 4, s4);
     B = VMIN16(B, t);
-    t = __builtin_shuffle(B, inf, s8);
+    t = SHIFT16(B, inf, 8, s8);
     B = VMIN16(B, t);
     int32_t block_min = B[0];
     t = zero + m;

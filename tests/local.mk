@@ -18,3 +18,20 @@ AM_TESTS_ENVIRONMENT = \
 	JAMLAB='$(abs_top_builddir)/jamlab$(EXEEXT)'; export JAMLAB; \
 	srcdir='$(srcdir)'; export srcdir; \
 	JAM_SANITIZERS='$(enable_sanitizers)'; export JAM_SANITIZERS;
+
+# 'make fuzz': the libFuzzer target of the option-value parsers and the .dat
+# reader (needs clang), run for FUZZ_SECONDS on a copy of the seed corpus.
+FUZZ_SECONDS = 60
+FUZZ_SRCS = $(srcdir)/tests/fuzz_parse.c $(srcdir)/src/jam_cli.c $(srcdir)/src/jam_table.c \
+	$(srcdir)/src/jam_open.c $(srcdir)/src/jam_update.c $(srcdir)/src/jam_ring.c \
+	$(srcdir)/src/jam_rng.c $(srcdir)/src/jam_status.c
+EXTRA_DIST += tests/fuzz_parse.c tests/fuzz-corpus
+CLEANFILES += tests/fuzz_parse
+.PHONY: fuzz
+tests/fuzz_parse: $(FUZZ_SRCS)
+	@if test -z "$(CLANG)"; then echo "make fuzz: clang is missing (apt-get install clang)" >&2; exit 1; fi
+	$(AM_V_GEN)$(MKDIR_P) tests && $(CLANG) -g -O1 -fsanitize=fuzzer,address,undefined \
+	  -I$(top_srcdir)/src -I$(top_builddir) -I$(top_builddir)/src $(FUZZ_SRCS) -lm -o $@
+fuzz: tests/fuzz_parse
+	rm -rf fuzz-corpus && cp -r $(srcdir)/tests/fuzz-corpus fuzz-corpus && chmod -R u+w fuzz-corpus
+	./tests/fuzz_parse -max_total_time=$(FUZZ_SECONDS) -max_len=4096 fuzz-corpus
