@@ -416,9 +416,11 @@ static int run_variants(const struct opts *o, const char *cmdline) {
     jam_cli_error(CMD, "out of memory");
     return JAM_EXIT_FAILURE;
   }
-  struct variants w = {o, o->samples};
+  struct opts run = *o;
+  run.spec.stop = jam_cli_catch_stop();
+  struct variants w = {&run, o->samples};
   int st = jam_ensemble_run_stoppable(pairs * o->samples, o->threads, variant_task, &w, res,
-                                      sizeof *res, NULL, NULL, jam_cli_catch_stop());
+                                      sizeof *res, NULL, NULL, run.spec.stop);
   if (st == JAM_ECANCELED) {
     free(res);
     return jam_cli_stopped(CMD);

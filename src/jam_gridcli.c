@@ -196,9 +196,11 @@ int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damag
       specs[k].L = (int32_t)o->lengths[a];
       specs[k].N = (int32_t)(o->cars ? o->cars[b] : llround(o->densities[b] * o->lengths[a]));
     }
+  const volatile sig_atomic_t *stop = jam_cli_catch_stop();
+  for (k = 0; k < np; k++)
+    specs[k].stop = stop;
   struct grid_ctx ctx = {specs, o->samples};
   struct progress prog = {cmd, now_seconds(), 0};
-  const volatile sig_atomic_t *stop = jam_cli_catch_stop();
   int status = jam_ensemble_run_stoppable((int64_t)np * o->samples, o->threads, grid_task, &ctx,
                                           res, sizeof *res,
                                           isatty(STDERR_FILENO) ? show_progress : NULL, &prog, stop);

@@ -18,6 +18,7 @@ int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_resu
     status = jam_steady_alloc(&det, spec->N, jam_update_pinned(spec->scheme));
   if (status != JAM_OK)
     goto done;
+  jam_steady_set_stop(det, spec->stop);
   jam_rng rng;
   jam_rng_init(&rng, spec->seed, jam_measure_stream(spec->L, spec->N, i));
   jam_ring_random(r, &rng, spec->vinit);

@@ -17,6 +17,7 @@ typedef struct jam_measure_spec {
   int64_t max_steps;         /* cap of each run (transient, then damage) */
   uint64_t seed;
   int damage;                /* 1: disturb the steady state, measure tau_d */
+  const volatile sig_atomic_t *stop; /* a run gives up (JAM_ECANCELED) once set; may be NULL */
 } jam_measure_spec;
 
 /* How the damage run ended. */

@@ -52,6 +52,10 @@ int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observ
   struct slope wave = {0}, gap = {0};
   const int32_t lo = sp->L / 4, hi = 3 * sp->L / 4;
   for (int64_t t = 0; t < sp->steps && st == JAM_OK; t++) {
+    if ((t & 1023) == 0 && sp->stop && *sp->stop) {
+      st = JAM_ECANCELED;
+      break;
+    }
     int32_t e = jam_open_step(o, t == sp->disturb_at ? sp->point : -1);
     if (observer)
       st = observer(arg, o);

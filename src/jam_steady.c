@@ -17,6 +17,7 @@ struct jam_steady {
   int32_t *xc, *vc;            /* checkpoint of jam_steady_run */
   int32_t *xp, *vp;            /* the configuration before, in a replay */
   uint32_t *coef;              /* the random odd words of quick_fp */
+  const volatile sig_atomic_t *stop; /* jam_steady_run gives up when set */
 };
 
 /* jam_steady_run compares configurations only every `stride` steps (the
@@ -187,6 +188,8 @@ int jam_steady_alloc(jam_steady **out, int32_t N, int pinned) {
   *out = s;
   return JAM_OK;
 }
+
+void jam_steady_set_stop(jam_steady *s, const volatile sig_atomic_t *stop) { s->stop = stop; }
 
 void jam_steady_free(jam_steady *s) {
   if (!s)
@@ -415,6 +418,8 @@ int jam_steady_run(jam_ring *r, enum jam_update_scheme sch, int64_t max_steps,
   while (t < max_steps) {
     int64_t stride = t / 8 < STRIDE_MIN ? STRIDE_MIN : t / 8 > STRIDE ? STRIDE : t / 8;
     int64_t tc = t + stride < max_steps ? t + stride : max_steps;
+    if (s->stop && *s->stop)
+      return JAM_ECANCELED;
     for (; t < tc - 1; t++)
       jam_update_step(r, sch);
     quick_fp(s, r, both, fp_prev); /* C(tc-1) */

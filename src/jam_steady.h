@@ -2,6 +2,7 @@
 #ifndef JAM_STEADY_H
 #define JAM_STEADY_H
 
+#include <signal.h>
 #include <stdint.h>
 
 #include "jam_ring.h"
@@ -41,6 +42,10 @@ typedef struct jam_steady jam_steady;
    jam_update_pinned. Stores it in *out (free with jam_steady_free).
    Returns JAM_OK, JAM_EINVAL (N < 1) or JAM_ENOMEM. */
 int jam_steady_alloc(jam_steady **out, int32_t N, int pinned);
+
+/* jam_steady_set_stop: jam_steady_run on s returns JAM_ECANCELED at its
+   next check (within 64 steps) once *stop is non-zero; NULL: never. */
+void jam_steady_set_stop(jam_steady *s, const volatile sig_atomic_t *stop);
 
 /* jam_steady_free: release s; NULL is a no-op. */
 void jam_steady_free(jam_steady *s);
