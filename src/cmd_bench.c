@@ -83,10 +83,8 @@ static int parse(int argc, char **argv, struct opts *o) {
     if (bad)
       return JAM_EXIT_USAGE;
   }
-  if (optind < argc) {
-    jam_cli_error(CMD, "unexpected argument '%s'", argv[optind]);
+  if (jam_cli_no_operands(CMD, argc, argv))
     return JAM_EXIT_USAGE;
-  }
   return -1;
 }
 

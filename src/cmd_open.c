@@ -161,10 +161,8 @@ static int parse(int argc, char **argv, struct opts *o) {
     if (bad)
       return JAM_EXIT_USAGE;
   }
-  if (optind < argc) {
-    jam_cli_error(CMD, "unexpected argument '%s'", argv[optind]);
+  if (jam_cli_no_operands(CMD, argc, argv))
     return JAM_EXIT_USAGE;
-  }
   if (o->have_jam && jam > L) {
     jam_cli_error(CMD, "--jam: %lld cars do not fit on --length %lld", (long long)jam, (long long)L);
     return JAM_EXIT_USAGE;
@@ -270,6 +268,7 @@ static int fail_write(const char *path, jam_dat *a, jam_dat *b) {
 
 static int run_single(const struct opts *o, const char *cmdline) {
   struct drawing d = {.out = stdout};
+  jam_openrun_result r = {0}; /* before any goto out: out frees its histogram */
   jam_dat *text = NULL;
   d.line = malloc((size_t)o->spec.L + 1);
   d.x = malloc(((size_t)o->spec.L + 2) * sizeof *d.x);
@@ -301,7 +300,6 @@ static int run_single(const struct opts *o, const char *cmdline) {
   }
   jam_rng rng;
   jam_rng_init(&rng, o->seed, 0);
-  jam_openrun_result r = {0};
   int st = jam_openrun_run(&o->spec, &rng, draw, &d, o->headways != NULL, &r);
   if (st != JAM_OK) {
     jam_cli_error(CMD, "%s", jam_status_string(st));
@@ -477,19 +475,15 @@ static int run_variants(const struct opts *o, const char *cmdline) {
   return JAM_EXIT_OK;
 }
 
+static int run_any(const void *opts, const char *cmdline) {
+  const struct opts *o = opts;
+  return o->variants ? run_variants(o, cmdline) : run_single(o, cmdline);
+}
+
 static int exec_open(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
-  if (code >= 0)
-    return code;
-  char *cmdline = jam_cli_cmdline(argc, argv);
-  if (!cmdline) {
-    jam_cli_error(CMD, "out of memory");
-    return JAM_EXIT_FAILURE;
-  }
-  code = o.variants ? run_variants(&o, cmdline) : run_single(&o, cmdline);
-  free(cmdline);
-  return code;
+  return code >= 0 ? code : jam_cli_run(CMD, argc, argv, run_any, &o);
 }
 
 const struct jam_cmd jam_cmd_open = {

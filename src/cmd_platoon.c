@@ -146,10 +146,8 @@ static int parse(int argc, char **argv, struct opts *o) {
     if (bad)
       return JAM_EXIT_USAGE;
   }
-  if (optind < argc) {
-    jam_cli_error(CMD, "unexpected argument '%s'", argv[optind]);
+  if (jam_cli_no_operands(CMD, argc, argv))
     return JAM_EXIT_USAGE;
-  }
   o->spec.N = (int32_t)N;
   if (!o->have_L)
     o->spec.L = 40.0 * (double)N;
@@ -588,22 +586,18 @@ out:
   return code;
 }
 
+static int run_any(const void *opts, const char *cmdline) {
+  const struct opts *o = opts;
+  return o->trace    ? run_trace(o, cmdline)
+         : o->chaos  ? run_chaos(o, cmdline)
+         : o->closed ? run_closed(o, cmdline)
+                     : run_histogram(o, cmdline);
+}
+
 static int exec_platoon(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
-  if (code >= 0)
-    return code;
-  char *cmdline = jam_cli_cmdline(argc, argv);
-  if (!cmdline) {
-    jam_cli_error(CMD, "out of memory");
-    return JAM_EXIT_FAILURE;
-  }
-  code = o.trace    ? run_trace(&o, cmdline)
-         : o.chaos  ? run_chaos(&o, cmdline)
-         : o.closed ? run_closed(&o, cmdline)
-                    : run_histogram(&o, cmdline);
-  free(cmdline);
-  return code;
+  return code >= 0 ? code : jam_cli_run(CMD, argc, argv, run_any, &o);
 }
 
 const struct jam_cmd jam_cmd_platoon = {

@@ -156,10 +156,8 @@ static int parse(int argc, char **argv, struct opts *o) {
     if (bad)
       return JAM_EXIT_USAGE;
   }
-  if (optind < argc) {
-    jam_cli_error(CMD, "unexpected argument '%s'", argv[optind]);
+  if (jam_cli_no_operands(CMD, argc, argv))
     return JAM_EXIT_USAGE;
-  }
   if (o->have_cars && o->have_density) {
     jam_cli_error(CMD, "give --cars or --density, not both");
     return JAM_EXIT_USAGE;
@@ -387,19 +385,12 @@ static int run(const struct opts *o, const char *cmdline) {
   return code;
 }
 
+static int run_any(const void *o, const char *cmdline) { return run(o, cmdline); }
+
 static int exec_spacetime(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
-  if (code >= 0)
-    return code;
-  char *cmdline = jam_cli_cmdline(argc, argv);
-  if (!cmdline) {
-    jam_cli_error(CMD, "out of memory");
-    return JAM_EXIT_FAILURE;
-  }
-  code = run(&o, cmdline);
-  free(cmdline);
-  return code;
+  return code >= 0 ? code : jam_cli_run(CMD, argc, argv, run_any, &o);
 }
 
 const struct jam_cmd jam_cmd_spacetime = {

@@ -230,6 +230,26 @@ int jam_cli_close_stdout(const char *cmd) {
   return 0;
 }
 
+int jam_cli_no_operands(const char *cmd, int argc, char **argv) {
+  if (optind < argc) {
+    jam_cli_error(cmd, "unexpected argument '%s'", argv[optind]);
+    return JAM_EXIT_USAGE;
+  }
+  return 0;
+}
+
+int jam_cli_run(const char *cmd, int argc, char **argv, int (*run)(const void *, const char *),
+                const void *opts) {
+  char *cmdline = jam_cli_cmdline(argc, argv);
+  if (!cmdline) {
+    jam_cli_error(cmd, "out of memory");
+    return JAM_EXIT_FAILURE;
+  }
+  int code = run(opts, cmdline);
+  free(cmdline);
+  return code;
+}
+
 /* The signal that stopped the run (0: none). The one mutable static of the
    program: a signal handler can reach nothing else. */
 static volatile sig_atomic_t stop_signal = 0;

@@ -67,6 +67,16 @@ int jam_cli_close_stdout(const char *cmd);
    message). Returns the exit status for the command to return. */
 int jam_cli_other_option(const char *cmd, int c, char **argv, void (*usage)(void));
 
+/* jam_cli_no_operands: after the options, nothing may follow: 0, or the
+   message for the first stray argument and exit status 2. */
+int jam_cli_no_operands(const char *cmd, int argc, char **argv);
+
+/* jam_cli_run: the end of a command's exec: record the command line of
+   argv and call run(opts, cmdline). Returns run's exit status (1 if out of
+   memory). */
+int jam_cli_run(const char *cmd, int argc, char **argv, int (*run)(const void *, const char *),
+                const void *opts);
+
 /* jam_cli_catch_stop: catch SIGINT and SIGTERM for a long run: the handler
    records the signal and the run stops at its next check. Returns the flag
    to pass to the library (non-zero once a signal came). The command layer

@@ -100,10 +100,8 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
     if (bad)
       return JAM_EXIT_USAGE;
   }
-  if (optind < argc) {
-    jam_cli_error(cmd, "unexpected argument '%s'", argv[optind]);
+  if (jam_cli_no_operands(cmd, argc, argv))
     return JAM_EXIT_USAGE;
-  }
   if (cars && densities != default_densities) {
     jam_cli_error(cmd, "give --cars or --density, not both");
     return JAM_EXIT_USAGE;
