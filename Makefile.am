@@ -10,7 +10,7 @@ noinst_LIBRARIES = src/libjam.a
 bin_PROGRAMS = jamlab
 check_PROGRAMS =
 TESTS =
-EXTRA_DIST = README .clang-format data/README m4/README
+EXTRA_DIST = README NEWS .clang-format data/README m4/README
 CLEANFILES =
 BUILT_SOURCES =
 

@@ -45,12 +45,12 @@ FIG_FITS = data/fig03_fit_t.dat data/fig03_fit_d.dat data/fig03_fit_th.dat data/
 FIG_DATA_FILES = $(SPACETIME_FIGS:%=data/%.dat) $(SPACETIME_FIGS:%=data/%.txt) $(FIG_TABLES) $(FIG_FITS)
 FIG_IMAGE_FILES = $(ALL_FIGS:%=figures/%.png) $(ALL_FIGS:%=figures/%.pdf)
 dist_pkgdata_DATA = plots/spacetime.gp plots/render.gp plots/common.gp $(ALL_FIGS:%=plots/%.gp)
-EXTRA_DIST += plots/report.sh plots/robust.sh
+EXTRA_DIST += plots/report.sh plots/robust.sh plots/gallery.sh
 
 .PHONY: figures figures-data
 figures-data: $(FIG_DATA_FILES)
-figures: figures-data $(FIG_IMAGE_FILES) figures/REPORT.md
-	@echo "figures: data in data/, images and REPORT.md in figures/"
+figures: figures-data $(FIG_IMAGE_FILES) figures/REPORT.md figures/index.html
+	@echo "figures: data in data/, images, REPORT.md and the gallery index.html in figures/"
 
 # Space-time diagrams: one run writes the text diagram and the .dat (the .txt rides along).
 data/%.txt: data/%.dat
@@ -158,6 +158,11 @@ $(PLOT_FIGS:%=figures/%.png): figures/%.png: $(srcdir)/plots/%.gp
 figures/REPORT.md: $(srcdir)/plots/report.sh $(FIG_TABLES) $(FIG_FITS) data/fig01.txt
 	$(AM_V_GEN)$(MKDIR_P) figures && \
 	  $(SHELL) $(srcdir)/plots/report.sh data > $@-t && mv -f $@-t $@
+
+# The gallery: every image with its caption and command.
+figures/index.html: $(srcdir)/plots/gallery.sh $(FIG_IMAGE_FILES)
+	$(AM_V_GEN)cd figures && $(SHELL) $(abs_srcdir)/plots/gallery.sh ../data > index.html-t && \
+	  mv -f index.html-t index.html
 
 clean-local: clean-figures
 clean-figures:
