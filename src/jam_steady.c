@@ -336,25 +336,24 @@ static int64_t replay_steady(jam_steady *s, jam_ring *r, enum jam_update_scheme 
   return -1;
 }
 
-/* r is on a cycle (labels pinned) whose period divides q * STRIDE and is a
-   multiple of q (q = the period of the configurations seen every STRIDE
-   steps): the least d = q*g, g a divisor of STRIDE, with C(t+d) = C(t). */
-static int exact_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme sch,
-                        int64_t q, int64_t *period) {
+/* The least d among the candidates unit, then (pow2) 2 unit, 4 unit, ... or
+   (otherwise) 2 unit, 3 unit, ..., below max, with C(t+d) equal to r = C(t)
+   (labels pinned, or up to rotation); max when none is. */
+static int least_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme sch,
+                        int64_t unit, int64_t max, int pow2, int pinned, int64_t *period) {
   jam_ring *a;
   int status = jam_ring_alloc(&a, r->L, r->N, r->vmax);
   if (status != JAM_OK)
     return status;
   jam_ring_copy(a, r);
   keys_of(r, s->snap);
-  int64_t done = 0;
-  *period = q * STRIDE;
-  for (int64_t g = 1; g < STRIDE; g *= 2) {
-    for (; done < q * g; done++)
+  *period = max;
+  for (int64_t d = unit, done = 0; d < max; d = pow2 ? 2 * d : d + unit) {
+    for (; done < d; done++)
       jam_update_step(a, sch);
     keys_of(a, s->cur);
-    if (rotated_by(s->snap, s->cur, s->N, 0)) {
-      *period = q * g;
+    if (pinned ? rotated_by(s->snap, s->cur, s->N, 0) : is_rotation(s->snap, s->cur, s->N, s->fail)) {
+      *period = d;
       break;
     }
   }
@@ -362,28 +361,20 @@ static int exact_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme
   return JAM_OK;
 }
 
+/* r is on a cycle (labels pinned) whose period divides q * STRIDE and is a
+   multiple of q (q = the period of the configurations seen every STRIDE
+   steps): the least d = q*g, g a divisor of STRIDE, with C(t+d) = C(t). */
+static int exact_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme sch,
+                        int64_t q, int64_t *period) {
+  return least_period(s, r, sch, q, q * STRIDE, 1, 1, period);
+}
+
 /* The least d in 1..p with C(t+d) a translation of C(t) in the label-free
    sense, for r = C(t) on a cycle of pinned period p (the parallel scheme:
    its labels may rotate while the configuration repeats sooner). */
 static int free_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme sch, int64_t p,
                        int64_t *period) {
-  jam_ring *a;
-  int status = jam_ring_alloc(&a, r->L, r->N, r->vmax);
-  if (status != JAM_OK)
-    return status;
-  jam_ring_copy(a, r);
-  keys_of(r, s->snap);
-  *period = p;
-  for (int64_t d = 1; d < p; d++) {
-    jam_update_step(a, sch);
-    keys_of(a, s->cur);
-    if (is_rotation(s->snap, s->cur, s->N, s->fail)) {
-      *period = d;
-      break;
-    }
-  }
-  jam_ring_free(a);
-  return JAM_OK;
+  return least_period(s, r, sch, 1, p, 0, 0, period);
 }
 
 /* The first t with C(t+1) ~ C(t), by the step-by-step detector from C(0)
