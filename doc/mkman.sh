@@ -1,0 +1,46 @@
+#!/bin/sh
+# mkman.sh -- write the jamlab(1) man page from the program's own --help texts.
+# Usage: sh mkman.sh JAMLAB > jamlab.1 (so the page and the program never disagree).
+set -eu
+j=$1
+ver=$("$j" --version | head -n 1 | sed 's/^jamlab //')
+# roff-escape a help text: backslashes, leading dots and quotes, hyphens of options
+esc() { sed -e 's/\\/\\e/g' -e 's/^\./\\\&./' -e "s/^'/\\\\\&'/" -e 's/-/\\-/g'; }
+cat <<EOF2
+.TH JAMLAB 1 "" "jamlab $ver" "User Commands"
+.SH NAME
+jamlab \- deterministic traffic-jam models (Nagel and Herrmann, 1993)
+.SH SYNOPSIS
+.B jamlab
+.I COMMAND
+[\fIOPTION\fR]...
+.SH DESCRIPTION
+jamlab reproduces and extends K. Nagel and H. J. Herrmann, "Deterministic
+models for traffic jams" (1993): the integer road on a ring and on an open
+road, and the continuous model behind a slow leader. Every table it writes is
+a whitespace-separated .dat file whose header records the program, the full
+command line, the seed and every parameter. The same command and seed print
+the same bytes for any number of threads.
+.PP
+Exit status: 0 on success, 1 on a run-time failure (such as an output file
+that cannot be written; no partial file is left), 2 on bad usage (with a
+one-line reason), 130 or 143 when stopped by SIGINT or SIGTERM.
+.SH COMMANDS
+.nf
+EOF2
+"$j" --help | sed -n '/^Commands:/,/^$/p' | sed 1d | esc
+echo ".fi"
+for c in $("$j" --help | sed -n '/^Commands:/,/^$/p' | sed 1d | awk 'NF { print $1 }'); do
+  echo ".SH \"JAMLAB $(echo "$c" | tr a-z A-Z)\""
+  echo ".nf"
+  "$j" "$c" --help | esc
+  echo ".fi"
+done
+cat <<EOF2
+.SH FILES
+The gnuplot scripts of the figures are installed in the package data
+directory (for example /usr/local/share/jamlab).
+.SH "SEE ALSO"
+The README and the reproduction report (figures/REPORT.md, made by
+\fBmake figures\fR in the source tree).
+EOF2
