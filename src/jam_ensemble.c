@@ -3,6 +3,9 @@
 
 #ifdef _OPENMP
 #include <omp.h>
+#define JAM_OMP(directive) _Pragma(#directive)
+#else
+#define JAM_OMP(directive) /* a serial build: no pragma, no warning */
 #endif
 
 #include "jam_ensemble.h"
@@ -33,14 +36,14 @@ int jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void 
   char *slots = results;
   threads = jam_ensemble_threads(threads);
   (void)threads;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  JAM_OMP(omp parallel for schedule(dynamic, 1) num_threads(threads))
   for (int64_t i = 0; i < n; i++) {
     int status = stop && *stop ? JAM_ECANCELED : fn(ctx, i, slots + (size_t)i * result_size);
     int64_t now;
-#pragma omp atomic capture
+    JAM_OMP(omp atomic capture)
     now = ++done;
     if (status != JAM_OK) {
-#pragma omp critical(jam_ensemble_failure)
+      JAM_OMP(omp critical(jam_ensemble_failure))
       if (i < first_failed) {
         first_failed = i;
         failed_status = status;
