@@ -82,12 +82,14 @@ int jam_steady_onset(jam_steady *s, const jam_ring *shape,
    steps have been made. s must be a detector for r's N and the scheme's
    pinning. On return r holds the last configuration simulated (C(tau+1)
    when settled) and *res the outcome. For a cycle the onset tau is found by
-   replaying from C(0), which s keeps. Configurations are compared every 16
-   steps and the exact step is found by replaying from a checkpoint, so
-   detection adds little to plain stepping; a steady state is found whenever
+   replaying from C(0), which s keeps. Configurations are compared every 8
+   to 64 steps (the stride grows with t) with a cheap fingerprint that tests
+   the translations by 0 and by 1 car; the exact step is found by replaying
+   from a checkpoint and confirmed exactly, and any other repetition is left
+   to Brent's method (then resolved exactly). A steady state is found whenever
    tau <= max_steps - 1, a cycle only once Brent's method has caught it within
    the cap (otherwise the run is censored). Returns JAM_OK, JAM_EINVAL (s made
-   for another N) or JAM_ENOMEM. */
+   for another N), JAM_ENOMEM, or JAM_ECANCELED (see jam_steady_set_stop). */
 int jam_steady_run(jam_ring *r, enum jam_update_scheme sch, int64_t max_steps,
                    jam_steady *s, jam_steady_result *res);
 
