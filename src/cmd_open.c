@@ -266,6 +266,42 @@ static int fail_write(const char *path, jam_dat *a, jam_dat *b) {
   return JAM_EXIT_FAILURE;
 }
 
+/* The body of a table file: the measurements, or the headway distribution. */
+static void result_table(jam_dat *t, const struct opts *o, const jam_openrun_result *r) {
+  (void)o;
+  jam_dat_columns(t, RESULT_COLUMNS);
+  result_row(t, r);
+}
+
+static void headway_table(jam_dat *h, const struct opts *o, const jam_openrun_result *r) {
+  jam_dat_printf(h, "# headway: cells from a car passing cell %d to the car ahead, over the "
+                    "measured steps; %lld cars\n", o->spec.point, (long long)r->headways);
+  jam_dat_columns(h, "headway count fraction");
+  for (int32_t k = 0; k <= o->spec.L; k++)
+    if (r->headway_counts[k])
+      jam_dat_printf(h, "%d %lld %.6g\n", k, (long long)r->headway_counts[k],
+                     (double)r->headway_counts[k] / (double)r->headways);
+}
+
+/* Write one table file (header, then body()); on failure say why and
+   leave no file. Returns 0 or -1. */
+static int write_table(const struct opts *o, const char *cmdline, const char *path,
+                       void (*body)(jam_dat *, const struct opts *, const jam_openrun_result *),
+                       const jam_openrun_result *r) {
+  jam_dat *t;
+  if (jam_dat_open(&t, path) != JAM_OK) {
+    fail_write(path, NULL, NULL);
+    return -1;
+  }
+  header(t, o, cmdline);
+  body(t, o, r);
+  if (jam_dat_close(t) != JAM_OK) {
+    fail_write(path, NULL, NULL);
+    return -1;
+  }
+  return 0;
+}
+
 static int run_single(const struct opts *o, const char *cmdline) {
   struct drawing d = {.out = stdout};
   jam_openrun_result r = {0}; /* before any goto out: out frees its histogram */
@@ -333,42 +369,10 @@ static int run_single(const struct opts *o, const char *cmdline) {
       goto out;
     }
   }
-  if (o->output) {
-    jam_dat *t;
-    if (jam_dat_open(&t, o->output) != JAM_OK) {
-      code = fail_write(o->output, text, NULL);
-      text = NULL;
-      goto out;
-    }
-    header(t, o, cmdline);
-    jam_dat_columns(t, RESULT_COLUMNS);
-    result_row(t, &r);
-    if (jam_dat_close(t) != JAM_OK) {
-      code = fail_write(o->output, text, NULL);
-      text = NULL;
-      goto out;
-    }
-  }
-  if (o->headways) {
-    jam_dat *h;
-    if (jam_dat_open(&h, o->headways) != JAM_OK) {
-      code = fail_write(o->headways, text, NULL);
-      text = NULL;
-      goto out;
-    }
-    header(h, o, cmdline);
-    jam_dat_printf(h, "# headway: cells from a car passing cell %d to the car ahead, over the "
-                      "measured steps; %lld cars\n", o->spec.point, (long long)r.headways);
-    jam_dat_columns(h, "headway count fraction");
-    for (int32_t k = 0; k <= o->spec.L; k++)
-      if (r.headway_counts[k])
-        jam_dat_printf(h, "%d %lld %.6g\n", k, (long long)r.headway_counts[k],
-                       (double)r.headway_counts[k] / (double)r.headways);
-    if (jam_dat_close(h) != JAM_OK) {
-      code = fail_write(o->headways, text, NULL);
-      text = NULL;
-      goto out;
-    }
+  if ((o->output && write_table(o, cmdline, o->output, result_table, &r)) ||
+      (o->headways && write_table(o, cmdline, o->headways, headway_table, &r))) {
+    code = JAM_EXIT_FAILURE; /* write_table said why */
+    goto out;
   }
   if (text && jam_dat_close(text) != JAM_OK) {
     text = NULL;

@@ -123,16 +123,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       o->have_density = 1;
       break;
     case O_VMAX: bad = jam_cli_vmax(CMD, "--vmax", optarg, &o->vmax); break;
-    case O_INIT:
-      if (strcmp(optarg, "ring") == 0)
-        o->vinit = JAM_VINIT_RING;
-      else if (strcmp(optarg, "vmax") == 0)
-        o->vinit = JAM_VINIT_VMAX;
-      else {
-        jam_cli_error(CMD, "--init-speed: '%s' is neither 'ring' nor 'vmax'", optarg);
-        bad = -1;
-      }
-      break;
+    case O_INIT: bad = jam_cli_vinit(CMD, "--init-speed", optarg, &o->vinit); break;
     case 't':
       bad = jam_cli_int(CMD, "--steps", optarg, 1, MAX_STEPS, &o->steps);
       o->have_steps = 1;

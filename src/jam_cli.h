@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <stdint.h>
 
+#include "jam_ring.h"
 #include "jam_update.h"
 
 /* These helpers belong to the command layer: they print the one-line
@@ -42,6 +43,10 @@ int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
 #define JAM_CLI_LIST_MAX 100000
 int jam_cli_list(const char *cmd, const char *opt, const char *arg, double lo, int lo_open,
                  double hi, int integer, double **out, int *n);
+
+/* jam_cli_vinit: parse an initial-speed choice: "ring" (0..L-1, the
+   paper's) or "vmax" (0..vmax). */
+int jam_cli_vinit(const char *cmd, const char *opt, const char *arg, enum jam_ring_vinit *out);
 
 /* jam_cli_vmax: parse "inf" (no limit, JAM_VMAX_INF) or an integer >= 1. */
 int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,

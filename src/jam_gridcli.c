@@ -76,16 +76,7 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
     case O_MAX:
       bad = jam_cli_int(cmd, "--max-steps", optarg, 1, INT64_C(1) << 40, &o->base.max_steps);
       break;
-    case O_INIT:
-      if (strcmp(optarg, "ring") == 0)
-        o->base.vinit = JAM_VINIT_RING;
-      else if (strcmp(optarg, "vmax") == 0)
-        o->base.vinit = JAM_VINIT_VMAX;
-      else {
-        jam_cli_error(cmd, "--init-speed: '%s' is neither 'ring' nor 'vmax'", optarg);
-        bad = -1;
-      }
-      break;
+    case O_INIT: bad = jam_cli_vinit(cmd, "--init-speed", optarg, &o->base.vinit); break;
     case 'j':
       bad = jam_cli_int(cmd, "--threads", optarg, 1, 4096, &n);
       o->threads = (int)n;
