@@ -24,11 +24,29 @@ jamlab.1: jamlab$(EXEEXT) $(srcdir)/doc/mkman.sh
 	$(AM_V_GEN)$(SHELL) $(srcdir)/doc/mkman.sh ./jamlab$(EXEEXT) > $@-t && mv -f $@-t $@
 
 # After 'make install': the installed program runs, with its page and scripts.
+# After 'make install': the installed program runs, with its page and
+# scripts, and makes a figure on its own (then every figure at smoke scale).
 installcheck-local:
-	$(DESTDIR)$(bindir)/jamlab$(EXEEXT) --version | grep -q '^jamlab $(PACKAGE_VERSION)$$'
-	$(DESTDIR)$(bindir)/jamlab$(EXEEXT) spacetime --steps 3 > /dev/null
-	test -s $(DESTDIR)$(man1dir)/jamlab.1
-	test -s $(DESTDIR)$(pkgdatadir)/spacetime.gp
+	@bin="$(DESTDIR)$(bindir)/jamlab$(EXEEXT)"; case $$bin in /*) ;; *) bin=`pwd`/$$bin;; esac; \
+	set -e; \
+	"$$bin" --version | grep -q '^jamlab $(PACKAGE_VERSION)$$'; \
+	test -s "$(DESTDIR)$(man1dir)/jamlab.1"; \
+	for f in $(PLOT_GP_FILES); do test -s "$(DESTDIR)$(pkgdatadir)/$${f#plots/}"; done; \
+	rm -rf installcheck-fig; mkdir installcheck-fig; \
+	(cd installcheck-fig && "$$bin" figure 01 && test -s fig01.dat && test -s fig01.txt && \
+	  grep -q '^# scale: default$$' fig01.gp); \
+	if test -n "$(GNUPLOT)"; then \
+	  (cd installcheck-fig && $(GNUPLOT) fig01.gp && test -s fig01.png && test -s fig01.pdf); fi; \
+	"$$bin" figure all --scale smoke --outdir installcheck-fig/smoke; \
+	test `ls installcheck-fig/smoke/*.gp | wc -l` -eq $(words $(ALL_FIGS)); \
+	rm -rf installcheck-fig; \
+	echo "installcheck: the installed jamlab made fig01 and every smoke figure"
+
+# The gnuplot scripts: installed, and embedded in the program (src/local.mk).
+PLOT_GP_FILES = plots/common.gp plots/render.gp plots/spacetime.gp \
+	plots/fig01.gp plots/fig02.gp plots/fig03.gp plots/fig04.gp plots/fig05.gp plots/fig06.gp \
+	plots/fig07.gp plots/fig08.gp plots/fig09.gp plots/fig10.gp plots/fig11.gp plots/fig12.gp \
+	plots/fss.gp plots/left5.gp plots/flow.gp plots/chaos.gp plots/robust.gp
 
 include src/local.mk
 include tests/local.mk

@@ -1,6 +1,7 @@
 # fig02.gp -- Fig. 2 of Nagel and Herrmann (1993): left circular update, rho = 0.3, vmax = L = 70.
-# Called by 'make figures' with datafile, outbase and scriptdir set.
-if (!exists("datafile")) datafile = "data/fig02.dat"
+# Set datadir (default "data/") or datafile, outbase and scriptdir to override.
+if (!exists("datadir")) datadir = "data/"
+if (!exists("datafile")) datafile = datadir . "fig02.dat"
 if (!exists("outbase")) outbase = "fig02"
 if (!exists("scriptdir")) scriptdir = ""
 L = 70

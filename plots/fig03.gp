@@ -2,7 +2,7 @@
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "fig03"
 f = datadir . "fig03.dat"
-sizes = "100 200 400 800 1600"
+sizes = sizesof(f)
 bt = fitval(datadir . "fig03_fit_t.dat", 3)
 bte = fitval(datadir . "fig03_fit_t.dat", 4)
 bd = fitval(datadir . "fig03_fit_d.dat", 3)
@@ -11,12 +11,12 @@ set logscale xy
 set xlabel "density rho = N/L"
 set xrange [0.015:1]
 width = 1300; height = 600
-plotcmd = "set multiplot layout 1,2 title 'Fig. 3: parallel update, v_{max} = inf (jamlab, 2000 samples per point)';" . \
+plotcmd = "set multiplot layout 1,2 title 'Fig. 3: parallel update, v_{max} = inf (jamlab, " . param(f, 'samples') . " samples per point)';" . \
   "set ylabel 'transient time tau_t (steps)';" . \
-  sprintf("set title sprintf('fit at L = 25600, rho <= 0.2: tau_t ∝ rho^{%%.3f +- %%.3f}', %g, %g);", bt, bte) . \
+  sprintf("set title sprintf('fit at L = %d, rho <= 0.2: tau_t ∝ rho^{%%.3f +- %%.3f}', %g, %g);", fitval(datadir . "fig03_fit_t.dat", 1), bt, bte) . \
   "plot for [L in sizes] f using 3:(column(1) == L + 0 ? column(6) : NaN):(column(7)) with yerrorlines title 'L = '.L, 3 * x**-1 with lines dt 2 lc 'black' title 'paper: ∝ 1/rho';" . \
   "set ylabel 'damage time tau_d (steps)';" . \
-  sprintf("set title sprintf('fit at L = 25600, rho <= 0.2: tau_d ∝ rho^{%%.3f +- %%.3f}', %g, %g);", bd, bde) . \
+  sprintf("set title sprintf('fit at L = %d, rho <= 0.2: tau_d ∝ rho^{%%.3f +- %%.3f}', %g, %g);", fitval(datadir . "fig03_fit_d.dat", 1), bd, bde) . \
   "plot for [L in sizes] f using 3:(column(1) == L + 0 ? column(9) : NaN):(column(10)) with yerrorlines title 'L = '.L, 1 * x**-1 with lines dt 2 lc 'black' title 'paper: ∝ 1/rho';" . \
   "unset multiplot"
 load scriptdir . "render.gp"

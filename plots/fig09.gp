@@ -1,6 +1,7 @@
 # fig09.gp -- Fig. 9 of Nagel and Herrmann (1993), jamlab open: as Fig. 8 with forced acceleration of the leftmost car, and a disturbance.
-# Called by 'make figures' with datafile, outbase and scriptdir set.
-if (!exists("datafile")) datafile = "data/fig09.dat"
+# Set datadir (default "data/") or datafile, outbase and scriptdir to override.
+if (!exists("datadir")) datadir = "data/"
+if (!exists("datafile")) datafile = datadir . "fig09.dat"
 if (!exists("outbase")) outbase = "fig09"
 if (!exists("scriptdir")) scriptdir = ""
 L = 100

@@ -5,7 +5,7 @@ set xlabel "density rho = N/L"
 set ylabel "flow j = rho <v> (cars per cell and step)"
 set key top right
 set yrange [0:1.05]
-set title "Steady-state throughput, L = 1000, 50 samples per point (paper: j = min(v_{max} rho, 1 - rho), maximum at rho_c = 1/(v_{max}+1))"
+set title "Steady-state throughput, L = ".word(sizesof(datadir."flow_p5.dat"), 1).", ".param(datadir."flow_p5.dat", "samples")." samples per point (paper: j = min(v_{max} rho, 1 - rho), maximum at rho_c = 1/(v_{max}+1))"
 set arrow 1 from 1.0/6, graph 0 to 1.0/6, graph 1 nohead dt 3 lc 'gray'
 plotcmd = "plot datadir.'flow_p5.dat' using 3:5 with points pt 7 ps 0.8 title 'parallel, v_{max} = 5', " . \
   "datadir.'flow_r5.dat' using 3:5 with points pt 6 ps 1.2 title 'right circular, v_{max} = 5', " . \

@@ -1,5 +1,5 @@
 # spacetime.gp -- draw a jamlab space-time .dat (columns t car x v) as PNG and PDF, time downward.
-# Set before loading: datafile, outbase; optional: L (cells), plottitle.
+# Set before loading: datafile, outbase; optional: L (cells), plottitle, scale.
 # Each car is a square at its cell at the start of step t, coloured by the
 # speed it takes in that step (speeds above 9, the text diagram's "*", share
 # the top colour); time runs downward as in the paper.
@@ -31,6 +31,7 @@ set style fill solid 1.0 noborder
 unset key
 set tics out nomirror
 plotcmd = "plot datafile using 3:1:(0.5):(0.5):4 with boxxyerror lc palette"
+if (exists("scale")) set label 1001 "jamlab ".scale." scale" at screen 0.995, 0.012 right font ",8" noenhanced tc "#555555"
 set terminal pngcairo size width, height font ",10"
 set output outbase . ".png"
 eval plotcmd

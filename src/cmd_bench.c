@@ -65,8 +65,7 @@ static int parse(int argc, char **argv, struct opts *o) {
   *o = (struct opts){.reps = 5, .seconds = 0.3, .seed = 1};
   int c;
   int64_t n;
-  opterr = 0;
-  optind = 1;
+  jam_cli_getopt_reset();
   while ((c = getopt_long(argc, argv, ":r:j:s:o:hV", longopts, NULL)) != -1) {
     int bad = 0;
     switch (c) {

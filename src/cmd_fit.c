@@ -56,8 +56,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       {NULL, 0, NULL, 0}};
   *o = (struct opts){.xmin = -HUGE_VAL, .xmax = HUGE_VAL};
   int c;
-  opterr = 0;
-  optind = 1;
+  jam_cli_getopt_reset();
   while ((c = getopt_long(argc, argv, ":x:y:e:g:w:o:hV", longopts, NULL)) != -1) {
     int bad = 0;
     switch (c) {

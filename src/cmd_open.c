@@ -98,8 +98,7 @@ static int parse(int argc, char **argv, struct opts *o) {
   o->spec = (jam_openrun_spec){.inject = JAM_INJECT_OUTSIDE, .forced = JAM_FORCED_LEFTMOST,
                                .init = JAM_OPENRUN_JAM, .density = 0.5};
   int c, have_point = 0;
-  opterr = 0;
-  optind = 1;
+  jam_cli_getopt_reset();
   while ((c = getopt_long(argc, argv, ":L:r:t:s:o:n:j:hV", longopts, NULL)) != -1) {
     int bad = 0;
     switch (c) {

@@ -19,6 +19,7 @@
 #include "jam_status.h"
 
 #define CMD "platoon"
+#define JAM_PLATOON_SCAN_MAX 64
 
 struct opts {
   jam_platoon_spec spec;
@@ -27,7 +28,48 @@ struct opts {
   double fit_min, fit_max;
   int threads;
   const char *output, *trace, *chaos, *closed;
+  int nscan; /* --scan: the runs, in the order given */
+  struct scan_run {
+    int param; /* index into scan_names */
+    double value;
+  } scan[JAM_PLATOON_SCAN_MAX];
 };
+
+/* The parameters --scan can vary, and where each lives. */
+static const char *const scan_names[] = {"alpha", "beta", "gamma", "vmax", "v-lead"};
+#define NSCAN_NAMES (int)(sizeof scan_names / sizeof scan_names[0])
+
+static double *scan_param(jam_cont_params *p, int k) {
+  double *where[] = {&p->alpha, &p->beta, &p->gamma, &p->vmax, &p->v_lead};
+  return where[k];
+}
+
+/* Parse one --scan NAME=V1,V2,... into o->scan; 0 or exit status 2. */
+static int parse_scan(struct opts *o, const char *arg) {
+  const char *eq = strchr(arg, '=');
+  int k = 0;
+  while (eq && k < NSCAN_NAMES &&
+         !(strlen(scan_names[k]) == (size_t)(eq - arg) && strncmp(arg, scan_names[k], (size_t)(eq - arg)) == 0))
+    k++;
+  if (!eq || k == NSCAN_NAMES) {
+    jam_cli_error(CMD, "--scan: '%s' is not NAME=VALUES with NAME one of alpha, beta, gamma, "
+                       "vmax, v-lead", arg);
+    return JAM_EXIT_USAGE;
+  }
+  double *v;
+  int n;
+  if (jam_cli_list(CMD, "--scan", eq + 1, 0, 1, 1e6, 0, &v, &n))
+    return JAM_EXIT_USAGE;
+  if (o->nscan + n > JAM_PLATOON_SCAN_MAX) {
+    jam_cli_error(CMD, "--scan: more than %d runs in all", JAM_PLATOON_SCAN_MAX);
+    free(v);
+    return JAM_EXIT_USAGE;
+  }
+  for (int i = 0; i < n; i++)
+    o->scan[o->nscan++] = (struct scan_run){k, v[i]};
+  free(v);
+  return 0;
+}
 
 static void usage(void) {
   printf(
@@ -61,6 +103,10 @@ static void usage(void) {
       "      --trace-every=K    (default 1)\n"
       "      --chaos=FILE       instead: the distance between runs in float and double,\n"
       "                         and on L and L + D, against time, with growth rates\n"
+      "      --scan=NAME=LIST   instead: one histogram run per value of LIST for the\n"
+      "                         parameter NAME (alpha, beta, gamma, vmax, v-lead), the\n"
+      "                         others as given; repeatable; one row per run (the\n"
+      "                         robustness table): fitted exponents and counts\n"
       "      --closed=FILE      instead: a closed ring without a slow leader (the leader\n"
       "                         follows the rules too), cars evenly spaced at rest\n"
       "                         (shifted by --perturb): the spread of the speeds\n"
@@ -71,7 +117,7 @@ static void usage(void) {
 
 static int parse(int argc, char **argv, struct opts *o) {
   enum { O_DL = 256, O_ALPHA, O_BETA, O_GAMMA, O_VMAX, O_VLEAD, O_PREC, O_TRANS, O_PERT, O_PD,
-         O_FMIN, O_FMAX, O_XMAX, O_BOOT, O_TRACE, O_TEVERY, O_CHAOS, O_CLOSED };
+         O_FMIN, O_FMAX, O_XMAX, O_BOOT, O_TRACE, O_TEVERY, O_CHAOS, O_CLOSED, O_SCAN };
   static const struct option longopts[] = {
       {"cars", required_argument, NULL, 'N'},         {"length", required_argument, NULL, 'L'},
       {"delta-length", required_argument, NULL, O_DL}, {"alpha", required_argument, NULL, O_ALPHA},
@@ -86,6 +132,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       {"output", required_argument, NULL, 'o'},       {"trace", required_argument, NULL, O_TRACE},
       {"trace-every", required_argument, NULL, O_TEVERY},
       {"chaos", required_argument, NULL, O_CHAOS},    {"closed", required_argument, NULL, O_CLOSED},
+      {"scan", required_argument, NULL, O_SCAN},
       {"help", no_argument, NULL, 'h'},
       {"version", no_argument, NULL, 'V'},            {NULL, 0, NULL, 0}};
   int64_t N = 190, n;
@@ -96,8 +143,7 @@ static int parse(int argc, char **argv, struct opts *o) {
   jam_cont_params *p = &o->spec.p;
   const double big = 1e12;
   int c;
-  opterr = 0;
-  optind = 1;
+  jam_cli_getopt_reset();
   while ((c = getopt_long(argc, argv, ":N:L:t:R:s:j:o:hV", longopts, NULL)) != -1) {
     int bad = 0;
     switch (c) {
@@ -141,6 +187,7 @@ static int parse(int argc, char **argv, struct opts *o) {
     case O_TEVERY: bad = jam_cli_int(CMD, "--trace-every", optarg, 1, INT64_C(1) << 40, &o->trace_every); break;
     case O_CHAOS: o->chaos = optarg; break;
     case O_CLOSED: o->closed = optarg; break;
+    case O_SCAN: bad = parse_scan(o, optarg); break;
     default: return jam_cli_other_option(CMD, c, argv, usage);
     }
     if (bad)
@@ -152,27 +199,38 @@ static int parse(int argc, char **argv, struct opts *o) {
   if (!o->have_L)
     o->spec.L = 40.0 * (double)N;
   const char *why;
-  if (jam_cont_check(p, &why) != JAM_OK) {
-    jam_cli_error(CMD, "parameters: %s (alpha %g, beta %g, gamma %g, vmax %g, v-lead %g)", why,
-                  p->alpha, p->beta, p->gamma, p->vmax, p->v_lead);
-    return JAM_EXIT_USAGE;
+  for (int k = -1; k < o->nscan; k++) { /* the parameters as given, and each scanned run */
+    jam_cont_params q = *p;
+    if (k >= 0)
+      *scan_param(&q, o->scan[k].param) = o->scan[k].value;
+    if (jam_cont_check(&q, &why) != JAM_OK) {
+      jam_cli_error(CMD, "parameters%s: %s (alpha %g, beta %g, gamma %g, vmax %g, v-lead %g)",
+                    k >= 0 ? " of a --scan run" : "", why, q.alpha, q.beta, q.gamma, q.vmax,
+                    q.v_lead);
+      return JAM_EXIT_USAGE;
+    }
   }
-  double need = o->closed ? N + 1 : jam_platoon_min_length(&o->spec);
-  if (o->spec.L < need) {
-    jam_cli_error(CMD, "--length: a ring of %g cannot hold %d cars at cruising speed with the "
-                       "leader clear of the last car (need more than %g)",
-                  o->spec.L, o->spec.N, need);
-    return JAM_EXIT_USAGE;
+  for (int k = -1; k < o->nscan; k++) {
+    jam_platoon_spec s = o->spec;
+    if (k >= 0)
+      *scan_param(&s.p, o->scan[k].param) = o->scan[k].value;
+    double need = o->closed ? N + 1 : jam_platoon_min_length(&s);
+    if (s.L < need) {
+      jam_cli_error(CMD, "--length: a ring of %g cannot hold %d cars at cruising speed with "
+                         "the leader clear of the last car (need more than %g%s)",
+                    s.L, s.N, need, k >= 0 ? " for a --scan run" : "");
+      return JAM_EXIT_USAGE;
+    }
   }
   if (o->fit_min >= o->fit_max) {
     jam_cli_error(CMD, "--fit-min %g must be below --fit-max %g", o->fit_min, o->fit_max);
     return JAM_EXIT_USAGE;
   }
-  if (!!o->trace + !!o->chaos + !!o->closed > 1) {
-    jam_cli_error(CMD, "give one of --trace, --chaos and --closed");
+  if (!!o->trace + !!o->chaos + !!o->closed + !!o->nscan > 1) {
+    jam_cli_error(CMD, "give one of --scan, --trace, --chaos and --closed");
     return JAM_EXIT_USAGE;
   }
-  if ((double)N * (double)(o->spec.transient + o->spec.steps) * (double)o->replicas > 1e15) {
+  if ((double)N * (double)(o->spec.transient + o->spec.steps) * (double)o->replicas * (o->nscan ? o->nscan : 1) > 1e15) {
     jam_cli_error(CMD, "--replicas: %lld x %lld steps x %lld cars is more than 10^15 car-updates",
                   (long long)o->replicas, (long long)(o->spec.transient + o->spec.steps),
                   (long long)N);
@@ -247,16 +305,28 @@ static jam_powerfit hist_fit(const jam_loghist *h, double lo, double hi, int per
   return f;
 }
 
-static int run_histogram(const struct opts *o, const char *cmdline) {
+/* One histogram run: the merged intervals, their log bins and the fits. */
+struct hist {
+  int64_t n, brakings, episodes;
+  jam_loghist h;
+  jam_powerfit ls, lsb;
+  jam_plfit ml;
+};
+
+static void hist_free(struct hist *r) { jam_loghist_free(&r->h); }
+
+/* Run the replicas of spec and fill *r; returns the exit status (0 on
+   success; the messages are printed here). */
+static int hist_compute(const struct opts *o, const jam_platoon_spec *base, struct hist *r) {
+  *r = (struct hist){.ml = {0, 0, NAN, NAN, NAN, NAN}};
   jam_platoon_result *res = calloc((size_t)o->replicas, sizeof *res);
   if (!res) {
     jam_cli_error(CMD, "out of memory");
     return JAM_EXIT_FAILURE;
   }
   int code = JAM_EXIT_FAILURE;
-  int64_t *all = NULL, n = 0, brakings = 0, episodes = 0;
-  jam_loghist h = {0};
-  jam_platoon_spec spec = o->spec;
+  int64_t *all = NULL, n = 0;
+  jam_platoon_spec spec = *base;
   spec.stop = jam_cli_catch_stop();
   int st = jam_ensemble_run_stoppable(o->replicas, o->threads, replica_task, &spec, res,
                                       sizeof *res, NULL, NULL, spec.stop);
@@ -266,17 +336,17 @@ static int run_histogram(const struct opts *o, const char *cmdline) {
   }
   if (st == JAM_EINVAL) {
     jam_cli_error(CMD, "the platoon wrapped onto itself (the leader reached the last car): "
-                       "use a longer --length than %g", o->spec.L);
+                       "use a longer --length than %g", spec.L);
     goto out;
   }
   if (st != JAM_OK) {
     jam_cli_error(CMD, "%s", jam_status_string(st));
     goto out;
   }
-  for (int64_t r = 0; r < o->replicas; r++) { /* merged in replica order */
-    n += res[r].n;
-    brakings += res[r].brakings;
-    episodes += res[r].episodes;
+  for (int64_t k = 0; k < o->replicas; k++) { /* merged in replica order */
+    n += res[k].n;
+    r->brakings += res[k].brakings;
+    r->episodes += res[k].episodes;
   }
   all = malloc((size_t)(n + 1) * sizeof *all);
   if (!all) {
@@ -284,53 +354,97 @@ static int run_histogram(const struct opts *o, const char *cmdline) {
     goto out;
   }
   n = 0;
-  for (int64_t r = 0; r < o->replicas; r++)
-    for (int64_t k = 0; k < res[r].n; k++)
-      all[n++] = res[r].tau[k];
+  for (int64_t k = 0; k < o->replicas; k++)
+    for (int64_t j = 0; j < res[k].n; j++)
+      all[n++] = res[k].tau[j];
+  r->n = n;
   qsort(all, (size_t)n, sizeof *all, cmp_i64);
-  if (jam_loghist_make(&h, all, n, n ? all[n - 1] : 1, (int)o->per_decade)) {
+  if (jam_loghist_make(&r->h, all, n, n ? all[n - 1] : 1, (int)o->per_decade)) {
     jam_cli_error(CMD, "out of memory");
     goto out;
   }
-  jam_powerfit ls = hist_fit(&h, o->fit_min, o->fit_max, 1);
-  jam_powerfit lsb = hist_fit(&h, o->fit_min, o->fit_max, 0);
-  jam_plfit ml = {0, 0, NAN, NAN, NAN, NAN};
+  r->ls = hist_fit(&r->h, o->fit_min, o->fit_max, 1);
+  r->lsb = hist_fit(&r->h, o->fit_min, o->fit_max, 0);
   jam_rng rng;
-  jam_rng_init(&rng, o->spec.seed, UINT64_C(0xB007));
+  jam_rng_init(&rng, spec.seed, UINT64_C(0xB007));
   if (n > 0)
-    jam_stats_plfit(all, n, 50, o->xmin_max, (int)o->boot, &rng, &ml);
+    jam_stats_plfit(all, n, 50, o->xmin_max, (int)o->boot, &rng, &r->ml);
+  code = JAM_EXIT_OK;
+out:
+  for (int64_t k = 0; k < o->replicas; k++)
+    free(res[k].tau);
+  free(res);
+  free(all);
+  return code;
+}
+
+static int run_histogram(const struct opts *o, const char *cmdline) {
+  struct hist r;
+  int code = hist_compute(o, &o->spec, &r);
   jam_dat *d;
-  if ((code = open_out(o->output, &d)) != JAM_EXIT_OK)
+  if (code != JAM_EXIT_OK || (code = open_out(o->output, &d)) != JAM_EXIT_OK)
     goto out;
   params_header(d, o, cmdline);
   jam_dat_printf(d, "# tau: steps from the end of one braking episode of the last car to the "
                     "start of its next (the steps in between); intervals: %lld, braking steps: "
-                    "%lld, episodes: %lld\n", (long long)n, (long long)brakings,
-                 (long long)episodes);
+                    "%lld, episodes: %lld\n", (long long)r.n, (long long)r.brakings,
+                 (long long)r.episodes);
   jam_dat_printf(d, "# fit ls_n_tau %.6g %.6g (least squares of log n_tau on log tau over "
                     "bins with %g <= tau_mid <= %g, %d bins: n(tau) ~ tau^-a, a = -slope)\n",
-                 -ls.exponent, ls.exponent_err, o->fit_min, o->fit_max, ls.n);
+                 -r.ls.exponent, r.ls.exponent_err, o->fit_min, o->fit_max, r.ls.n);
   jam_dat_printf(d, "# fit ls_count %.6g %.6g (the same for the count per logarithmic bin, "
                     "which is ~ tau n(tau): its slope is 1 - a)\n",
-                 -lsb.exponent, lsb.exponent_err);
+                 -r.lsb.exponent, r.lsb.exponent_err);
   jam_dat_printf(d, "# fit mle %.6g %.6g (discrete power law, xmin %lld, %lld intervals >= xmin, "
                     "KS distance %.4g, p-value %.3g from %lld synthetic tails)\n",
-                 ml.alpha, ml.alpha_err, (long long)ml.xmin, (long long)ml.ntail, ml.ks,
-                 ml.p_value, (long long)o->boot);
+                 r.ml.alpha, r.ml.alpha_err, (long long)r.ml.xmin, (long long)r.ml.ntail,
+                 r.ml.ks, r.ml.p_value, (long long)o->boot);
   jam_dat_columns(d, "tau_lo tau_hi tau_mid count n_tau pdf");
-  for (int k = 0; k < h.nbins; k++) {
-    double w = (double)(h.hi[k] - h.lo[k] + 1), nt = (double)h.count[k] / w;
-    jam_dat_printf(d, "%lld %lld %.6g %lld %.6g %.6g\n", (long long)h.lo[k], (long long)h.hi[k],
-                   sqrt((double)h.lo[k] * (double)h.hi[k]), (long long)h.count[k], nt,
-                   h.total ? nt / (double)h.total : 0.0);
+  const jam_loghist *h = &r.h;
+  for (int k = 0; k < h->nbins; k++) {
+    double w = (double)(h->hi[k] - h->lo[k] + 1), nt = (double)h->count[k] / w;
+    jam_dat_printf(d, "%lld %lld %.6g %lld %.6g %.6g\n", (long long)h->lo[k],
+                   (long long)h->hi[k], sqrt((double)h->lo[k] * (double)h->hi[k]),
+                   (long long)h->count[k], nt, h->total ? nt / (double)h->total : 0.0);
   }
   code = close_out(o->output, d);
 out:
-  for (int64_t r = 0; r < o->replicas; r++)
-    free(res[r].tau);
-  free(res);
-  free(all);
-  jam_loghist_free(&h);
+  hist_free(&r);
+  return code;
+}
+
+/* --scan: one histogram run per value, the other parameters as given. */
+static int run_scan(const struct opts *o, const char *cmdline) {
+  jam_dat *d;
+  int code = JAM_EXIT_OK;
+  struct hist *rows = calloc((size_t)o->nscan, sizeof *rows);
+  if (!rows) {
+    jam_cli_error(CMD, "out of memory");
+    return JAM_EXIT_FAILURE;
+  }
+  int done = 0;
+  for (; done < o->nscan && code == JAM_EXIT_OK; done++) {
+    jam_platoon_spec spec = o->spec;
+    *scan_param(&spec.p, o->scan[done].param) = o->scan[done].value;
+    code = hist_compute(o, &spec, &rows[done]);
+  }
+  if (code == JAM_EXIT_OK && (code = open_out(o->output, &d)) == JAM_EXIT_OK) {
+    params_header(d, o, cmdline);
+    jam_dat_printf(d, "# scan: one run of the replicas per row, with one parameter set to "
+                      "value and the others as in the params above\n");
+    jam_dat_columns(d, "parameter value mle_alpha mle_err xmin ls_a ls_err intervals");
+    for (int k = 0; k < o->nscan; k++) {
+      const struct hist *r = &rows[k];
+      jam_dat_printf(d, "%s %.15g %.6g %.6g %lld %.6g %.6g %lld\n",
+                     scan_names[o->scan[k].param], o->scan[k].value, r->ml.alpha,
+                     r->ml.alpha_err, (long long)r->ml.xmin, -r->ls.exponent,
+                     r->ls.exponent_err, (long long)r->n);
+    }
+    code = close_out(o->output, d);
+  }
+  for (int k = 0; k < done; k++)
+    hist_free(&rows[k]);
+  free(rows);
   return code;
 }
 
@@ -378,9 +492,7 @@ static int run_trace(const struct opts *o, const char *cmdline) {
     jam_cli_error(CMD, "the platoon wrapped onto itself: use a longer --length");
     return JAM_EXIT_FAILURE;
   }
-  return close_out(o->trace, d) == JAM_EXIT_OK && jam_cli_close_stdout(CMD) == 0
-             ? JAM_EXIT_OK
-             : JAM_EXIT_FAILURE;
+  return close_out(o->trace, d);
 }
 
 /* RMS difference of the distances behind the leader of two platoons. */
@@ -500,8 +612,6 @@ static int run_chaos(const struct opts *o, const char *cmdline) {
   free(dp);
   free(dl);
   code = close_out(o->chaos, d);
-  if (code == JAM_EXIT_OK && jam_cli_close_stdout(CMD))
-    code = JAM_EXIT_FAILURE;
 out:
   jam_cont_free(dbl);
   jam_cont_free(flt);
@@ -576,8 +686,6 @@ static int run_closed(const struct opts *o, const char *cmdline) {
   for (int64_t r = 0; r < k; r++)
     jam_dat_printf(d, "%lld %.6g %.10g\n", (long long)(r * o->trace_every), spread[r], mean[r]);
   code = close_out(o->closed, d);
-  if (code == JAM_EXIT_OK && jam_cli_close_stdout(CMD))
-    code = JAM_EXIT_FAILURE;
 out:
   jam_cont_free(c);
   free(v);
@@ -588,7 +696,8 @@ out:
 
 static int run_any(const void *opts, const char *cmdline) {
   const struct opts *o = opts;
-  return o->trace    ? run_trace(o, cmdline)
+  return o->nscan    ? run_scan(o, cmdline)
+         : o->trace  ? run_trace(o, cmdline)
          : o->chaos  ? run_chaos(o, cmdline)
          : o->closed ? run_closed(o, cmdline)
                      : run_histogram(o, cmdline);

@@ -107,8 +107,7 @@ static int parse(int argc, char **argv, struct opts *o) {
                      .vmax = JAM_VMAX_INF, .vinit = JAM_VINIT_RING,
                      .steps = 30, .max_steps = 100000, .seed = 1};
   int c;
-  opterr = 0;
-  optind = 1;
+  jam_cli_getopt_reset();
   while ((c = getopt_long(argc, argv, ":u:L:N:r:t:s:hV", longopts, NULL)) != -1) {
     int bad = 0;
     switch (c) {

@@ -242,6 +242,15 @@ int jam_cli_close_stdout(const char *cmd) {
   return 0;
 }
 
+void jam_cli_getopt_reset(void) {
+  opterr = 0;
+#ifdef __GLIBC__
+  optind = 0; /* glibc: 0 also resets the permutation state of the previous scan */
+#else
+  optind = 1;
+#endif
+}
+
 int jam_cli_no_operands(const char *cmd, int argc, char **argv) {
   if (optind < argc) {
     jam_cli_error(cmd, "unexpected argument '%s'", argv[optind]);

@@ -72,6 +72,11 @@ int jam_cli_close_stdout(const char *cmd);
    message). Returns the exit status for the command to return. */
 int jam_cli_other_option(const char *cmd, int c, char **argv, void (*usage)(void));
 
+/* jam_cli_getopt_reset: prepare getopt_long for a fresh parse of a new argv
+   (several commands may run in one process, as `jamlab figure` does): no
+   messages from getopt itself, and its scan state reset. */
+void jam_cli_getopt_reset(void);
+
 /* jam_cli_no_operands: after the options, nothing may follow: 0, or the
    message for the first stray argument and exit status 2. */
 int jam_cli_no_operands(const char *cmd, int argc, char **argv);

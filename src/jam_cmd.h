@@ -18,5 +18,10 @@ extern const struct jam_cmd jam_cmd_open;
 extern const struct jam_cmd jam_cmd_platoon;
 extern const struct jam_cmd jam_cmd_bench;
 extern const struct jam_cmd jam_cmd_fit;
+extern const struct jam_cmd jam_cmd_figure;
+
+/* jam_cmd_find: the command called name in the program's table, or NULL
+   (defined in jamlab.c, where the table is). */
+const struct jam_cmd *jam_cmd_find(const char *name);
 
 #endif

@@ -1,4 +1,4 @@
-/* jam_gpscript.h -- standalone gnuplot scripts that draw space-time .dat files. */
+/* jam_gpscript.h -- standalone gnuplot scripts built from the embedded plots/ scripts. */
 #ifndef JAM_GPSCRIPT_H
 #define JAM_GPSCRIPT_H
 
@@ -11,5 +11,20 @@
    Returns JAM_OK or JAM_EIO/JAM_ENOMEM (errno set). */
 int jam_gpscript_spacetime(const char *path, const char *dat, const char *cmdline, int64_t L,
                            const char *title);
+
+/* jam_gpscript_find: the text of the embedded plots/<name> (e.g.
+   "fig03.gp"), or NULL if there is none. The program carries every script
+   of plots/, so that it needs no installed file to draw a figure. */
+const char *jam_gpscript_find(const char *name);
+
+/* jam_gpscript_figure: write to `path` (atomically) the standalone script
+   of figure `name`: plots/<name>.gp with every script it loads inlined,
+   reading its .dat files from datadir (default: the current directory) and
+   writing outbase.png and outbase.pdf (default: name). scale is shown on
+   the images; header (lines separated by newlines) goes, as comments, at
+   the top. Returns JAM_OK, JAM_EINVAL (no script for name) or
+   JAM_EIO/JAM_ENOMEM (errno set). */
+int jam_gpscript_figure(const char *path, const char *name, const char *scale,
+                        const char *header);
 
 #endif

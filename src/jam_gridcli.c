@@ -61,8 +61,7 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
   const char *lengths = default_lengths, *densities = default_densities, *cars = NULL;
   int64_t n;
   int c;
-  opterr = 0;
-  optind = 1;
+  jam_cli_getopt_reset();
   while ((c = getopt_long(argc, argv, ":u:L:r:N:n:s:j:o:hV", longopts, NULL)) != -1) {
     int bad = 0;
     switch (c) {

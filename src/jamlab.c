@@ -14,9 +14,17 @@ static const struct jam_cmd *const commands[] = {
     &jam_cmd_open,
     &jam_cmd_platoon,
     &jam_cmd_fit,
+    &jam_cmd_figure,
     &jam_cmd_bench,
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])
+
+const struct jam_cmd *jam_cmd_find(const char *name) {
+  for (size_t i = 0; i < NCOMMANDS; i++)
+    if (strcmp(name, commands[i]->name) == 0)
+      return commands[i];
+  return NULL;
+}
 
 static void usage(void) {
   printf("Usage: jamlab COMMAND [OPTION]...\n"
@@ -39,9 +47,9 @@ int main(int argc, char **argv) {
       strcmp(name, "help") == 0) {
     if (strcmp(name, "help") == 0 && argc > 2) {
       char *sub[] = {argv[2], "--help", NULL};
-      for (size_t i = 0; i < NCOMMANDS; i++)
-        if (strcmp(argv[2], commands[i]->name) == 0)
-          return commands[i]->exec(2, sub);
+      const struct jam_cmd *c = jam_cmd_find(argv[2]);
+      if (c)
+        return c->exec(2, sub);
       jam_cli_error(NULL, "unknown command '%s' (try 'jamlab --help')", argv[2]);
       return JAM_EXIT_USAGE;
     }
@@ -52,9 +60,9 @@ int main(int argc, char **argv) {
     jam_cli_version();
     return jam_cli_close_stdout(NULL) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
   }
-  for (size_t i = 0; i < NCOMMANDS; i++)
-    if (strcmp(name, commands[i]->name) == 0)
-      return commands[i]->exec(argc - 1, argv + 1);
+  const struct jam_cmd *c = jam_cmd_find(name);
+  if (c)
+    return c->exec(argc - 1, argv + 1);
   jam_cli_error(NULL, "unknown command '%s' (try 'jamlab --help')", name);
   return JAM_EXIT_USAGE;
 }

@@ -23,21 +23,26 @@ jamlab_SOURCES = \
 	src/jam_cli.c src/jam_cli.h \
 	src/jam_gridcli.c src/jam_gridcli.h \
 	src/jam_gpscript.c src/jam_gpscript.h \
+	src/jam_figure.c src/jam_figure.h \
 	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
-	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c
-nodist_jamlab_SOURCES = src/spacetime_gp.h
+	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c src/cmd_figure.c
+nodist_jamlab_SOURCES = src/plots_gp.h
 jamlab_LDADD = src/libjam.a $(LIBS)
 
-# The generic space-time gnuplot script, embedded in the program for
-# `jamlab spacetime --gnuplot` (a generated file, so it lives in the build tree).
-BUILT_SOURCES += src/spacetime_gp.h
-CLEANFILES += src/spacetime_gp.h
-src/spacetime_gp.h: $(top_srcdir)/plots/spacetime.gp
+# Every gnuplot script of plots/, embedded in the program for `jamlab
+# figure` and `--gnuplot` (a generated file, so it lives in the build tree;
+# PLOT_GP_FILES is in plots/local.mk).
+BUILT_SOURCES += src/plots_gp.h
+CLEANFILES += src/plots_gp.h
+src/plots_gp.h: $(PLOT_GP_FILES:%=$(top_srcdir)/%)
 	$(AM_V_GEN)$(MKDIR_P) src && { \
-	  echo '/* spacetime_gp.h -- generated from plots/spacetime.gp; do not edit. */'; \
-	  echo 'static const char jam_spacetime_gp[] ='; \
-	  sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/  "/' -e 's/$$/\\n"/' \
-	    $(top_srcdir)/plots/spacetime.gp; \
-	  echo '  ;'; } > $@-t && mv -f $@-t $@
+	  echo '/* plots_gp.h -- generated from the plots/ scripts; do not edit. */'; \
+	  echo 'static const struct { const char *name, *text; } plot_scripts[] = {'; \
+	  for f in $(PLOT_GP_FILES); do \
+	    echo "  {\"$${f#plots/}\","; \
+	    sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/   "/' -e 's/$$/\\n"/' $(top_srcdir)/$$f; \
+	    echo '  },'; \
+	  done; \
+	  echo '};'; } > $@-t && mv -f $@-t $@
 # 'make jamlab' alone does not build BUILT_SOURCES: say who needs the header.
-src/jam_gpscript.$(OBJEXT): src/spacetime_gp.h
+src/jam_gpscript.$(OBJEXT): src/plots_gp.h

@@ -24,7 +24,30 @@ expect_status 0 "chaos" -- platoon --cars 30 --steps 3000 --chaos ch.dat --trace
 grep -q '^# fit growth_precision ' ch.dat || fail "chaos: no growth rate"
 grep -q '^# columns: t d_precision d_length$' ch.dat || fail "chaos: columns"
 
+# --scan: each row is the run with that one parameter changed, other
+# parameters as given (the same fits as separate runs), in the order given.
+sargs="platoon --cars 30 --transient 1000 --steps 20000 --replicas 2 --boot 10"
+"$JAMLAB" $sargs --scan alpha=0.3,0.5 --scan v-lead=4.9 > scan.dat || fail "scan failed"
+expect_status 0 "scan: the alpha run alone" -- $sargs --alpha 0.3 -o a03.dat
+expect_status 0 "scan: the v-lead run alone" -- $sargs --v-lead 4.9 -o v49.dat
+checks=$((checks + 3))
+[ "$(grep -v '^#' scan.dat | awk '{print $1, $2}' | tr '\n' ' ')" = "alpha 0.3 alpha 0.5 v-lead 4.9 " ] ||
+  fail "scan: rows are not alpha 0.3, alpha 0.5, v-lead 4.9"
+for pair in "alpha 0.3:a03.dat" "v-lead 4.9:v49.dat"; do
+  row=$(awk -v p="${pair%% *}" -v v="${pair#* }" 'BEGIN { split(v, a, ":"); v = a[1] }
+    !/^#/ && $1 == p && $2 == v { print $3, $4, $5 }' scan.dat)
+  alone=$(awk '/^# fit mle / { x = $10; sub(/,/, "", x); print $4, $5, x }' "${pair#*:}")
+  [ -n "$row" ] && [ "$row" = "$alone" ] || fail "scan: ${pair%%:*} row '$row' is not the run alone '$alone'"
+done
+rerun_from_header scan.dat
+
 expect_bad_inputs <<'EOF_CASES'
+scan of an unknown parameter|platoon --scan delta=1
+scan without a value|platoon --scan alpha=
+scan without =|platoon --scan alpha
+scan value out of range|platoon --scan alpha=0.5,1.5
+scan of a leader faster than vmax|platoon --scan v-lead=6
+scan with trace|platoon --scan alpha=0.3 --trace t.dat
 alpha not below one|platoon --alpha 1
 beta not above alpha|platoon --beta 0.4
 gamma zero|platoon --gamma 0

@@ -26,4 +26,16 @@ stop_run() {
 stop_run INT 130 -- platoon --cars 1900 --replicas 64 --transient 100000 --steps 1000000
 stop_run TERM 143 -- transient --length 20000 --density 0.1:0.9:0.1 --samples 100000
 stop_run INT 130 -- open --variants --length 20000 --steps 200000 --samples 100
+
+# A figure stopped in one of its runs removes the files it had written.
+checks=$((checks + 1))
+"$JAMLAB" figure 12 --outdir sig 2> err &
+pid=$!
+sleep 0.5
+kill -INT "$pid"
+wait "$pid"
+got=$?
+[ "$got" -eq 130 ] || fail "INT to jamlab figure: exit $got, want 130"
+[ -z "$(ls sig 2>/dev/null)" ] || fail "INT to jamlab figure: left $(ls sig)"
+grep -q "stopped by SIGINT" err || fail "INT to jamlab figure: no message"
 finish

@@ -21,6 +21,9 @@ vg open --variants --length 60 --steps 200 --samples 1
 vg platoon --cars 20 --transient 200 --steps 3000 --replicas 2 --boot 5 -o p.dat
 vg platoon --cars 20 --steps 100 --chaos c.dat
 vg fit --x L --y tau_t t.dat
+vg platoon --cars 20 --transient 200 --steps 3000 --replicas 2 --boot 5 --scan alpha=0.3,0.4 -o sc.dat
+vg figure 01 05 --outdir figs
+vg figure --print all
 checks=$((checks + 1))
 # bad usage still frees everything (exit 2 is expected there)
 OMP_NUM_THREADS=1 valgrind --quiet --error-exitcode=99 --leak-check=full \

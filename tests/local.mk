@@ -12,13 +12,14 @@ EXTRA_DIST += tests/check_main.h
 CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-ensemble.sh tests/cli-open.sh tests/cli-platoon.sh \
 	tests/cli-signals.sh tests/cli-valgrind.sh tests/cli-reproducible.sh \
-	tests/cli-writes.sh tests/cli-datload.sh
+	tests/cli-writes.sh tests/cli-datload.sh tests/cli-figure.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
-EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh
+EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh
 AM_TESTS_ENVIRONMENT = \
 	JAMLAB='$(abs_top_builddir)/jamlab$(EXEEXT)'; export JAMLAB; \
 	srcdir='$(srcdir)'; export srcdir; \
-	JAM_SANITIZERS='$(enable_sanitizers)'; export JAM_SANITIZERS;
+	JAM_SANITIZERS='$(enable_sanitizers)'; export JAM_SANITIZERS; \
+	JAM_ALL_FIGS='$(ALL_FIGS)'; export JAM_ALL_FIGS;
 
 # 'make fuzz': the libFuzzer target of the option-value parsers and the .dat
 # reader (needs clang), run for FUZZ_SECONDS on a copy of the seed corpus.

@@ -1,0 +1,99 @@
+#!/bin/sh
+# cli-figure.sh -- jamlab figure: the figure table, each figure's files, standalone scripts, failures.
+. "${srcdir:-.}/tests/cli-lib.sh"
+cd "$tmp" || exit 99
+
+# The table lists exactly the figures 'make figures' draws (JAM_ALL_FIGS from tests/local.mk).
+checks=$((checks + 1))
+names=$("$JAMLAB" figure --list | cut -f 1 | tr '\n' ' ')
+[ "$names" = "${JAM_ALL_FIGS:-$names} " ] || [ "$names" = "$JAM_ALL_FIGS" ] ||
+  fail "figure --list gives '$names', make figures draws '$JAM_ALL_FIGS'"
+checks=$((checks + 1))
+[ "$("$JAMLAB" figure --list | awk -F '\t' 'NF != 3' | wc -l)" -eq 0 ] || fail "figure --list: not three fields"
+
+# The paper's number, with or without "fig" and a leading zero, names the figure.
+"$JAMLAB" figure --print fig03 > p0
+for n in 3 03 fig3; do
+  checks=$((checks + 1))
+  "$JAMLAB" figure --print "$n" | cmp -s - p0 || fail "figure $n is not fig03"
+done
+# --print runs nothing; paper scale differs from the default only for Fig. 12
+checks=$((checks + 2))
+[ -z "$(ls fig03* 2>/dev/null)" ] || fail "figure --print wrote files"
+"$JAMLAB" figure --print all > pd
+"$JAMLAB" figure --print --scale paper all > pp
+[ "$(diff pd pp | grep -c '^>')" -eq 1 ] && diff pd pp | grep -q '^> jamlab platoon --cars 1900 --replicas 256' ||
+  fail "paper scale: not exactly the N = 1900 run of Fig. 12 changed"
+
+# Fig. 1 from the figure table is the spacetime run it names, byte for byte,
+# and its .dat re-runs from its header.
+expect_status 0 "figure 01" -- figure 01 --outdir one
+checks=$((checks + 4))
+for f in fig01.dat fig01.txt fig01.gp; do [ -s "one/$f" ] || fail "figure 01: no $f"; done
+"$JAMLAB" spacetime --update parallel --length 70 --density 0.27 --vmax inf --disturb --seed 1 \
+  --dat direct.dat --text direct.txt
+[ "$(sed 1d direct.txt)" = "$(sed 1d one/fig01.txt)" ] || fail "figure 01: the diagram is not the spacetime run's"
+checks=$((checks + 1))
+[ "$(grep -v '^# command' direct.dat | md5sum)" = "$(grep -v '^# command' one/fig01.dat | md5sum)" ] ||
+  fail "figure 01: the .dat is not the spacetime run's"
+grep -q '^# command: jamlab spacetime .* --dat one/fig01.dat ' one/fig01.dat || fail "figure 01: command line"
+
+# Every figure at smoke scale: one script per figure, each standalone (every
+# load inlined), the same bytes on 1 and 3 threads.
+OMP_NUM_THREADS=1 "$JAMLAB" figure all --scale smoke --outdir s1 || fail "smoke figures on 1 thread"
+OMP_NUM_THREADS=3 "$JAMLAB" figure all --scale smoke --outdir s3 || fail "smoke figures on 3 threads"
+checks=$((checks + 3))
+[ "$(ls s1/*.gp | wc -l)" -eq "$("$JAMLAB" figure --list | wc -l)" ] || fail "smoke: not one script per figure"
+grep -l '^load ' s1/*.gp > loads; [ -s loads ] && fail "smoke: scripts still load others: $(cat loads)"
+for f in s1/*; do
+  b=${f#s1/}
+  sed "s#s1/#s3/#g; s#--outdir s1 #--outdir s3 #" "$f" | cmp -s - "s3/$b" || fail "smoke: $b differs between 1 and 3 threads"
+done
+grep -q "^# scale: smoke$" s1/fig12.gp || fail "smoke: the script does not say its scale"
+
+# The scripts draw their figure where the data are, and from elsewhere with datadir.
+if command -v gnuplot > /dev/null 2>&1; then
+  for f in fig03 fig09 fig12 robust; do
+    checks=$((checks + 1))
+    (cd s1 && gnuplot "$f.gp" > /dev/null 2>&1) && [ -s "s1/$f.png" ] && [ -s "s1/$f.pdf" ] ||
+      fail "gnuplot $f.gp did not draw $f.png and $f.pdf"
+  done
+  checks=$((checks + 1))
+  gnuplot -e "datadir='s1/'; outbase='elsewhere'" s1/fig06.gp > /dev/null 2>&1 && [ -s elsewhere.png ] ||
+    fail "gnuplot with datadir set did not draw"
+else
+  echo "gnuplot missing: the scripts are not drawn"
+fi
+
+# A run that fails takes the figure's earlier files with it: here the third
+# run's output name is taken by a directory, after two tables were written.
+mkdir -p bad/fig03_fit_t.dat
+expect_status 1 "figure with a failing run" -- figure 03 --scale smoke --outdir bad
+checks=$((checks + 1))
+[ -z "$(ls bad | grep -v '^fig03_fit_t.dat$')" ] || fail "failed figure left files: $(ls bad)"
+grep -q "fig03 not made" "$tmp/err" || fail "failed figure: no message"
+# An output directory that cannot be made
+expect_status 1 "outdir under a file" -- figure 01 --outdir direct.txt/sub
+
+# Bad usage: one line, exit 2, nothing written.
+while IFS='|' read -r what args; do
+  [ -n "$what" ] || continue
+  checks=$((checks + 1))
+  # shellcheck disable=SC2086
+  "$JAMLAB" figure $args > out 2> err
+  got=$?
+  [ "$got" -eq 2 ] || fail "$what: exit $got, want 2 (jamlab figure $args)"
+  [ "$(wc -l < err)" -eq 1 ] || fail "$what: stderr is not one line"
+  [ -d none ] && fail "$what: made the output directory"
+done <<'EOF_CASES'
+no figure named|--outdir none
+unknown figure|13 --outdir none
+unknown name|fig --outdir none
+bad scale|--scale huge 01 --outdir none
+empty outdir|--outdir= 01
+unknown option|--fast 01 --outdir none
+list with a name|--list 01
+one bad among good|01 nope --outdir none
+EOF_CASES
+
+finish

@@ -1,0 +1,41 @@
+#!/bin/sh
+# gallery-browser.sh -- open a figure gallery in headless Chromium: every image must load, and a screenshot is taken.
+# Usage: sh gallery-browser.sh FIGURES_DIR [EXPECTED_IMAGES]. Exit 0 (pass), 1 (fail) or 77 (no chromium).
+set -u
+dir=$1 want=${2:-}
+browser=
+for b in chromium chromium-browser google-chrome; do
+  if command -v "$b" > /dev/null 2>&1; then browser=$b; break; fi
+done
+if [ -z "$browser" ]; then
+  echo "gallery-browser: no chromium; skipped (apt-get install chromium)"
+  exit 77
+fi
+page=$(cd "$dir" && pwd)/index.html
+[ -f "$page" ] || { echo "gallery-browser: no $page" >&2; exit 1; }
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/jamlab-browser.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+flags="--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run
+  --disable-background-networking --disable-component-update --disable-default-apps
+  --disable-extensions --disable-sync --user-data-dir=$tmp/profile --virtual-time-budget=20000"
+# The page's own script counts the images that loaded into <body data-images="OK/ALL">.
+# shellcheck disable=SC2086
+timeout 120 "$browser" $flags --dump-dom "file://$page" > "$tmp/dom.html" 2> "$tmp/err.log"
+got=$(sed -n 's/.*<body data-images="\([0-9]*\/[0-9]*\)".*/\1/p' "$tmp/dom.html" | head -n 1)
+ok=${got%/*} all=${got#*/}
+if [ -z "$got" ] || [ "$ok" != "$all" ] || [ "$all" -eq 0 ] || { [ -n "$want" ] && [ "$all" != "$want" ]; }; then
+  echo "gallery-browser: FAIL: images loaded ${got:-(no count; the page script did not run)}, expected all${want:+ of $want}" >&2
+  tail -n 5 "$tmp/err.log" >&2
+  exit 1
+fi
+# shellcheck disable=SC2086
+timeout 120 "$browser" $flags --window-size=1200,3000 --screenshot="$tmp/shot.png" "file://$page" \
+  > /dev/null 2>> "$tmp/err.log"
+size=$(wc -c < "$tmp/shot.png" 2>/dev/null || echo 0)
+magic=$(od -An -c -N 4 "$tmp/shot.png" 2>/dev/null | tr -d ' ')
+if [ "$magic" != "211PNG" ] || [ "$size" -lt 20000 ]; then
+  echo "gallery-browser: FAIL: screenshot missing or blank ($size bytes)" >&2
+  exit 1
+fi
+mkdir -p "$dir" && cp "$tmp/shot.png" "$dir/gallery-screenshot.png"
+echo "gallery-browser: $browser: $ok of $all images loaded; screenshot $size bytes ($dir/gallery-screenshot.png)"
