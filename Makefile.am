@@ -11,7 +11,7 @@ bin_PROGRAMS = jamlab
 check_PROGRAMS =
 TESTS =
 EXTRA_DIST = .clang-format data/README m4/README doc/mkman.sh
-dist_doc_DATA = README NEWS
+dist_doc_DATA = README NEWS AUTHORS
 
 
 CLEANFILES =
