@@ -40,7 +40,7 @@ static const char *const scan_names[] = {"alpha", "beta", "gamma", "vmax", "v-le
 #define NSCAN_NAMES (int)(sizeof scan_names / sizeof scan_names[0])
 
 static double *scan_param(jam_cont_params *p, int k) {
-  double *where[] = {&p->alpha, &p->beta, &p->gamma, &p->vmax, &p->v_lead};
+  double *const where[] = {&p->alpha, &p->beta, &p->gamma, &p->vmax, &p->v_lead};
   return where[k];
 }
 
