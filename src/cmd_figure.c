@@ -20,7 +20,7 @@
 
 struct opts {
   enum jam_scale scale;
-  const char *outdir;
+  const char *outdir, *scripts;
   int list, print, no_script;
   const struct jam_figure *figs[64];
   int nfigs;
@@ -38,6 +38,9 @@ static void usage(void) {
          "  -d, --outdir=DIR       where the files go (default: the current directory;\n"
          "                         created if missing)\n"
          "      --no-script        the .dat files only\n"
+         "      --scripts=DIR      take the gnuplot scripts from DIR (e.g. edited copies\n"
+         "                         of the installed ones, in " PKGDATADIR ")\n"
+         "                         instead of the program's own\n"
          "      --print            print the commands instead of running them\n"
          "      --list             list the figures (name, paper figure, caption; tab-\n"
          "                         separated) and exit\n"
@@ -56,11 +59,12 @@ static int add_figure(struct opts *o, const struct jam_figure *f) {
 }
 
 static int parse(int argc, char **argv, struct opts *o) {
-  enum { O_SCALE = 256, O_NOSCRIPT, O_PRINT, O_LIST };
+  enum { O_SCALE = 256, O_NOSCRIPT, O_PRINT, O_LIST, O_SCRIPTS };
   static const struct option longopts[] = {
       {"scale", required_argument, NULL, O_SCALE}, {"outdir", required_argument, NULL, 'd'},
       {"no-script", no_argument, NULL, O_NOSCRIPT}, {"print", no_argument, NULL, O_PRINT},
       {"list", no_argument, NULL, O_LIST},          {"help", no_argument, NULL, 'h'},
+      {"scripts", required_argument, NULL, O_SCRIPTS},
       {"version", no_argument, NULL, 'V'},          {NULL, 0, NULL, 0}};
   *o = (struct opts){.scale = JAM_SCALE_DEFAULT, .outdir = "."};
   int c;
@@ -81,6 +85,13 @@ static int parse(int argc, char **argv, struct opts *o) {
       o->outdir = optarg;
       break;
     case O_NOSCRIPT: o->no_script = 1; break;
+    case O_SCRIPTS:
+      if (!*optarg) {
+        jam_cli_error(CMD, "--scripts: empty directory name");
+        return JAM_EXIT_USAGE;
+      }
+      o->scripts = optarg;
+      break;
     case O_PRINT: o->print = 1; break;
     case O_LIST: o->list = 1; break;
     default: return jam_cli_other_option(CMD, c, argv, usage);
@@ -176,8 +187,8 @@ static int make_figure(const struct jam_figure *f, const struct opts *o, const c
       code = JAM_EXIT_FAILURE;
     } else {
       snprintf(path, plen, "%s/%s.gp", o->outdir, f->name);
-      if (jam_gpscript_figure(path, f->name, jam_figure_scale_name(o->scale), header) !=
-          JAM_OK) {
+      if (jam_gpscript_figure(path, f->name, jam_figure_scale_name(o->scale), header,
+                              o->scripts) != JAM_OK) {
         jam_cli_error(CMD, "cannot write '%s': %s", path, strerror(errno));
         code = JAM_EXIT_FAILURE;
       }
@@ -194,6 +205,15 @@ static int make_figure(const struct jam_figure *f, const struct opts *o, const c
 
 static int run_figures(const void *opts, const char *cmdline) {
   const struct opts *o = opts;
+  for (int i = 0; i < o->nfigs && !o->print && !o->no_script; i++) /* before any run */
+    if (jam_gpscript_readable(o->scripts, o->figs[i]->name) != JAM_OK) {
+      if (o->scripts)
+        jam_cli_error(CMD, "cannot read the script '%s/%s.gp': %s", o->scripts, o->figs[i]->name,
+                      strerror(errno));
+      else
+        jam_cli_error(CMD, "no script for %s is built in", o->figs[i]->name);
+      return JAM_EXIT_FAILURE;
+    }
   if (!o->print && mkdir(o->outdir, 0777) != 0 && errno != EEXIST) {
     jam_cli_error(CMD, "cannot create directory '%s': %s", o->outdir, strerror(errno));
     return JAM_EXIT_FAILURE;

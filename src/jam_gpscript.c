@@ -1,7 +1,9 @@
 /* jam_gpscript.c -- standalone gnuplot scripts built from the embedded plots/ scripts. */
 #include <config.h>
 
+#include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "jam_dat.h"
@@ -24,36 +26,86 @@ const char *jam_gpscript_find(const char *name) {
   return NULL;
 }
 
-/* The embedded script a line loads ('load ... "NAME.gp"'), or NULL. */
-static const char *loaded(const char *line, size_t len, char *name, size_t size) {
-  if (len < 5 || strncmp(line, "load ", 5) != 0)
+/* The text of script `name`: from the directory dir, or embedded when dir
+   is NULL. Returns a malloc'ed copy (the caller frees it), or NULL: no
+   such script, or out of memory (errno set). */
+static char *script_text(const char *dir, const char *name) {
+  if (!dir) {
+    const char *t = jam_gpscript_find(name);
+    if (!t) {
+      errno = ENOENT;
+      return NULL;
+    }
+    char *c = malloc(strlen(t) + 1);
+    return c ? strcpy(c, t) : NULL;
+  }
+  size_t plen = strlen(dir) + strlen(name) + 2;
+  char *path = malloc(plen);
+  if (!path)
     return NULL;
-  const char *end = line + len, *q = end;
+  snprintf(path, plen, "%s/%s", dir, name);
+  FILE *f = fopen(path, "r");
+  free(path);
+  if (!f)
+    return NULL;
+  char *text = NULL;
+  size_t n = 0, cap = 0;
+  int c;
+  while ((c = getc(f)) != EOF) {
+    if (n + 2 > cap) {
+      char *t = realloc(text, cap = cap ? 2 * cap : 4096);
+      if (!t) {
+        free(text);
+        fclose(f);
+        return NULL;
+      }
+      text = t;
+    }
+    text[n++] = (char)c;
+  }
+  int bad = ferror(f);
+  fclose(f);
+  if (bad || !text) {
+    free(text);
+    errno = bad ? EIO : ENOENT; /* an empty file is no script */
+    return NULL;
+  }
+  text[n] = '\0';
+  return text;
+}
+
+/* The script a line loads ('load ... "NAME.gp"') into name, or 0. */
+static int loaded(const char *line, size_t len, char *name, size_t size) {
+  if (len < 5 || strncmp(line, "load ", 5) != 0)
+    return 0;
+  const char *q = line + len;
   while (q > line && (q[-1] == ' ' || q[-1] == '\r'))
     q--;
-  if (q - line < 2 || q[-1] != '"')
-    return NULL;
+  if (q - line < 7 || q[-1] != '"')
+    return 0;
   const char *open = q - 2;
   while (open > line && open[0] != '"')
     open--;
   size_t n = (size_t)(q - 1 - (open + 1));
   if (open[0] != '"' || n == 0 || n >= size)
-    return NULL;
+    return 0;
   memcpy(name, open + 1, n);
   name[n] = '\0';
-  return jam_gpscript_find(name);
+  return 1;
 }
 
-/* Write text with every load of an embedded script replaced by its text. */
-static void inline_loads(jam_dat *g, const char *text, int depth) {
+/* Write text with every load of a script found in the source replaced by
+   its text (a load of anything else stays as it is). */
+static void inline_loads(jam_dat *g, const char *text, const char *dir, int depth) {
   while (*text) {
     size_t len = strcspn(text, "\n");
-    char name[64];
-    const char *sub = depth < 4 ? loaded(text, len, name, sizeof name) : NULL;
+    char name[256];
+    char *sub = depth < 4 && loaded(text, len, name, sizeof name) ? script_text(dir, name) : NULL;
     if (sub) {
       jam_dat_printf(g, "# ---- %s (inlined) ----\n", name);
-      inline_loads(g, sub, depth + 1);
+      inline_loads(g, sub, dir, depth + 1);
       jam_dat_printf(g, "# ---- end of %s ----\n", name);
+      free(sub);
     } else {
       jam_dat_printf(g, "%.*s\n", (int)len, text);
     }
@@ -61,17 +113,27 @@ static void inline_loads(jam_dat *g, const char *text, int depth) {
   }
 }
 
-int jam_gpscript_figure(const char *path, const char *name, const char *scale,
-                        const char *header) {
+int jam_gpscript_readable(const char *dir, const char *name) {
   char script[64];
   snprintf(script, sizeof script, "%s.gp", name);
-  const char *text = jam_gpscript_find(script);
+  char *text = script_text(dir, script);
+  free(text);
+  return text ? JAM_OK : (errno == ENOMEM ? JAM_ENOMEM : dir ? JAM_EIO : JAM_EINVAL);
+}
+
+int jam_gpscript_figure(const char *path, const char *name, const char *scale,
+                        const char *header, const char *dir) {
+  char script[64];
+  snprintf(script, sizeof script, "%s.gp", name);
+  char *text = script_text(dir, script);
   if (!text)
-    return JAM_EINVAL;
+    return errno == ENOMEM ? JAM_ENOMEM : dir ? JAM_EIO : JAM_EINVAL;
   jam_dat *g;
   int st = jam_dat_open(&g, path);
-  if (st != 0)
+  if (st != 0) {
+    free(text);
     return st;
+  }
   jam_dat_printf(g, "# %s -- standalone gnuplot script for %s, written by %s\n", script, name,
                  PACKAGE_STRING);
   for (const char *h = header; *h;) {
@@ -79,6 +141,8 @@ int jam_gpscript_figure(const char *path, const char *name, const char *scale,
     jam_dat_printf(g, "# %.*s\n", (int)len, h);
     h += len + (h[len] == '\n');
   }
+  if (dir)
+    jam_dat_printf(g, "# scripts from %s\n", dir);
   jam_dat_printf(g, "# Run it where its .dat files are: gnuplot %s (writes %s.png and %s.pdf);\n"
                     "# gnuplot -e \"datadir='DIR/'; outbase='OUT'\" %s reads and writes "
                     "elsewhere.\n",
@@ -88,7 +152,8 @@ int jam_gpscript_figure(const char *path, const char *name, const char *scale,
                  name);
   quoted(g, scale);
   jam_dat_printf(g, "\n");
-  inline_loads(g, text, 0);
+  inline_loads(g, text, dir, 0);
+  free(text);
   return jam_dat_close(g);
 }
 

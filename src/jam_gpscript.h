@@ -18,13 +18,20 @@ int jam_gpscript_spacetime(const char *path, const char *dat, const char *cmdlin
 const char *jam_gpscript_find(const char *name);
 
 /* jam_gpscript_figure: write to `path` (atomically) the standalone script
-   of figure `name`: plots/<name>.gp with every script it loads inlined,
-   reading its .dat files from datadir (default: the current directory) and
-   writing outbase.png and outbase.pdf (default: name). scale is shown on
-   the images; header (lines separated by newlines) goes, as comments, at
-   the top. Returns JAM_OK, JAM_EINVAL (no script for name) or
-   JAM_EIO/JAM_ENOMEM (errno set). */
+   of figure `name`: <name>.gp with every script it loads inlined, reading
+   its .dat files from datadir (default: the current directory) and writing
+   outbase.png and outbase.pdf (default: name). The scripts come from the
+   directory dir (e.g. the installed copies, or edited ones), or the
+   embedded plots/ when dir is NULL. scale is shown on the images; header
+   (lines separated by newlines) goes, as comments, at the top. Returns
+   JAM_OK; JAM_EINVAL (no embedded script for name) or JAM_EIO (none in
+   dir; errno set); or a write failure JAM_EIO/JAM_ENOMEM (errno set). */
 int jam_gpscript_figure(const char *path, const char *name, const char *scale,
-                        const char *header);
+                        const char *header, const char *dir);
+
+/* jam_gpscript_readable: JAM_OK if jam_gpscript_figure would find the
+   script of figure name (in dir, or embedded when dir is NULL); else as
+   jam_gpscript_figure's errors, with errno set. */
+int jam_gpscript_readable(const char *dir, const char *name);
 
 #endif

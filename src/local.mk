@@ -28,6 +28,8 @@ jamlab_SOURCES = \
 	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c src/cmd_figure.c
 nodist_jamlab_SOURCES = src/plots_gp.h
 jamlab_LDADD = src/libjam.a $(LIBS)
+# where `make install` puts the gnuplot scripts (shown by jamlab figure --help)
+jamlab_CPPFLAGS = $(AM_CPPFLAGS) -DPKGDATADIR='"$(pkgdatadir)"'
 
 # Every gnuplot script of plots/, embedded in the program for `jamlab
 # figure` and `--gnuplot` (a generated file, so it lives in the build tree;
@@ -45,4 +47,4 @@ src/plots_gp.h: $(PLOT_GP_FILES:%=$(top_srcdir)/%)
 	  done; \
 	  echo '};'; } > $@-t && mv -f $@-t $@
 # 'make jamlab' alone does not build BUILT_SOURCES: say who needs the header.
-src/jam_gpscript.$(OBJEXT): src/plots_gp.h
+src/jamlab-jam_gpscript.$(OBJEXT): src/plots_gp.h

@@ -1,6 +1,7 @@
 #!/bin/sh
 # cli-figure.sh -- jamlab figure: the figure table, each figure's files, standalone scripts, failures.
 . "${srcdir:-.}/tests/cli-lib.sh"
+top=$(cd "${srcdir:-.}" && pwd)
 cd "$tmp" || exit 99
 
 # The table lists exactly the figures 'make figures' draws (JAM_ALL_FIGS from tests/local.mk).
@@ -65,6 +66,23 @@ else
   echo "gnuplot missing: the scripts are not drawn"
 fi
 
+# --scripts: edited copies of the scripts replace the built-in ones, loads
+# included; a directory without them fails before anything runs.
+mkdir myplots
+cp "$top"/plots/*.gp myplots/
+chmod u+w myplots/*.gp
+sed 's/^plottitle = .*/plottitle = "my own title"/' myplots/fig05.gp > myplots/t && mv myplots/t myplots/fig05.gp
+echo 'set title "my own common"' >> myplots/common.gp
+expect_status 0 "figure with --scripts" -- figure 05 06 --scale smoke --scripts myplots --outdir ed
+checks=$((checks + 4))
+grep -q '^plottitle = "my own title"$' ed/fig05.gp || fail "--scripts: fig05.gp is not the edited copy"
+grep -q '^set title "my own common"$' ed/fig06.gp || fail "--scripts: the edited common.gp is not inlined"
+grep -q '^# scripts from myplots$' ed/fig05.gp || fail "--scripts: the script does not say where it came from"
+grep -q '^load ' ed/fig05.gp ed/fig06.gp && fail "--scripts: a load is left"
+expect_status 1 "--scripts without the scripts" -- figure 05 --scripts nowhere --outdir ed2
+checks=$((checks + 1))
+[ -e ed2 ] && fail "--scripts without the scripts: made the output directory"
+
 # A run that fails takes the figure's earlier files with it: here the third
 # run's output name is taken by a directory, after two tables were written.
 mkdir -p bad/fig03_fit_t.dat
@@ -94,6 +112,7 @@ empty outdir|--outdir= 01
 unknown option|--fast 01 --outdir none
 list with a name|--list 01
 one bad among good|01 nope --outdir none
+empty scripts directory|--scripts= 01 --outdir none
 EOF_CASES
 
 finish
