@@ -36,7 +36,7 @@ installcheck-local:
 	(cd installcheck-fig && "$$bin" figure 01 && test -s fig01.dat && test -s fig01.txt && \
 	  grep -q '^# scale: default$$' fig01.gp && \
 	  "$$bin" figure 01 --scripts "$(DESTDIR)$(pkgdatadir)" --outdir inst && \
-	  grep -v '^# scripts from ' inst/fig01.gp | sed 's|^# made by: .*|# made by: jamlab figure 01|; s| inst/| |g' | cmp -s - fig01.gp); \
+	  grep -v '^# scripts from ' inst/fig01.gp | sed 's| inst/| |g' | cmp -s - fig01.gp); \
 	if test -n "$(GNUPLOT)"; then \
 	  (cd installcheck-fig && $(GNUPLOT) fig01.gp && test -s fig01.png && test -s fig01.pdf); fi; \
 	"$$bin" figure all --scale smoke --outdir installcheck-fig/smoke; \

@@ -13,11 +13,13 @@ FIG_F = $(if $(FIGDIR),$(FIGDIR)/figures,figures)
 ALL_FIGS = fig01 fig02 fig03 fig04 fig05 fig06 fss left5 flow fig07 fig08 fig09 \
 	fig10 fig11 fig12 chaos robust
 FIG_STAMPS = $(ALL_FIGS:%=$(FIG_D)/%.gp)
+FIG_DATA_STAMPS = $(ALL_FIGS:%=$(FIG_D)/%.stamp)
+FIG_DATA_DEPS = src/libjam.a $(filter-out src/jamlab-jam_gpscript.$(OBJEXT),$(jamlab_OBJECTS))
 FIG_IMAGE_FILES = $(ALL_FIGS:%=$(FIG_F)/%.png) $(ALL_FIGS:%=$(FIG_F)/%.pdf)
 dist_pkgdata_DATA = $(PLOT_GP_FILES) plots/report.sh plots/gallery.sh
 
 .PHONY: figures figures-data jam-force
-figures-data: $(FIG_STAMPS)
+figures-data: $(FIG_DATA_STAMPS)
 figures: $(FIG_IMAGE_FILES) $(FIG_F)/REPORT.md $(FIG_F)/index.html
 	@echo "figures ($(SCALE) scale): data in $(FIG_D)/, images, REPORT.md and the gallery index.html in $(FIG_F)/"
 
@@ -28,9 +30,14 @@ $(FIG_D)/scale: jam-force
 	  if test "`cat $@ 2>/dev/null`" != "$(SCALE)"; then echo "$(SCALE)" > $@; fi
 jam-force:
 
-# A figure's .dat files and its script NAME.gp, written last (the stamp).
-$(FIG_STAMPS): $(FIG_D)/%.gp: jamlab$(EXEEXT) $(FIG_D)/scale
-	$(AM_V_GEN)$(JAMLAB_RUN) figure --scale `cat $(FIG_D)/scale` --outdir $(FIG_D) $*
+# A figure's .dat files (NAME.stamp marks them made), then its script NAME.gp.
+# The data do not depend on the embedded gnuplot scripts (jam_gpscript), so
+# that an edited plots/*.gp redraws the figures without re-running them.
+$(FIG_DATA_STAMPS): $(FIG_D)/%.stamp: $(FIG_DATA_DEPS) $(FIG_D)/scale | jamlab$(EXEEXT)
+	$(AM_V_GEN)$(JAMLAB_RUN) figure --no-script --scale `cat $(FIG_D)/scale` --outdir $(FIG_D) $* && \
+	  touch $@
+$(FIG_STAMPS): $(FIG_D)/%.gp: $(FIG_D)/%.stamp jamlab$(EXEEXT)
+	$(AM_V_GEN)$(JAMLAB_RUN) figure --script-only --scale `cat $(FIG_D)/scale` --outdir $(FIG_D) $*
 
 # Images: gnuplot runs the figure's standalone script in FIG_D and writes the
 # .png and the .pdf in one go; the .pdf rides along.
@@ -44,7 +51,7 @@ $(FIG_F)/%.png: $(FIG_D)/%.gp
 	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && cd $(FIG_D) && $(GNUPLOT) -e "outbase='../figures/$*'" $*.gp
 
 # The reproduction report, generated from the tables and fits.
-$(FIG_F)/REPORT.md: $(srcdir)/plots/report.sh $(FIG_STAMPS)
+$(FIG_F)/REPORT.md: $(srcdir)/plots/report.sh $(FIG_DATA_STAMPS) $(FIG_STAMPS)
 	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && \
 	  $(SHELL) $(srcdir)/plots/report.sh $(FIG_D) > $@-t && mv -f $@-t $@
 
@@ -70,5 +77,5 @@ check-figures: jamlab$(EXEEXT)
 clean-local: clean-figures
 clean-figures:
 	-rm -rf figures smoke $(if $(FIGDIR),$(FIGDIR))
-	-rm -f data/*.dat data/*.txt data/*.gp data/scale
+	-rm -f data/*.dat data/*.txt data/*.gp data/*.stamp data/scale
 	-test -d data && rmdir data 2>/dev/null || true

@@ -21,7 +21,7 @@
 struct opts {
   enum jam_scale scale;
   const char *outdir, *scripts;
-  int list, print, no_script;
+  int list, print, no_script, script_only;
   const struct jam_figure *figs[64];
   int nfigs;
 };
@@ -38,6 +38,8 @@ static void usage(void) {
          "  -d, --outdir=DIR       where the files go (default: the current directory;\n"
          "                         created if missing)\n"
          "      --no-script        the .dat files only\n"
+         "      --script-only      the script only (for data made before, with the same\n"
+         "                         scale and directory)\n"
          "      --scripts=DIR      take the gnuplot scripts from DIR (e.g. edited copies\n"
          "                         of the installed ones, in " PKGDATADIR ")\n"
          "                         instead of the program's own\n"
@@ -59,12 +61,13 @@ static int add_figure(struct opts *o, const struct jam_figure *f) {
 }
 
 static int parse(int argc, char **argv, struct opts *o) {
-  enum { O_SCALE = 256, O_NOSCRIPT, O_PRINT, O_LIST, O_SCRIPTS };
+  enum { O_SCALE = 256, O_NOSCRIPT, O_PRINT, O_LIST, O_SCRIPTS, O_SCRIPTONLY };
   static const struct option longopts[] = {
       {"scale", required_argument, NULL, O_SCALE}, {"outdir", required_argument, NULL, 'd'},
       {"no-script", no_argument, NULL, O_NOSCRIPT}, {"print", no_argument, NULL, O_PRINT},
       {"list", no_argument, NULL, O_LIST},          {"help", no_argument, NULL, 'h'},
       {"scripts", required_argument, NULL, O_SCRIPTS},
+      {"script-only", no_argument, NULL, O_SCRIPTONLY},
       {"version", no_argument, NULL, 'V'},          {NULL, 0, NULL, 0}};
   *o = (struct opts){.scale = JAM_SCALE_DEFAULT, .outdir = "."};
   int c;
@@ -85,6 +88,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       o->outdir = optarg;
       break;
     case O_NOSCRIPT: o->no_script = 1; break;
+    case O_SCRIPTONLY: o->script_only = 1; break;
     case O_SCRIPTS:
       if (!*optarg) {
         jam_cli_error(CMD, "--scripts: empty directory name");
@@ -96,6 +100,10 @@ static int parse(int argc, char **argv, struct opts *o) {
     case O_LIST: o->list = 1; break;
     default: return jam_cli_other_option(CMD, c, argv, usage);
     }
+  }
+  if (o->print + o->no_script + o->script_only > 1) {
+    jam_cli_error(CMD, "give at most one of --print, --no-script and --script-only");
+    return JAM_EXIT_USAGE;
   }
   if (o->list)
     return jam_cli_no_operands(CMD, argc, argv) ? JAM_EXIT_USAGE : -1;
@@ -138,7 +146,7 @@ static void remove_outputs(const struct jam_figure *f, const struct opts *o) {
 }
 
 /* Run every command of figure f, then write its script; an exit status. */
-static int make_figure(const struct jam_figure *f, const struct opts *o, const char *cmdline,
+static int make_figure(const struct jam_figure *f, const struct opts *o,
                        const volatile sig_atomic_t *stop) {
   char *header = NULL;
   size_t hsize = 0;
@@ -147,8 +155,10 @@ static int make_figure(const struct jam_figure *f, const struct opts *o, const c
     jam_cli_error(CMD, "out of memory");
     return JAM_EXIT_FAILURE;
   }
-  fprintf(h, "%s: %s\nmade by: %s\nscale: %s\nthe runs that wrote its data:\n", f->paper,
-          f->caption, cmdline, jam_figure_scale_name(o->scale));
+  fprintf(h, "%s: %s\nremake: jamlab figure %s --scale %s\nscale: %s\n"
+             "the runs that wrote its data:\n",
+          f->paper, f->caption, f->name, jam_figure_scale_name(o->scale),
+          jam_figure_scale_name(o->scale));
   int code = JAM_EXIT_OK;
   for (int k = 0; code == JAM_EXIT_OK && jam_figure_run(f, k, o->scale); k++) {
     char **v;
@@ -165,12 +175,13 @@ static int make_figure(const struct jam_figure *f, const struct opts *o, const c
     } else if (o->print) {
       printf("%s\n", line);
     } else {
-      const struct jam_cmd *c = jam_cmd_find(v[0]);
-      code = c ? c->exec(n, v) : JAM_EXIT_FAILURE;
-      if (code == JAM_EXIT_OK && *stop)
-        code = jam_cli_stopped(CMD);
-      if (code == JAM_EXIT_OK)
-        fprintf(h, "  %s\n", line);
+      fprintf(h, "  %s\n", line);
+      if (!o->script_only) {
+        const struct jam_cmd *c = jam_cmd_find(v[0]);
+        code = c ? c->exec(n, v) : JAM_EXIT_FAILURE;
+        if (code == JAM_EXIT_OK && *stop)
+          code = jam_cli_stopped(CMD);
+      }
     }
     free(line);
     jam_figure_argv_free(v);
@@ -195,7 +206,7 @@ static int make_figure(const struct jam_figure *f, const struct opts *o, const c
       free(path);
     }
   }
-  if (code != JAM_EXIT_OK && !o->print) {
+  if (code != JAM_EXIT_OK && !o->print && !o->script_only) {
     remove_outputs(f, o);
     jam_cli_error(CMD, "%s not made", f->name);
   }
@@ -205,6 +216,7 @@ static int make_figure(const struct jam_figure *f, const struct opts *o, const c
 
 static int run_figures(const void *opts, const char *cmdline) {
   const struct opts *o = opts;
+  (void)cmdline; /* each run records its own; the script records how to remake it */
   for (int i = 0; i < o->nfigs && !o->print && !o->no_script; i++) /* before any run */
     if (jam_gpscript_readable(o->scripts, o->figs[i]->name) != JAM_OK) {
       if (o->scripts)
@@ -220,7 +232,7 @@ static int run_figures(const void *opts, const char *cmdline) {
   }
   const volatile sig_atomic_t *stop = jam_cli_catch_stop();
   for (int i = 0; i < o->nfigs; i++) {
-    int code = make_figure(o->figs[i], o, cmdline, stop);
+    int code = make_figure(o->figs[i], o, stop);
     if (code != JAM_EXIT_OK)
       return code;
   }

@@ -66,6 +66,16 @@ else
   echo "gnuplot missing: the scripts are not drawn"
 fi
 
+# --no-script then --script-only make what one run makes.
+expect_status 0 "figure --no-script" -- figure 04 --scale smoke --no-script --outdir split
+checks=$((checks + 2))
+[ -e split/fig04.gp ] && fail "--no-script wrote the script"
+expect_status 0 "figure --script-only" -- figure 04 --scale smoke --script-only --outdir split
+"$JAMLAB" figure 04 --scale smoke --outdir whole
+for f in whole/*; do
+  sed 's#whole/#split/#g' "$f" | cmp -s - "split/${f#whole/}" || fail "--no-script + --script-only: ${f#whole/} differs"
+done
+
 # --scripts: edited copies of the scripts replace the built-in ones, loads
 # included; a directory without them fails before anything runs.
 mkdir myplots
@@ -113,6 +123,8 @@ unknown option|--fast 01 --outdir none
 list with a name|--list 01
 one bad among good|01 nope --outdir none
 empty scripts directory|--scripts= 01 --outdir none
+print and no-script|--print --no-script 01
+no-script and script-only|--no-script --script-only 01 --outdir none
 EOF_CASES
 
 finish
