@@ -39,9 +39,16 @@ struct opts {
 static const char *const scan_names[] = {"alpha", "beta", "gamma", "vmax", "v-lead"};
 #define NSCAN_NAMES (int)(sizeof scan_names / sizeof scan_names[0])
 
-static double *scan_param(jam_cont_params *p, int k) {
-  double *const where[] = {&p->alpha, &p->beta, &p->gamma, &p->vmax, &p->v_lead};
-  return where[k];
+/* The spec of run k: --scan run k (k >= 0) changes one parameter of the
+   spec as given (k = -1). */
+static jam_platoon_spec scan_spec(const struct opts *o, int k) {
+  jam_platoon_spec s = o->spec;
+  if (k >= 0) {
+    jam_cont_params *p = &s.p;
+    double *const where[] = {&p->alpha, &p->beta, &p->gamma, &p->vmax, &p->v_lead};
+    *where[o->scan[k].param] = o->scan[k].value;
+  }
+  return s;
 }
 
 /* Parse one --scan NAME=V1,V2,... into o->scan; 0 or exit status 2. */
@@ -200,9 +207,7 @@ static int parse(int argc, char **argv, struct opts *o) {
     o->spec.L = 40.0 * (double)N;
   const char *why;
   for (int k = -1; k < o->nscan; k++) { /* the parameters as given, and each scanned run */
-    jam_cont_params q = *p;
-    if (k >= 0)
-      *scan_param(&q, o->scan[k].param) = o->scan[k].value;
+    jam_cont_params q = scan_spec(o, k).p;
     if (jam_cont_check(&q, &why) != JAM_OK) {
       jam_cli_error(CMD, "parameters%s: %s (alpha %g, beta %g, gamma %g, vmax %g, v-lead %g)",
                     k >= 0 ? " of a --scan run" : "", why, q.alpha, q.beta, q.gamma, q.vmax,
@@ -211,9 +216,7 @@ static int parse(int argc, char **argv, struct opts *o) {
     }
   }
   for (int k = -1; k < o->nscan; k++) {
-    jam_platoon_spec s = o->spec;
-    if (k >= 0)
-      *scan_param(&s.p, o->scan[k].param) = o->scan[k].value;
+    jam_platoon_spec s = scan_spec(o, k);
     double need = o->closed ? N + 1 : jam_platoon_min_length(&s);
     if (s.L < need) {
       jam_cli_error(CMD, "--length: a ring of %g cannot hold %d cars at cruising speed with "
@@ -424,8 +427,7 @@ static int run_scan(const struct opts *o, const char *cmdline) {
   }
   int done = 0;
   for (; done < o->nscan && code == JAM_EXIT_OK; done++) {
-    jam_platoon_spec spec = o->spec;
-    *scan_param(&spec.p, o->scan[done].param) = o->scan[done].value;
+    jam_platoon_spec spec = scan_spec(o, done);
     code = hist_compute(o, &spec, &rows[done]);
   }
   if (code == JAM_EXIT_OK && (code = open_out(o->output, &d)) == JAM_EXIT_OK) {
