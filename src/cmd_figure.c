@@ -214,9 +214,9 @@ static int make_figure(const struct jam_figure *f, const struct opts *o,
   return code;
 }
 
-static int run_figures(const void *opts, const char *cmdline) {
-  const struct opts *o = opts;
-  (void)cmdline; /* each run records its own; the script records how to remake it */
+/* Every figure asked for, in order (each run records its own command line,
+   and each script how to remake its figure); an exit status. */
+static int run_figures(const struct opts *o) {
   for (int i = 0; i < o->nfigs && !o->print && !o->no_script; i++) /* before any run */
     if (jam_gpscript_readable(o->scripts, o->figs[i]->name) != JAM_OK) {
       if (o->scripts)
@@ -252,7 +252,7 @@ static int exec_figure(int argc, char **argv) {
   int code = parse(argc, argv, &o);
   if (code >= 0)
     return code;
-  return o.list ? list_figures() : jam_cli_run(CMD, argc, argv, run_figures, &o);
+  return o.list ? list_figures() : run_figures(&o);
 }
 
 const struct jam_cmd jam_cmd_figure = {
