@@ -170,8 +170,8 @@ v19=$(awk '/^# fit ls_count / { s = -$4; e = $5 } /^# fit mle / { a = $4 }
     if (d1 <= 3 * e + 0.1) printf "the 2.2 is the exponent of n(tau)%s", (far > 0.5 ? "" : " (but the MLE is also near 3.2)");
     else if (d2 <= 3 * e + 0.1) printf "the 2.2 is the slope of the plotted tau n(tau)"; else printf "neither reading of the 2.2 fits" }' "$d/fig12_1900.dat")
 echo "| 19 | Fig. 12's y axis is ∝ tau n(tau) (logarithmic bins) | the count per logarithmic bin has slope $cnt (N = 1900), i.e. 1 - alpha: the paper's 2.2 matches the slope of n(tau) itself, not of the plotted tau n(tau) (which would mean n(tau) ∝ tau^-3.2, far from every fit here) | $v19 | fig12 | fig12_1900.dat |"
-ch=$(awk '/^# fit / { v[$3] = $4 } END { printf "float vs double: first differ at step %d, exceed 0.1 at step %d (%d steps later), log growth %.3f per step; L = 1024 vs 1025: first differ at step %d (the first wrap), exceed 0.1 at step %d (%d steps later), log growth %.3f per step",
-  v["onset_precision"], v["macro_precision"], v["macro_precision"] - v["onset_precision"], v["growth_precision"], v["onset_length"], v["macro_length"], v["macro_length"] - v["onset_length"], v["growth_length"] }' "$d/chaos.dat")
+ch=$(awk '/^# fit / { v[$3] = $4 } /^# param length = / { L = $5 } /^# param delta_length = / { dL = $5 } END { printf "float vs double: first differ at step %d, exceed 0.1 at step %d (%d steps later), log growth %.3f per step; L = %g vs %g: first differ at step %d (the first wrap), exceed 0.1 at step %d (%d steps later), log growth %.3f per step",
+  v["onset_precision"], v["macro_precision"], v["macro_precision"] - v["onset_precision"], v["growth_precision"], L, L + dL, v["onset_length"], v["macro_length"], v["macro_length"] - v["onset_length"], v["growth_length"] }' "$d/chaos.dat")
 v20=$(awk '/^# fit / { v[$3] = $4 }
   END { tp = v["macro_precision"] - v["onset_precision"]; tl = v["macro_length"] - v["onset_length"];
     rt = tp > tl ? tp / tl : tl / tp; gp = v["growth_precision"]; gl = v["growth_length"]; rg = gp > gl ? gp / gl : gl / gp;
@@ -179,10 +179,11 @@ v20=$(awk '/^# fit / { v[$3] = $4 }
     printf "%s", rg <= 1.5 ? ", and in the exponential rates" : "; the exponential rates differ (float round-off enters at every step, the L difference once)" }' "$d/chaos.dat")
 echo "| 20 | float and double runs (and runs of slightly different L) diverge at the same speed: chaos, not round-off | $ch | $v20 | chaos | chaos.dat |"
 rb=$(awk '!/^#/ && NF { if ($1 == "v-lead" && $2 + 0 < 4.99) { printf "%sv_lead = %s: %.2f ± %.2f", sep2, $2, $3, $4; sep2 = "; "; if ($3 > 3 || $3 < 1.5) off = 1 } else { if (!n++ || $3 < lo) lo = $3; if ($3 > hi) hi = $3 } }
-  END { printf "@%.2f–%.2f@%s", lo, hi, off ? "agrees for alpha, beta, gamma (a power law with exponent near 2); differs for the slower leaders listed (an exponent far from 2, or at the fit'"'"'s bound 8: no power law)" : "agrees" }' "$d/robust.dat")
+  END { abg = lo >= 1.5 && hi <= 3; printf "@%.2f–%.2f@%s", lo, hi, !abg ? "differs: over the alpha, beta and gamma ranges the exponent leaves 1.5–3" : off ? "agrees for alpha, beta, gamma (a power law with exponent in 1.5–3); differs for the slower leaders listed (an exponent outside 1.5–3, or at the fit'"'"'s bound 8: no power law)" : "agrees (every exponent in 1.5–3)" }' "$d/robust.dat")
 rbv=${rb##*@}
+n21=$(sed -n 's/^# param cars = //p' "$d/robust.dat" | head -n 1)
 rb=${rb%@*}
-echo "| 21 | the behaviour is the same for 0.1 ≤ alpha ≤ 0.6, 2 ≤ beta ≤ 5, 0.08 ≤ gamma ≤ 0.12, 4.5 ≤ v_lead ≤ 4.99999 | maximum-likelihood exponent ${rb#*@} over the alpha, beta and gamma ranges (N = 190, one parameter changed at a time); but ${rb%@*} | $rbv | robust | robust.dat |"
+echo "| 21 | the behaviour is the same for 0.1 ≤ alpha ≤ 0.6, 2 ≤ beta ≤ 5, 0.08 ≤ gamma ≤ 0.12, 4.5 ≤ v_lead ≤ 4.99999 | maximum-likelihood exponent ${rb#*@} over the alpha, beta and gamma ranges (N = $n21, one parameter changed at a time); but ${rb%@*} | $rbv | robust | robust.dat |"
 
 cl() { # FILE: "settled from step S" or "not settled: spread X at the end"
   awk '/^# fit settled_at / { s = $4 } /^# param length = / { L = $5 } !/^#/ && NF { sp = $2 }
