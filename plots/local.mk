@@ -12,7 +12,7 @@ FIG_D = $(if $(FIGDIR),$(FIGDIR)/data,data)
 FIG_F = $(if $(FIGDIR),$(FIGDIR)/figures,figures)
 ALL_FIGS = fig01 fig02 fig03 fig04 fig05 fig06 fss left5 flow fig07 fig08 fig09 \
 	fig10 fig11 fig12 chaos robust
-FIG_STAMPS = $(ALL_FIGS:%=$(FIG_D)/%.gp)
+FIG_GP_OUT = $(ALL_FIGS:%=$(FIG_D)/%.gp)
 FIG_DATA_STAMPS = $(ALL_FIGS:%=$(FIG_D)/%.stamp)
 FIG_DATA_DEPS = src/libjam.a $(filter-out src/jamlab-jam_gpscript.$(OBJEXT),$(jamlab_OBJECTS))
 FIG_IMAGE_FILES = $(ALL_FIGS:%=$(FIG_F)/%.png) $(ALL_FIGS:%=$(FIG_F)/%.pdf)
@@ -36,7 +36,7 @@ jam-force:
 $(FIG_DATA_STAMPS): $(FIG_D)/%.stamp: $(FIG_DATA_DEPS) $(FIG_D)/scale | jamlab$(EXEEXT)
 	$(AM_V_GEN)$(JAMLAB_RUN) figure --no-script --scale `cat $(FIG_D)/scale` --outdir $(FIG_D) $* && \
 	  touch $@
-$(FIG_STAMPS): $(FIG_D)/%.gp: $(FIG_D)/%.stamp jamlab$(EXEEXT)
+$(FIG_GP_OUT): $(FIG_D)/%.gp: $(FIG_D)/%.stamp jamlab$(EXEEXT)
 	$(AM_V_GEN)$(JAMLAB_RUN) figure --script-only --scale `cat $(FIG_D)/scale` --outdir $(FIG_D) $*
 
 # Images: gnuplot runs the figure's standalone script in FIG_D and writes the
@@ -51,7 +51,7 @@ $(FIG_F)/%.png: $(FIG_D)/%.gp
 	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && cd $(FIG_D) && $(GNUPLOT) -e "outbase='../figures/$*'" $*.gp
 
 # The reproduction report, generated from the tables and fits.
-$(FIG_F)/REPORT.md: $(srcdir)/plots/report.sh $(FIG_DATA_STAMPS) $(FIG_STAMPS)
+$(FIG_F)/REPORT.md: $(srcdir)/plots/report.sh $(FIG_DATA_STAMPS) $(FIG_GP_OUT)
 	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && \
 	  $(SHELL) $(srcdir)/plots/report.sh $(FIG_D) > $@-t && mv -f $@-t $@
 

@@ -22,7 +22,7 @@ struct opts {
   enum jam_scale scale;
   const char *outdir, *scripts;
   int list, print, no_script, script_only;
-  const struct jam_figure *figs[64];
+  const struct jam_figure *figs[64]; /* distinct table entries: more than the table has */
   int nfigs;
 };
 
@@ -52,12 +52,14 @@ static void usage(void) {
          "the figure's files.\n");
 }
 
-static int add_figure(struct opts *o, const struct jam_figure *f) {
+/* Add f to the figures to make, once, in the order asked (so nfigs never
+   exceeds the table's size). */
+static void add_figure(struct opts *o, const struct jam_figure *f) {
   for (int i = 0; i < o->nfigs; i++)
     if (o->figs[i] == f)
-      return 0;
-  o->figs[o->nfigs++] = f;
-  return 0;
+      return;
+  if (o->nfigs < (int)(sizeof o->figs / sizeof o->figs[0]))
+    o->figs[o->nfigs++] = f;
 }
 
 static int parse(int argc, char **argv, struct opts *o) {
