@@ -1,16 +1,16 @@
 ## Makefile.am -- the one non-recursive Automake file of jamlab.
+# SPDX-License-Identifier: MIT
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir)/src
+AM_CPPFLAGS = -I$(top_srcdir)/lib -I$(top_srcdir)/src -I$(top_builddir)/src
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(CHECK_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_CFLAGS)
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 
-noinst_LIBRARIES = src/libjam.a
 bin_PROGRAMS = jamlab
 check_PROGRAMS =
 TESTS =
-EXTRA_DIST = .clang-format data/README m4/README doc/mkman.sh
+EXTRA_DIST = .clang-format COPYING data/README m4/README doc/mkman.sh
 dist_doc_DATA = README NEWS AUTHORS
 
 
@@ -23,7 +23,6 @@ CLEANFILES += jamlab.1
 jamlab.1: jamlab$(EXEEXT) $(srcdir)/doc/mkman.sh
 	$(AM_V_GEN)$(SHELL) $(srcdir)/doc/mkman.sh ./jamlab$(EXEEXT) > $@-t && mv -f $@-t $@
 
-# After 'make install': the installed program runs, with its page and scripts.
 # After 'make install': the installed program runs, with its page and
 # scripts, and makes a figure on its own (then every figure at smoke scale).
 installcheck-local:
@@ -50,6 +49,7 @@ PLOT_GP_FILES = plots/common.gp plots/render.gp plots/spacetime.gp \
 	plots/fig07.gp plots/fig08.gp plots/fig09.gp plots/fig10.gp plots/fig11.gp plots/fig12.gp \
 	plots/fss.gp plots/left5.gp plots/flow.gp plots/chaos.gp plots/robust.gp
 
+include lib/local.mk
 include src/local.mk
 include tests/local.mk
 include plots/local.mk

@@ -1,6 +1,9 @@
 dnl configure.ac -- Autoconf input for jamlab, deterministic traffic-jam models.
+dnl SPDX-License-Identifier: MIT
 AC_PREREQ([2.69])
-AC_INIT([jamlab], [0.1.0], [], [jamlab])
+dnl The bug-report address goes to --help and jamlab.pc (GNU standards).
+AC_INIT([jamlab], [0.1.0], [jamlab-bugs@jamlab.invalid], [jamlab],
+        [https://jamlab.invalid/])
 AC_CONFIG_SRCDIR([src/jamlab.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
@@ -17,7 +20,9 @@ AC_PROG_CC
 AS_IF([test "x$ac_cv_prog_cc_c11" = xno],
       [AC_MSG_ERROR([a C11 compiler is required])])
 AM_PROG_AR
-AC_PROG_RANLIB
+dnl libtool builds libjamlab shared and static (lib/local.mk).
+LT_PREREQ([2.4])
+LT_INIT
 AC_PROG_MKDIR_P
 
 dnl OpenMP spreads ensemble samples over threads; --disable-openmp builds a
@@ -77,5 +82,5 @@ AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 dnl clang builds the libFuzzer target of 'make fuzz' (optional).
 AC_PATH_PROG([CLANG], [clang])
 
-AC_CONFIG_FILES([Makefile])
+AC_CONFIG_FILES([Makefile jamlab.pc])
 AC_OUTPUT

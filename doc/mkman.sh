@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # mkman.sh -- write the jamlab(1) man page from the program's own --help texts.
 # Usage: sh mkman.sh JAMLAB > jamlab.1 (so the page and the program never disagree).
 set -eu

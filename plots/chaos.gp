@@ -1,4 +1,5 @@
 # chaos.gp -- chaos versus round-off: distance between float and double runs, and between rings of L and L+1.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "chaos"
 f = datadir . "chaos.dat"

@@ -1,4 +1,5 @@
 # common.gp -- defaults shared by the figure scripts (data directory, output, a value from a .dat).
+# SPDX-License-Identifier: MIT
 if (!exists("datadir")) datadir = "data/"
 if (!exists("scriptdir")) scriptdir = ""
 # fitval(file, col): column col of the last data row of a jamlab .dat (e.g. a fit)

@@ -1,4 +1,5 @@
 # fig03.gp -- Fig. 3: transient and damage times, parallel update, vmax = inf, against density, one line per L.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "fig03"
 f = datadir . "fig03.dat"

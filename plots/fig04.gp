@@ -1,4 +1,5 @@
 # fig04.gp -- Fig. 4: transient and damage times, left circular update, vmax = inf, with the paper's formulas.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "fig04"
 f = datadir . "fig04.dat"

@@ -1,4 +1,5 @@
 # fig06.gp -- Fig. 6: transient and damage times, parallel update, vmax = 5: the peak at rho_c = 1/6.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "fig06"
 f = datadir . "fig06.dat"

@@ -1,4 +1,5 @@
 # fig09.gp -- Fig. 9 of Nagel and Herrmann (1993), jamlab open: as Fig. 8 with forced acceleration of the leftmost car, and a disturbance.
+# SPDX-License-Identifier: MIT
 # Set datadir (default "data/") or datafile, outbase and scriptdir to override.
 if (!exists("datadir")) datadir = "data/"
 if (!exists("datafile")) datafile = datadir . "fig09.dat"

@@ -1,4 +1,5 @@
 # fig10.gp -- Fig. 10: the continuous model, N = 61 cars behind a slow leader on L = 1024, space-time (black squares).
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "fig10"
 f = datadir . "fig10.dat"

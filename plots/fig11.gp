@@ -1,4 +1,5 @@
 # fig11.gp -- Fig. 11: the first 4200 steps in the frame of the leading car, every third step.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "fig11"
 f = datadir . "fig11.dat"

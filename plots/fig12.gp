@@ -1,4 +1,5 @@
 # fig12.gp -- Fig. 12: distribution n(tau) of the times between braking events of the last car, N = 190 and 1900.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "fig12"
 f1 = datadir . "fig12_190.dat"

@@ -1,4 +1,5 @@
 # flow.gp -- the throughput diagram: steady-state flow j = rho <v> against density, with the paper's law.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "flow"
 set xlabel "density rho = N/L"

@@ -1,4 +1,5 @@
 # fss.gp -- finite-size scaling at rho_c = 1/6, parallel update, vmax = 5: tau_t and tau_d against L.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "fss"
 f = datadir . "fss.dat"

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # gallery.sh -- write the gallery index.html: every figure with its caption, the paper's figure, its scale and the commands behind it.
 # Usage: sh gallery.sh JAMLAB DATADIR FIGDIR > FIGDIR/index.html, after the figures are drawn
 # (DATADIR and FIGDIR side by side, as make figures leaves them).

@@ -1,4 +1,5 @@
 # left5.gp -- left circular update, vmax = 5: tau_t against L at fixed density (paper: independent of L).
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "left5"
 f = datadir . "left5.dat"

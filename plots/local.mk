@@ -1,4 +1,5 @@
 ## plots/local.mk -- 'make figures': data/*.dat, figures/*.{png,pdf} and figures/REPORT.md in the build tree.
+# SPDX-License-Identifier: MIT
 
 JAMLAB_RUN = ./jamlab$(EXEEXT)
 
@@ -14,7 +15,7 @@ ALL_FIGS = fig01 fig02 fig03 fig04 fig05 fig06 fss left5 flow fig07 fig08 fig09 
 	fig10 fig11 fig12 chaos robust
 FIG_GP_OUT = $(ALL_FIGS:%=$(FIG_D)/%.gp)
 FIG_DATA_STAMPS = $(ALL_FIGS:%=$(FIG_D)/%.stamp)
-FIG_DATA_DEPS = src/libjam.a $(filter-out src/jamlab-jam_gpscript.$(OBJEXT),$(jamlab_OBJECTS))
+FIG_DATA_DEPS = lib/libjamlab.la $(filter-out src/jamlab-jam_gpscript.$(OBJEXT),$(jamlab_OBJECTS))
 FIG_IMAGE_FILES = $(ALL_FIGS:%=$(FIG_F)/%.png) $(ALL_FIGS:%=$(FIG_F)/%.pdf)
 dist_pkgdata_DATA = $(PLOT_GP_FILES) plots/report.sh plots/gallery.sh
 

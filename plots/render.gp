@@ -1,4 +1,5 @@
 # render.gp -- run the gnuplot commands in the string `plotcmd` to outbase.png and outbase.pdf.
+# SPDX-License-Identifier: MIT
 # Set before loading: plotcmd, outbase; optional: width, height (pixels), scale (the
 # jamlab figure scale that made the data, shown in the corner).
 if (!exists("width")) width = 1000

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # report.sh -- write the reproduction report (Markdown) from the tables and fits in DATADIR.
 # Usage: sh report.sh DATADIR > REPORT.md. Every number comes from the .dat files.
 set -eu

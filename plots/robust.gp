@@ -1,4 +1,5 @@
 # robust.gp -- the braking-interval exponent (maximum likelihood) over the paper's parameter ranges.
+# SPDX-License-Identifier: MIT
 load (exists("scriptdir") ? scriptdir : "") . "common.gp"
 if (!exists("outbase")) outbase = "robust"
 f = datadir . "robust.dat"

@@ -1,4 +1,5 @@
 # spacetime.gp -- draw a jamlab space-time .dat (columns t car x v) as PNG and PDF, time downward.
+# SPDX-License-Identifier: MIT
 # Set before loading: datafile, outbase; optional: L (cells), plottitle, scale.
 # Each car is a square at its cell at the start of step t, coloured by the
 # speed it takes in that step (speeds above 9, the text diagram's "*", share

@@ -1,4 +1,5 @@
 /* cmd_bench.c -- `jamlab bench`: car-updates per second of the integer kernels, and the cost of detection. */
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
@@ -142,7 +143,7 @@ static int make_rings(jam_ring **rings, int n, int32_t L, uint64_t seed) {
       return -1;
     jam_rng rng;
     jam_rng_init(&rng, seed, (uint64_t)i);
-    jam_ring_random(rings[i], &rng, JAM_VINIT_VMAX);
+    jam_ring_random(rings[i], &rng, JAM_RING_VINIT_VMAX);
   }
   return 0;
 }
@@ -194,7 +195,7 @@ static int steady_ring(void *ctx, int64_t i, void *result) {
   }
   jam_rng rng;
   jam_rng_init(&rng, w->seed, (uint64_t)i);
-  jam_ring_random(r, &rng, JAM_VINIT_RING);
+  jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
   if (w->detect) {
     jam_steady_result res;
     jam_steady_run(r, w->scheme, 1000000, det, &res);

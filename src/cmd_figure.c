@@ -1,4 +1,5 @@
 /* cmd_figure.c -- `jamlab figure`: a figure's .dat files and its standalone gnuplot script. */
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 

@@ -1,4 +1,5 @@
 /* cmd_fit.c -- `jamlab fit`: power-law fits y = A x^b to the columns of a .dat file. */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <errno.h>
@@ -191,7 +192,7 @@ static int exec_fit(int argc, char **argv) {
       hi = fmax(hi, x[n]);
       n++;
     }
-    jam_powerfit fit;
+    jam_stats_powerfit_result fit;
     jam_stats_powerfit(x, y, col[2] >= 0 ? e : NULL, n, &fit);
     jam_gridcli_num(d, g);
     jam_dat_printf(d, " %d", fit.n);

@@ -1,4 +1,5 @@
 /* cmd_flow.c -- `jamlab flow`: steady-state throughput against density (the throughput diagram). */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <stdio.h>
@@ -26,13 +27,13 @@ static void rows(jam_dat *d, const struct jam_gridcli_opts *o, const jam_measure
   for (int k = 0; k < n; k++) {
     const jam_measure_summary *s = &sum[k];
     double rho = (double)s->N / s->L;
-    double free_flow = o->base.vmax == JAM_VMAX_INF ? 1.0 : o->base.vmax * rho;
+    double free_flow = o->base.vmax == JAM_RING_VMAX_INF ? 1.0 : o->base.vmax * rho;
     double paper = free_flow < 1 - rho ? free_flow : 1 - rho;
     jam_dat_printf(d, "%d %d %.10g %lld", s->L, s->N, rho, (long long)s->samples);
-    jam_gridcli_num(d, jam_moments_mean(&s->flow));
-    jam_gridcli_num(d, jam_moments_sem(&s->flow));
-    jam_gridcli_num(d, jam_moments_mean(&s->flow) / rho);
-    jam_gridcli_num(d, jam_moments_sem(&s->flow) / rho);
+    jam_gridcli_num(d, jam_stats_moments_mean(&s->flow));
+    jam_gridcli_num(d, jam_stats_moments_sem(&s->flow));
+    jam_gridcli_num(d, jam_stats_moments_mean(&s->flow) / rho);
+    jam_gridcli_num(d, jam_stats_moments_sem(&s->flow) / rho);
     jam_gridcli_num(d, paper);
     jam_dat_printf(d, " %lld %lld\n", (long long)s->censored, (long long)s->cycles);
   }

@@ -1,4 +1,5 @@
 /* cmd_open.c -- `jamlab open`: jam outflow and open-road boundaries (Figs 7, 8, 9). */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <errno.h>
@@ -95,7 +96,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       {NULL, 0, NULL, 0}};
   int64_t L = 100, vmax = 5, jam = 0, T = 100, T0 = 0, P = 0, D = -1, n;
   *o = (struct opts){.seed = 1, .samples = 20};
-  o->spec = (jam_openrun_spec){.inject = JAM_INJECT_OUTSIDE, .forced = JAM_FORCED_LEFTMOST,
+  o->spec = (jam_openrun_spec){.inject = JAM_OPEN_INJECT_OUTSIDE, .forced = JAM_OPEN_FORCED_LEFTMOST,
                                .init = JAM_OPENRUN_JAM, .density = 0.5};
   int c, have_point = 0;
   jam_cli_getopt_reset();
@@ -450,24 +451,24 @@ static int run_variants(const struct opts *o, const char *cmdline) {
   jam_dat_columns(d, "inject forced samples exit_flow exit_flow_sd bulk_density bulk_density_sd "
                      "point_flow headway_mode critical");
   for (int p = 0; p < pairs; p++) {
-    jam_moments f = JAM_MOMENTS_ZERO, rho = JAM_MOMENTS_ZERO, q = JAM_MOMENTS_ZERO;
+    jam_stats_moments f = JAM_STATS_MOMENTS_ZERO, rho = JAM_STATS_MOMENTS_ZERO, q = JAM_STATS_MOMENTS_ZERO;
     int critical = 1, mode = 0;
     for (int64_t i = 0; i < o->samples; i++) {
       const jam_openrun_result *r = &res[p * o->samples + i];
-      jam_moments_add(&f, r->exit_flow);
-      jam_moments_add(&rho, r->bulk_density);
-      jam_moments_add(&q, r->point_flow);
+      jam_stats_moments_add(&f, r->exit_flow);
+      jam_stats_moments_add(&rho, r->bulk_density);
+      jam_stats_moments_add(&q, r->point_flow);
       critical &= fabs(r->exit_flow - 5.0 / 6) < 1e-3 && fabs(r->bulk_density - 1.0 / 6) < 1e-3 &&
                   r->headway_mode == 6;
       if (i == 0)
         mode = r->headway_mode;
     }
     jam_dat_printf(d, "%d %d %lld", 1 + p / NFORCED, p % NFORCED, (long long)o->samples);
-    jam_gridcli_num(d, jam_moments_mean(&f));
-    jam_gridcli_num(d, jam_moments_sd(&f));
-    jam_gridcli_num(d, jam_moments_mean(&rho));
-    jam_gridcli_num(d, jam_moments_sd(&rho));
-    jam_gridcli_num(d, jam_moments_mean(&q));
+    jam_gridcli_num(d, jam_stats_moments_mean(&f));
+    jam_gridcli_num(d, jam_stats_moments_sd(&f));
+    jam_gridcli_num(d, jam_stats_moments_mean(&rho));
+    jam_gridcli_num(d, jam_stats_moments_sd(&rho));
+    jam_gridcli_num(d, jam_stats_moments_mean(&q));
     jam_dat_printf(d, " %d %d\n", mode, critical);
   }
   free(res);

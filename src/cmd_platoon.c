@@ -1,4 +1,5 @@
 /* cmd_platoon.c -- `jamlab platoon`: the continuous model behind a slow leader (Figs 10, 11, 12). */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <errno.h>
@@ -288,10 +289,10 @@ static int cmp_i64(const void *a, const void *b) {
 
 /* Least-squares power law of the histogram over [lo, hi]: per unit tau
    (n_tau) when per_unit, else per logarithmic bin (count). */
-static jam_powerfit hist_fit(const jam_loghist *h, double lo, double hi, int per_unit) {
+static jam_stats_powerfit_result hist_fit(const jam_stats_loghist *h, double lo, double hi, int per_unit) {
   double *x = malloc((size_t)h->nbins * sizeof *x), *y = malloc((size_t)h->nbins * sizeof *y);
   int n = 0;
-  jam_powerfit f = {0, NAN, NAN, NAN, NAN};
+  jam_stats_powerfit_result f = {0, NAN, NAN, NAN, NAN};
   if (x && y) {
     for (int k = 0; k < h->nbins; k++) {
       double mid = sqrt((double)h->lo[k] * (double)h->hi[k]);
@@ -311,12 +312,12 @@ static jam_powerfit hist_fit(const jam_loghist *h, double lo, double hi, int per
 /* One histogram run: the merged intervals, their log bins and the fits. */
 struct hist {
   int64_t n, brakings, episodes;
-  jam_loghist h;
-  jam_powerfit ls, lsb;
-  jam_plfit ml;
+  jam_stats_loghist h;
+  jam_stats_powerfit_result ls, lsb;
+  jam_stats_plfit_result ml;
 };
 
-static void hist_free(struct hist *r) { jam_loghist_free(&r->h); }
+static void hist_free(struct hist *r) { jam_stats_loghist_free(&r->h); }
 
 /* Run the replicas of spec and fill *r; returns the exit status (0 on
    success; the messages are printed here). */
@@ -362,7 +363,7 @@ static int hist_compute(const struct opts *o, const jam_platoon_spec *base, stru
       all[n++] = res[k].tau[j];
   r->n = n;
   qsort(all, (size_t)n, sizeof *all, cmp_i64);
-  if (jam_loghist_make(&r->h, all, n, n ? all[n - 1] : 1, (int)o->per_decade)) {
+  if (jam_stats_loghist_make(&r->h, all, n, n ? all[n - 1] : 1, (int)o->per_decade)) {
     jam_cli_error(CMD, "out of memory");
     goto out;
   }
@@ -403,7 +404,7 @@ static int run_histogram(const struct opts *o, const char *cmdline) {
                  r.ml.alpha, r.ml.alpha_err, (long long)r.ml.xmin, (long long)r.ml.ntail,
                  r.ml.ks, r.ml.p_value, (long long)o->boot);
   jam_dat_columns(d, "tau_lo tau_hi tau_mid count n_tau pdf");
-  const jam_loghist *h = &r.h;
+  const jam_stats_loghist *h = &r.h;
   for (int k = 0; k < h->nbins; k++) {
     double w = (double)(h->hi[k] - h->lo[k] + 1), nt = (double)h->count[k] / w;
     jam_dat_printf(d, "%lld %lld %.6g %lld %.6g %.6g\n", (long long)h->lo[k],

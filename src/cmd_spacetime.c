@@ -1,4 +1,5 @@
 /* cmd_spacetime.c -- `jamlab spacetime`: the text space-time diagrams of Figs 1, 2 and 5. */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <errno.h>
@@ -104,7 +105,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       {"version", no_argument, NULL, 'V'},
       {NULL, 0, NULL, 0}};
   *o = (struct opts){.scheme = JAM_UPDATE_PARALLEL, .L = 70, .density = 0.27,
-                     .vmax = JAM_VMAX_INF, .vinit = JAM_VINIT_RING,
+                     .vmax = JAM_RING_VMAX_INF, .vinit = JAM_RING_VINIT_RING,
                      .steps = 30, .max_steps = 100000, .seed = 1};
   int c;
   jam_cli_getopt_reset();
@@ -228,13 +229,13 @@ static int draw_until_steady(struct run *s, jam_steady *det, const char *what) {
   for (int64_t k = 1; k <= s->o->max_steps; k++) {
     draw_step(s, 0, NULL, NULL);
     enum jam_steady_event ev = jam_steady_observe(det, s->ring);
-    if (ev == JAM_STEADY_FIXED) {
+    if (ev == JAM_STEADY_EVENT_FIXED) {
       event(s, "steady state: %s = %lld (the configuration after step %lld is a "
                "translation of the one after step %lld)",
             what, (long long)(k - 1), (long long)s->t, (long long)(s->t - 1));
       return 0;
     }
-    if (ev == JAM_STEADY_CYCLE) {
+    if (ev == JAM_STEADY_EVENT_CYCLE) {
       int64_t p = jam_steady_period(det), onset = 0;
       int st = jam_steady_onset(det, s->ring, s->o->scheme, p, &onset);
       if (st != JAM_OK)
@@ -251,7 +252,7 @@ static int draw_until_steady(struct run *s, jam_steady *det, const char *what) {
 static void write_header(struct run *s, const char *cmdline) {
   const struct opts *o = s->o;
   char vmax[24];
-  if (o->vmax == JAM_VMAX_INF)
+  if (o->vmax == JAM_RING_VMAX_INF)
     strcpy(vmax, "inf");
   else
     snprintf(vmax, sizeof vmax, "%d", o->vmax);
@@ -267,7 +268,7 @@ static void write_header(struct run *s, const char *cmdline) {
   jam_dat_param(d, "cars", "%lld", (long long)o->N);
   jam_dat_param(d, "density", "%.17g", (double)o->N / (double)o->L);
   jam_dat_param(d, "vmax", "%s", vmax);
-  jam_dat_param(d, "init_speed", "%s", o->vinit == JAM_VINIT_RING ? "ring" : "vmax");
+  jam_dat_param(d, "init_speed", "%s", o->vinit == JAM_RING_VINIT_RING ? "ring" : "vmax");
   jam_dat_param(d, "until_steady", "%d", o->until_steady);
   if (o->until_steady) {
     jam_dat_param(d, "max_steps", "%lld", (long long)o->max_steps);

@@ -1,4 +1,5 @@
 /* cmd_transient.c -- `jamlab transient`: transient and damage times over (L, N) grids (Figs 3, 4, 6). */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <stdio.h>
@@ -32,15 +33,15 @@ static void rows(jam_dat *d, const struct jam_gridcli_opts *o, const jam_measure
     const jam_measure_summary *s = &sum[k];
     jam_dat_printf(d, "%d %d %.10g %lld %lld", s->L, s->N, (double)s->N / s->L,
                    (long long)s->samples, (long long)s->settled);
-    jam_gridcli_num(d, jam_moments_mean(&s->tau_t));
-    jam_gridcli_num(d, jam_moments_sem(&s->tau_t));
-    jam_gridcli_num(d, jam_moments_sd(&s->tau_t));
-    jam_gridcli_num(d, jam_moments_mean(&s->tau_d));
-    jam_gridcli_num(d, jam_moments_sem(&s->tau_d));
-    jam_gridcli_num(d, jam_moments_sd(&s->tau_d));
+    jam_gridcli_num(d, jam_stats_moments_mean(&s->tau_t));
+    jam_gridcli_num(d, jam_stats_moments_sem(&s->tau_t));
+    jam_gridcli_num(d, jam_stats_moments_sd(&s->tau_t));
+    jam_gridcli_num(d, jam_stats_moments_mean(&s->tau_d));
+    jam_gridcli_num(d, jam_stats_moments_sem(&s->tau_d));
+    jam_gridcli_num(d, jam_stats_moments_sd(&s->tau_d));
     jam_dat_printf(d, " %lld %lld", (long long)s->censored, (long long)s->cycles);
-    jam_gridcli_num(d, jam_moments_mean(&s->cycle_onset));
-    jam_gridcli_num(d, jam_moments_mean(&s->cycle_period));
+    jam_gridcli_num(d, jam_stats_moments_mean(&s->cycle_onset));
+    jam_gridcli_num(d, jam_stats_moments_mean(&s->cycle_period));
     jam_dat_printf(d, " %lld %lld %lld\n", (long long)s->damage_censored,
                    (long long)s->damage_cycles, (long long)s->undisturbed);
   }

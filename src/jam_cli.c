@@ -1,4 +1,5 @@
 /* jam_cli.c -- option parsing and messages shared by the jamlab commands. */
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
@@ -150,7 +151,7 @@ int jam_cli_list(const char *cmd, const char *opt, const char *arg, double lo, i
 int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
                  int32_t *out) {
   if (strcmp(arg, "inf") == 0) {
-    *out = JAM_VMAX_INF;
+    *out = JAM_RING_VMAX_INF;
     return 0;
   }
   char *end;
@@ -168,9 +169,9 @@ int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
 
 int jam_cli_vinit(const char *cmd, const char *opt, const char *arg, enum jam_ring_vinit *out) {
   if (strcmp(arg, "ring") == 0)
-    *out = JAM_VINIT_RING;
+    *out = JAM_RING_VINIT_RING;
   else if (strcmp(arg, "vmax") == 0)
-    *out = JAM_VINIT_VMAX;
+    *out = JAM_RING_VINIT_VMAX;
   else {
     jam_cli_error(cmd, "%s: '%s' is neither 'ring' nor 'vmax'", opt, arg);
     return -1;

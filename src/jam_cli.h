@@ -1,4 +1,5 @@
 /* jam_cli.h -- command-layer helpers: checked option values, messages, provenance. */
+/* SPDX-License-Identifier: MIT */
 #ifndef JAM_CLI_H
 #define JAM_CLI_H
 
@@ -48,7 +49,7 @@ int jam_cli_list(const char *cmd, const char *opt, const char *arg, double lo, i
    paper's) or "vmax" (0..vmax). */
 int jam_cli_vinit(const char *cmd, const char *opt, const char *arg, enum jam_ring_vinit *out);
 
-/* jam_cli_vmax: parse "inf" (no limit, JAM_VMAX_INF) or an integer >= 1. */
+/* jam_cli_vmax: parse "inf" (no limit, JAM_RING_VMAX_INF) or an integer >= 1. */
 int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
                  int32_t *out);
 

@@ -1,4 +1,5 @@
 /* jam_cmd.h -- the command table entry type and the jamlab subcommands. */
+/* SPDX-License-Identifier: MIT */
 #ifndef JAM_CMD_H
 #define JAM_CMD_H
 
@@ -20,8 +21,11 @@ extern const struct jam_cmd jam_cmd_bench;
 extern const struct jam_cmd jam_cmd_fit;
 extern const struct jam_cmd jam_cmd_figure;
 
-/* jam_cmd_find: the command called name in the program's table, or NULL
-   (defined in jamlab.c, where the table is). */
+/* jam_cmd_table: every command of the program, in --help order, ending
+   with NULL (jam_cmd.c). */
+extern const struct jam_cmd *const jam_cmd_table[];
+
+/* jam_cmd_find: the command called name in jam_cmd_table, or NULL. */
 const struct jam_cmd *jam_cmd_find(const char *name);
 
 #endif

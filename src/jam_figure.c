@@ -1,4 +1,5 @@
 /* jam_figure.c -- the table of figures: the runs behind each one, at each scale. */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <ctype.h>

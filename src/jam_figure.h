@@ -1,4 +1,5 @@
 /* jam_figure.h -- the table of figures: the jamlab runs behind each figure and its gnuplot script. */
+/* SPDX-License-Identifier: MIT */
 #ifndef JAM_FIGURE_H
 #define JAM_FIGURE_H
 

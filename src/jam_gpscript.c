@@ -1,4 +1,5 @@
 /* jam_gpscript.c -- standalone gnuplot scripts built from the embedded plots/ scripts. */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <errno.h>

@@ -1,4 +1,5 @@
 /* jam_gpscript.h -- standalone gnuplot scripts built from the embedded plots/ scripts. */
+/* SPDX-License-Identifier: MIT */
 #ifndef JAM_GPSCRIPT_H
 #define JAM_GPSCRIPT_H
 

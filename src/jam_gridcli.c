@@ -1,4 +1,5 @@
 /* jam_gridcli.c -- grid options, progress display and output framing for the ensemble commands. */
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
@@ -56,8 +57,8 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
       {"version", no_argument, NULL, 'V'},
       {NULL, 0, NULL, 0}};
   *o = (struct jam_gridcli_opts){.samples = default_samples};
-  o->base = (jam_measure_spec){.scheme = JAM_UPDATE_PARALLEL, .vmax = JAM_VMAX_INF,
-                               .vinit = JAM_VINIT_RING, .max_steps = 1000000, .seed = 1};
+  o->base = (jam_measure_spec){.scheme = JAM_UPDATE_PARALLEL, .vmax = JAM_RING_VMAX_INF,
+                               .vinit = JAM_RING_VINIT_RING, .max_steps = 1000000, .seed = 1};
   const char *lengths = default_lengths, *densities = default_densities, *cars = NULL;
   int64_t n;
   int c;
@@ -222,11 +223,11 @@ int jam_gridcli_open(const char *cmd, const struct jam_gridcli_opts *o, const ch
   const jam_measure_spec *b = &o->base;
   jam_dat_provenance(*d, PACKAGE_STRING, cmdline, b->seed);
   jam_dat_param(*d, "update", "%s", jam_update_name(b->scheme));
-  if (b->vmax == JAM_VMAX_INF)
+  if (b->vmax == JAM_RING_VMAX_INF)
     jam_dat_param(*d, "vmax", "inf");
   else
     jam_dat_param(*d, "vmax", "%d", b->vmax);
-  jam_dat_param(*d, "init_speed", "%s", b->vinit == JAM_VINIT_RING ? "ring" : "vmax");
+  jam_dat_param(*d, "init_speed", "%s", b->vinit == JAM_RING_VINIT_RING ? "ring" : "vmax");
   jam_dat_param(*d, "samples", "%lld", (long long)o->samples);
   jam_dat_param(*d, "max_steps", "%lld", (long long)b->max_steps);
   jam_dat_printf(*d, "# streams: sample i of grid point (L, N) draws from stream "

@@ -1,4 +1,5 @@
 /* jam_gridcli.h -- the (L, N) grid options and the ensemble run shared by transient and flow. */
+/* SPDX-License-Identifier: MIT */
 #ifndef JAM_GRIDCLI_H
 #define JAM_GRIDCLI_H
 

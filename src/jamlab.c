@@ -1,4 +1,5 @@
 /* jamlab.c -- the jamlab program: dispatch to the subcommand of the command table. */
+/* SPDX-License-Identifier: MIT */
 #include <config.h>
 
 #include <stdio.h>
@@ -7,32 +8,13 @@
 #include "jam_cli.h"
 #include "jam_cmd.h"
 
-static const struct jam_cmd *const commands[] = {
-    &jam_cmd_spacetime,
-    &jam_cmd_transient,
-    &jam_cmd_flow,
-    &jam_cmd_open,
-    &jam_cmd_platoon,
-    &jam_cmd_fit,
-    &jam_cmd_figure,
-    &jam_cmd_bench,
-};
-#define NCOMMANDS (sizeof commands / sizeof commands[0])
-
-const struct jam_cmd *jam_cmd_find(const char *name) {
-  for (size_t i = 0; i < NCOMMANDS; i++)
-    if (strcmp(name, commands[i]->name) == 0)
-      return commands[i];
-  return NULL;
-}
-
 static void usage(void) {
   printf("Usage: jamlab COMMAND [OPTION]...\n"
          "       jamlab --help | --version\n"
          "Deterministic traffic-jam models (Nagel and Herrmann, 1993).\n\n"
          "Commands:\n");
-  for (size_t i = 0; i < NCOMMANDS; i++)
-    printf("  %-12s %s\n", commands[i]->name, commands[i]->summary);
+  for (size_t i = 0; jam_cmd_table[i]; i++)
+    printf("  %-12s %s\n", jam_cmd_table[i]->name, jam_cmd_table[i]->summary);
   printf("\n'jamlab COMMAND --help' describes the options of COMMAND.\n"
          "Exit status: 0 success, 1 run-time failure, 2 bad usage.\n");
 }

@@ -1,25 +1,8 @@
-## src/local.mk -- the model library and the jamlab program (included by Makefile.am).
-
-src_libjam_a_SOURCES = \
-	src/jam_status.c src/jam_status.h \
-	src/jam_rng.c src/jam_rng.h \
-	src/jam_ring.c src/jam_ring.h \
-	src/jam_update.c src/jam_update.h \
-	src/jam_steady.c src/jam_steady.h \
-	src/jam_diagram.c src/jam_diagram.h \
-	src/jam_dat.c src/jam_dat.h \
-	src/jam_stats.c src/jam_stats.h \
-	src/jam_ensemble.c src/jam_ensemble.h \
-	src/jam_measure.c src/jam_measure.h \
-	src/jam_table.c src/jam_table.h \
-	src/jam_open.c src/jam_open.h \
-	src/jam_cont.c src/jam_cont.h src/jam_cont_impl.h \
-	src/jam_platoon.c src/jam_platoon.h \
-	src/jam_openrun.c src/jam_openrun.h \
-	src/jam_kernel.h
+## src/local.mk -- the jamlab program and its command layer (included by Makefile.am).
+# SPDX-License-Identifier: MIT
 
 jamlab_SOURCES = \
-	src/jamlab.c src/jam_cmd.h \
+	src/jamlab.c src/jam_cmd.c src/jam_cmd.h \
 	src/jam_cli.c src/jam_cli.h \
 	src/jam_gridcli.c src/jam_gridcli.h \
 	src/jam_gpscript.c src/jam_gpscript.h \
@@ -27,7 +10,10 @@ jamlab_SOURCES = \
 	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
 	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c src/cmd_figure.c
 nodist_jamlab_SOURCES = src/plots_gp.h
-jamlab_LDADD = src/libjam.a $(LIBS)
+jamlab_LDADD = lib/libjamlab.la $(LIBS)
+# -static: the program carries the library's objects, so the test suite (and
+# valgrind) runs the real binary, not a libtool wrapper script.
+jamlab_LDFLAGS = $(AM_LDFLAGS) -static
 # where `make install` puts the gnuplot scripts (shown by jamlab figure --help)
 jamlab_CPPFLAGS = $(AM_CPPFLAGS) -DPKGDATADIR='"$(pkgdatadir)"'
 

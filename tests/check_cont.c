@@ -1,4 +1,5 @@
 /* check_cont.c -- the continuous model's rules, the platoon, braking intervals, power-law fits. */
+/* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
@@ -104,9 +105,9 @@ START_TEST(braking_intervals_counted) {
      8 - 6 - 1 = 1, 13 - 10 - 1 = 2 */
   const int b[] = {0, 1, 1, 0, 0, 0, 1, 0, 1, 1, 1, 0, 0, 1};
   const int64_t want[] = {0, 0, 0, 0, 0, 0, 3, 0, 1, 0, 0, 0, 0, 2};
-  jam_brakes k = JAM_BRAKES_ZERO;
+  jam_platoon_brakes k = JAM_PLATOON_BRAKES_ZERO;
   for (int t = 0; t < 14; t++)
-    ck_assert_int_eq(jam_brakes_observe(&k, t, b[t]), want[t]);
+    ck_assert_int_eq(jam_platoon_brakes_observe(&k, t, b[t]), want[t]);
 }
 END_TEST
 
@@ -164,15 +165,15 @@ START_TEST(power_law_fits_recover_the_exponent) {
       x[i] = (int64_t)floor(4.5 * pow(1 - jam_rng_uniform(&rng), -1 / 1.2) + 0.5);
   }
   qsort(x, (size_t)n, sizeof *x, cmp_i64);
-  jam_plfit f;
+  jam_stats_plfit_result f;
   ck_assert_int_eq(jam_stats_plfit(x, n, 50, 100, 50, &rng, &f), 0);
   ck_assert_int_ge(f.xmin, 4);
   ck_assert_int_le(f.xmin, 12);
   ck_assert_double_lt(fabs(f.alpha - 2.2), 3 * f.alpha_err + 0.01);
   ck_assert_double_lt(f.alpha_err, 0.05);
   ck_assert_double_gt(f.p_value, 0.01);
-  jam_loghist h;
-  ck_assert_int_eq(jam_loghist_make(&h, x, n, x[n - 1], 10), 0);
+  jam_stats_loghist h;
+  ck_assert_int_eq(jam_stats_loghist_make(&h, x, n, x[n - 1], 10), 0);
   ck_assert_int_eq(h.total, n);
   double bx[200], by[200];
   int m = 0;
@@ -188,10 +189,10 @@ START_TEST(power_law_fits_recover_the_exponent) {
     }
   }
   ck_assert_int_eq(seen, n);
-  jam_powerfit ls;
+  jam_stats_powerfit_result ls;
   ck_assert_int_eq(jam_stats_powerfit(bx, by, NULL, m, &ls), 0);
   ck_assert_double_lt(fabs(-ls.exponent - 2.2), 0.15);
-  jam_loghist_free(&h);
+  jam_stats_loghist_free(&h);
   free(x);
 }
 END_TEST

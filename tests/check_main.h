@@ -1,4 +1,5 @@
 /* check_main.h -- the main() of every Check binary: run the suite JAM_SUITE(). */
+/* SPDX-License-Identifier: MIT */
 #ifndef CHECK_MAIN_H
 #define CHECK_MAIN_H
 

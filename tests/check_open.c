@@ -1,4 +1,5 @@
 /* check_open.c -- hand-worked open roads, car conservation, the jam outflow. */
+/* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
 
@@ -15,7 +16,7 @@ static jam_open *road(int32_t L, enum jam_open_inject inj, enum jam_open_forced 
 START_TEST(single_car_leaves) {
   /* L=10, nothing enters, one car at 0 from rest: v = 1, 2, 3, 4 to cells
      1, 3, 6 and 10, past the end: it leaves in step 4 */
-  jam_open *o = road(10, JAM_INJECT_NONE, JAM_FORCED_NONE);
+  jam_open *o = road(10, JAM_OPEN_INJECT_NONE, JAM_OPEN_FORCED_NONE);
   ck_assert_int_eq(jam_open_set(o, 1, (int32_t[]){0}, (int32_t[]){0}), JAM_OK);
   const int32_t cells[] = {1, 3, 6};
   for (int t = 0; t < 3; t++) {
@@ -34,7 +35,7 @@ START_TEST(inject_after_hand_worked) {
      is put in cell 0. Step 2: it moves 5 to cell 5 (free road); a new one in
      cell 0. Step 3: the first moves to 10 and leaves; the second sees gap 4:
      v 4, to cell 4; a third in cell 0. */
-  jam_open *o = road(10, JAM_INJECT_AFTER, JAM_FORCED_NONE);
+  jam_open *o = road(10, JAM_OPEN_INJECT_AFTER, JAM_OPEN_FORCED_NONE);
   jam_open_step(o, -1);
   ck_assert_int_eq(o->n, 1);
   jam_open_step(o, -1);
@@ -56,7 +57,7 @@ START_TEST(outside_leftmost_hand_worked) {
      = 5, to cell 4. Step 2: the car at 4 (leftmost, forced) goes 5 to 9;
      the next waiting car sees gap 4: v 4, to cell 3. Step 3: 3 -> 8, 9 ->
      14, a new car to 2: spacing 6, every car at v 5 once on the road. */
-  jam_open *o = road(20, JAM_INJECT_OUTSIDE, JAM_FORCED_LEFTMOST);
+  jam_open *o = road(20, JAM_OPEN_INJECT_OUTSIDE, JAM_OPEN_FORCED_LEFTMOST);
   jam_open_step(o, -1);
   ck_assert_int_eq(o->n, 1);
   ck_assert_int_eq(o->x[0], 4);
@@ -72,7 +73,7 @@ START_TEST(outside_leftmost_hand_worked) {
   ck_assert_int_eq(o->v[1], 5);
   jam_open_free(o);
   /* the waiting car that finds cell 0 taken stays outside */
-  o = road(20, JAM_INJECT_RESERVOIR, JAM_FORCED_NONE);
+  o = road(20, JAM_OPEN_INJECT_RESERVOIR, JAM_OPEN_FORCED_NONE);
   ck_assert_int_eq(jam_open_set(o, 2, (int32_t[]){0, 1}, (int32_t[]){0, 0}), JAM_OK);
   jam_open_step(o, -1); /* car at 1 -> 2, car at 0 stays (gap 0), nobody enters */
   ck_assert_int_eq(o->n, 2);
@@ -88,8 +89,8 @@ START_TEST(conservation_over_random_starts) {
   long bad = 0, steps = 0;
   jam_rng rng;
   jam_rng_init(&rng, 31, 0);
-  for (int inj = 0; inj <= JAM_INJECT_RESERVOIR; inj++)
-    for (int f = 0; f <= JAM_FORCED_ENTRY; f++)
+  for (int inj = 0; inj <= JAM_OPEN_INJECT_RESERVOIR; inj++)
+    for (int f = 0; f <= JAM_OPEN_FORCED_ENTRY; f++)
       for (int k = 0; k < 20; k++) {
         jam_open *o = road(60, (enum jam_open_inject)inj, (enum jam_open_forced)f);
         double p = jam_rng_uniform(&rng);
@@ -120,8 +121,8 @@ START_TEST(jam_outflow_is_critical) {
      nothing entering. Once developed, the outflow passes cell 150 with
      every car 6 cells behind the one ahead: measured over steps 60..119
      (60 steps, 10 periods of 6) exactly 50 cars pass: flow 5/6. */
-  jam_openrun_spec s = {.L = 200, .vmax = 5, .inject = JAM_INJECT_NONE,
-                        .forced = JAM_FORCED_NONE, .init = JAM_OPENRUN_JAM, .jam = 100,
+  jam_openrun_spec s = {.L = 200, .vmax = 5, .inject = JAM_OPEN_INJECT_NONE,
+                        .forced = JAM_OPEN_FORCED_NONE, .init = JAM_OPENRUN_JAM, .jam = 100,
                         .steps = 120, .measure_from = 60, .point = 150, .disturb_at = -1};
   jam_rng rng;
   jam_rng_init(&rng, 1, 0);
@@ -145,9 +146,9 @@ START_TEST(boundary_rules_measured) {
     enum jam_open_inject inj;
     enum jam_open_forced f;
     double flow;
-  } cases[] = {{JAM_INJECT_AFTER, JAM_FORCED_NONE, 0.5},
-               {JAM_INJECT_AFTER, JAM_FORCED_CELL0, 2.0 / 3},
-               {JAM_INJECT_OUTSIDE, JAM_FORCED_LEFTMOST, 5.0 / 6}};
+  } cases[] = {{JAM_OPEN_INJECT_AFTER, JAM_OPEN_FORCED_NONE, 0.5},
+               {JAM_OPEN_INJECT_AFTER, JAM_OPEN_FORCED_CELL0, 2.0 / 3},
+               {JAM_OPEN_INJECT_OUTSIDE, JAM_OPEN_FORCED_LEFTMOST, 5.0 / 6}};
   for (int k = 0; k < 3; k++) {
     jam_openrun_spec s = {.L = 300, .vmax = 5, .inject = cases[k].inj, .forced = cases[k].f,
                           .init = JAM_OPENRUN_JAM, .jam = 300, .steps = 1500,

@@ -1,4 +1,5 @@
 /* check_output.c -- tests of the text diagram lines and the atomic .dat writer. */
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <check.h>
 #include <dirent.h>

@@ -1,4 +1,5 @@
 /* check_ring.c -- tests of the ring state, random initial conditions and invariants. */
+/* SPDX-License-Identifier: MIT */
 #include <check.h>
 
 #include "jam_ring.h"
@@ -11,7 +12,7 @@ START_TEST(alloc_rejects_bad_sizes) {
   ck_assert_int_eq(jam_ring_alloc(&r, 10, 0, 5), JAM_EINVAL);
   ck_assert_int_eq(jam_ring_alloc(&r, 10, 11, 5), JAM_EINVAL);
   ck_assert_int_eq(jam_ring_alloc(&r, 10, 3, 0), JAM_EINVAL);
-  ck_assert_int_eq(jam_ring_alloc(&r, 10, 10, JAM_VMAX_INF), JAM_OK);
+  ck_assert_int_eq(jam_ring_alloc(&r, 10, 10, JAM_RING_VMAX_INF), JAM_OK);
   ck_assert_int_eq(jam_ring_check(r), JAM_OK);
   ck_assert_int_eq(jam_ring_vcap(r), 9);
   jam_ring_free(r);
@@ -22,7 +23,7 @@ START_TEST(gaps_and_clusters_hand_worked) {
   /* L=10, cars at 0, 2, 7: gaps 1 (0->2), 4 (2->7), 2 (7->0 across the
      wrap); they add up to L-N = 7; three clusters of one car each. */
   jam_ring *r;
-  ck_assert_int_eq(jam_ring_alloc(&r, 10, 3, JAM_VMAX_INF), JAM_OK);
+  ck_assert_int_eq(jam_ring_alloc(&r, 10, 3, JAM_RING_VMAX_INF), JAM_OK);
   int32_t x[] = {0, 2, 7}, v[] = {0, 5, 3}, g[3];
   ck_assert_int_eq(jam_ring_set(r, x, v), JAM_OK);
   jam_ring_gaps(r, g);
@@ -60,14 +61,14 @@ START_TEST(random_start_is_valid_and_uniform) {
      with frequency N/L = 1/4 (standard error 0.003: tolerance 0.02); the
      mean speed is (L-1)/2 = 9.5 (standard error 0.03: tolerance 0.2). */
   jam_ring *r;
-  ck_assert_int_eq(jam_ring_alloc(&r, 20, 5, JAM_VMAX_INF), JAM_OK);
+  ck_assert_int_eq(jam_ring_alloc(&r, 20, 5, JAM_RING_VMAX_INF), JAM_OK);
   jam_rng rng;
   jam_rng_init(&rng, 11, 0);
   long occupied[20] = {0}, bad = 0;
   double vsum = 0;
   const int samples = 20000;
   for (int s = 0; s < samples; s++) {
-    jam_ring_random(r, &rng, JAM_VINIT_RING);
+    jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
     for (int i = 0; i < 5; i++) {
       bad += (i > 0 && r->x[i - 1] >= r->x[i]) || r->v[i] < 0 || r->v[i] > 19;
       occupied[r->x[i]]++;
@@ -90,7 +91,7 @@ START_TEST(random_start_vmax_speeds) {
   jam_rng_init(&rng, 12, 0);
   int seen[5] = {0}; /* seen[4]: out of range */
   for (int s = 0; s < 1000; s++) {
-    jam_ring_random(r, &rng, JAM_VINIT_VMAX);
+    jam_ring_random(r, &rng, JAM_RING_VINIT_VMAX);
     for (int i = 0; i < 10; i++)
       seen[r->v[i] >= 0 && r->v[i] <= 3 ? r->v[i] : 4] = 1;
   }
@@ -103,7 +104,7 @@ END_TEST
 
 START_TEST(disturb_picks_eligible_car) {
   jam_ring *r;
-  ck_assert_int_eq(jam_ring_alloc(&r, 10, 3, JAM_VMAX_INF), JAM_OK);
+  ck_assert_int_eq(jam_ring_alloc(&r, 10, 3, JAM_RING_VMAX_INF), JAM_OK);
   int32_t x[] = {0, 2, 7}, v[] = {0, 1, 3};
   ck_assert_int_eq(jam_ring_set(r, x, v), JAM_OK);
   jam_rng rng;

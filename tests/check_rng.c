@@ -1,4 +1,5 @@
 /* check_rng.c -- tests of the seeded random streams. */
+/* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
 

@@ -1,4 +1,5 @@
 /* check_stats.c -- tests of the mergeable moments and the power-law fit. */
+/* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
 
@@ -9,17 +10,17 @@ START_TEST(moments_hand_worked) {
   /* 2, 4, 4, 4, 5, 5, 7, 9: mean 5, squared deviations 32, sample
      variance 32/7, standard error sqrt(32/7/8) */
   const double x[] = {2, 4, 4, 4, 5, 5, 7, 9};
-  jam_moments m = JAM_MOMENTS_ZERO;
-  ck_assert(isnan(jam_moments_mean(&m)));
+  jam_stats_moments m = JAM_STATS_MOMENTS_ZERO;
+  ck_assert(isnan(jam_stats_moments_mean(&m)));
   for (int i = 0; i < 8; i++)
-    jam_moments_add(&m, x[i]);
+    jam_stats_moments_add(&m, x[i]);
   ck_assert_int_eq(m.n, 8);
-  ck_assert_double_eq_tol(jam_moments_mean(&m), 5.0, 1e-15);
-  ck_assert_double_eq_tol(jam_moments_sd(&m), sqrt(32.0 / 7), 1e-14);
-  ck_assert_double_eq_tol(jam_moments_sem(&m), sqrt(32.0 / 7 / 8), 1e-14);
-  jam_moments one = JAM_MOMENTS_ZERO;
-  jam_moments_add(&one, 3);
-  ck_assert(isnan(jam_moments_sd(&one)));
+  ck_assert_double_eq_tol(jam_stats_moments_mean(&m), 5.0, 1e-15);
+  ck_assert_double_eq_tol(jam_stats_moments_sd(&m), sqrt(32.0 / 7), 1e-14);
+  ck_assert_double_eq_tol(jam_stats_moments_sem(&m), sqrt(32.0 / 7 / 8), 1e-14);
+  jam_stats_moments one = JAM_STATS_MOMENTS_ZERO;
+  jam_stats_moments_add(&one, 3);
+  ck_assert(isnan(jam_stats_moments_sd(&one)));
 }
 END_TEST
 
@@ -29,21 +30,21 @@ START_TEST(merge_equals_one_pass) {
      relative 1e-12 */
   jam_rng rng;
   jam_rng_init(&rng, 8, 0);
-  jam_moments all = JAM_MOMENTS_ZERO, part[7], merged = JAM_MOMENTS_ZERO;
+  jam_stats_moments all = JAM_STATS_MOMENTS_ZERO, part[7], merged = JAM_STATS_MOMENTS_ZERO;
   for (int k = 0; k < 7; k++)
-    part[k] = JAM_MOMENTS_ZERO;
+    part[k] = JAM_STATS_MOMENTS_ZERO;
   for (int i = 0; i < 100000; i++) {
     double x = 1e9 + jam_rng_uniform(&rng);
-    jam_moments_add(&all, x);
-    jam_moments_add(&part[(int)(((long)i * i) % 7)], x);
+    jam_stats_moments_add(&all, x);
+    jam_stats_moments_add(&part[(int)(((long)i * i) % 7)], x);
   }
   for (int k = 0; k < 7; k++)
-    jam_moments_merge(&merged, &part[k]);
+    jam_stats_moments_merge(&merged, &part[k]);
   ck_assert_int_eq(merged.n, all.n);
   ck_assert_double_eq_tol(merged.mean, all.mean, 1e-12 * all.mean);
-  ck_assert_double_eq_tol(jam_moments_sd(&merged), jam_moments_sd(&all), 1e-7);
+  ck_assert_double_eq_tol(jam_stats_moments_sd(&merged), jam_stats_moments_sd(&all), 1e-7);
   /* a uniform on [0,1) has sd 1/sqrt(12) = 0.2887 */
-  ck_assert_double_eq_tol(jam_moments_sd(&all), 0.288675, 0.002);
+  ck_assert_double_eq_tol(jam_stats_moments_sd(&all), 0.288675, 0.002);
 }
 END_TEST
 
@@ -55,7 +56,7 @@ START_TEST(powerfit_exact_and_noisy) {
     y[i] = 3.0 * pow(x[i], -1.5);
     e[i] = 0.01 * y[i];
   }
-  jam_powerfit f;
+  jam_stats_powerfit_result f;
   ck_assert_int_eq(jam_stats_powerfit(x, y, NULL, 20, &f), 0);
   ck_assert_int_eq(f.n, 20);
   ck_assert_double_eq_tol(f.exponent, -1.5, 1e-12);

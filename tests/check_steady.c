@@ -1,4 +1,5 @@
 /* check_steady.c -- steady states, cycles and the paper's exact facts about them. */
+/* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <stdlib.h>
 
@@ -29,10 +30,10 @@ START_TEST(equivalence_is_translation) {
      (4,4), (2,2). Shifted by 3 cells and relabelled (the car at 0 becomes
      car 1): cells 3, 5, 0 -> sorted from car 0: 0, 3, 5 with speeds 2, 1,
      4. A translation, but car 0 is not mapped onto car 0. */
-  jam_ring *a = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){0, 2, 7}, (int32_t[]){1, 4, 2});
-  jam_ring *b = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){0, 3, 5}, (int32_t[]){2, 1, 4});
-  jam_ring *c = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){4, 6, 1}, (int32_t[]){1, 4, 2});
-  jam_ring *d = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){0, 2, 7}, (int32_t[]){1, 2, 4});
+  jam_ring *a = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){0, 2, 7}, (int32_t[]){1, 4, 2});
+  jam_ring *b = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){0, 3, 5}, (int32_t[]){2, 1, 4});
+  jam_ring *c = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){4, 6, 1}, (int32_t[]){1, 4, 2});
+  jam_ring *d = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){0, 2, 7}, (int32_t[]){1, 2, 4});
   ck_assert_int_eq(jam_steady_equivalent(a, b, 0), 1);
   ck_assert_int_eq(jam_steady_equivalent(a, b, 1), 0);
   ck_assert_int_eq(jam_steady_equivalent(a, c, 1), 1); /* same labels, shifted 4 */
@@ -48,9 +49,9 @@ START_TEST(single_car_settles_at_L_minus_1) {
   /* one car from rest on 10 cells: v(t) = min(t, 9), so C(9) ~ C(10) first:
      tau = 9; the run checks every 8 steps at first (C(7)/C(8), C(15)/C(16)),
      so it stops after step 16 and replays to find tau */
-  jam_ring *r = ring_of(10, 1, JAM_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
+  jam_ring *r = ring_of(10, 1, JAM_RING_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
   jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000);
-  ck_assert_int_eq(res.outcome, JAM_SETTLED);
+  ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
   ck_assert_int_eq(res.tau, 9);
   ck_assert_int_eq(res.period, 1);
   ck_assert_int_eq(res.steps, 16);
@@ -63,9 +64,9 @@ START_TEST(two_cars_hand_worked) {
   /* parallel, L=10, cars at 0, 1 at rest. C(1): cells 0, 2 speeds 0, 1;
      C(2): 1, 4 / 1, 2; C(3): 3, 7 / 2, 3; C(4): 6, 1 / 3, 4 (gaps 4, 4);
      C(5): 0, 5 / 4, 4; C(6): 4, 9 / 4, 4 ~ C(5). tau = 5, sum v = L-N = 8. */
-  jam_ring *r = ring_of(10, 2, JAM_VMAX_INF, (int32_t[]){0, 1}, (int32_t[]){0, 0});
+  jam_ring *r = ring_of(10, 2, JAM_RING_VMAX_INF, (int32_t[]){0, 1}, (int32_t[]){0, 0});
   jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000);
-  ck_assert_int_eq(res.outcome, JAM_SETTLED);
+  ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
   ck_assert_int_eq(res.tau, 5);
   ck_assert_int_eq(r->x[0], 4);
   ck_assert_int_eq(r->x[1], 9);
@@ -75,9 +76,9 @@ START_TEST(two_cars_hand_worked) {
 END_TEST
 
 START_TEST(cap_gives_censored) {
-  jam_ring *r = ring_of(10, 1, JAM_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
+  jam_ring *r = ring_of(10, 1, JAM_RING_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
   jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 9);
-  ck_assert_int_eq(res.outcome, JAM_CENSORED);
+  ck_assert_int_eq(res.outcome, JAM_STEADY_CENSORED);
   ck_assert_int_eq(res.tau, -1);
   ck_assert_int_eq(res.steps, 9);
   jam_ring_free(r);
@@ -118,9 +119,9 @@ START_TEST(detector_matches_brute_force) {
       int32_t N = 1 + (int32_t)jam_rng_below(&rng, (uint64_t)L);
       int32_t vmax = (int32_t)jam_rng_below(&rng, 7);
       jam_ring *r, *copy;
-      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax ? vmax : JAM_VMAX_INF), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax ? vmax : JAM_RING_VMAX_INF), JAM_OK);
       ck_assert_int_eq(jam_ring_alloc(&copy, L, N, r->vmax), JAM_OK);
-      jam_ring_random(r, &rng, JAM_VINIT_RING);
+      jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
       jam_ring_copy(copy, r);
       int64_t tau, period;
       brute_force(copy, (enum jam_update_scheme)s, 300, &tau, &period);
@@ -128,7 +129,7 @@ START_TEST(detector_matches_brute_force) {
       jam_steady_result res = run(r, (enum jam_update_scheme)s, 100000);
       ck_assert_int_eq(res.tau, tau);
       ck_assert_int_eq(res.period, period);
-      ck_assert_int_eq(res.outcome, period == 1 ? JAM_SETTLED : JAM_CYCLE);
+      ck_assert_int_eq(res.outcome, period == 1 ? JAM_STEADY_SETTLED : JAM_STEADY_CYCLE);
       jam_ring_free(r);
       jam_ring_free(copy);
     }
@@ -147,9 +148,9 @@ START_TEST(run_matches_step_by_step_detection) {
       int32_t N = 1 + (int32_t)jam_rng_below(&rng, (uint64_t)L);
       int32_t vmax = (int32_t)jam_rng_below(&rng, 7);
       jam_ring *r, *q;
-      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax ? vmax : JAM_VMAX_INF), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax ? vmax : JAM_RING_VMAX_INF), JAM_OK);
       ck_assert_int_eq(jam_ring_alloc(&q, L, N, r->vmax), JAM_OK);
-      jam_ring_random(r, &rng, JAM_VINIT_RING);
+      jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
       jam_ring_copy(q, r);
       jam_steady *d;
       ck_assert_int_eq(jam_steady_alloc(&d, N, jam_update_pinned((enum jam_update_scheme)s)), JAM_OK);
@@ -158,10 +159,10 @@ START_TEST(run_matches_step_by_step_detection) {
       for (int64_t t = 1; t <= 200000 && tau < 0; t++) {
         jam_update_step(q, (enum jam_update_scheme)s);
         enum jam_steady_event ev = jam_steady_observe(d, q);
-        if (ev == JAM_STEADY_FIXED) {
+        if (ev == JAM_STEADY_EVENT_FIXED) {
           tau = t - 1;
           period = 1;
-        } else if (ev == JAM_STEADY_CYCLE) {
+        } else if (ev == JAM_STEADY_EVENT_CYCLE) {
           period = jam_steady_period(d);
           ck_assert_int_eq(jam_steady_onset(d, q, (enum jam_update_scheme)s, period, &tau), JAM_OK);
         }
@@ -188,7 +189,7 @@ static jam_ring *random_ring(jam_rng *rng, int32_t lo, int32_t hi, int32_t vmax,
     N = nmin;
   jam_ring *r;
   ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax), JAM_OK);
-  jam_ring_random(r, rng, JAM_VINIT_RING);
+  jam_ring_random(r, rng, JAM_RING_VINIT_RING);
   return r;
 }
 
@@ -198,9 +199,9 @@ START_TEST(parallel_unlimited_mean_speed) {
   jam_rng rng;
   jam_rng_init(&rng, 101, 0);
   for (int k = 0; k < 500; k++) {
-    jam_ring *r = random_ring(&rng, 10, 300, JAM_VMAX_INF, 1);
+    jam_ring *r = random_ring(&rng, 10, 300, JAM_RING_VMAX_INF, 1);
     jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000000);
-    ck_assert_int_eq(res.outcome, JAM_SETTLED);
+    ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
     ck_assert_int_eq(jam_ring_speed_sum(r), r->L - r->N);
     jam_ring_free(r);
   }
@@ -215,7 +216,7 @@ START_TEST(parallel_vmax5_flow) {
   for (int k = 0; k < 500; k++) {
     jam_ring *r = random_ring(&rng, 10, 300, 5, 1);
     jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000000);
-    ck_assert_int_eq(res.outcome, JAM_SETTLED);
+    ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
     int64_t free_flow = 5 * (int64_t)r->N, jammed = r->L - r->N;
     ck_assert_int_eq(jam_ring_speed_sum(r), free_flow < jammed ? free_flow : jammed);
     jam_ring_free(r);
@@ -232,9 +233,9 @@ START_TEST(left_unlimited_one_cluster) {
   jam_rng rng;
   jam_rng_init(&rng, 103, 0);
   for (int k = 0; k < 500; k++) {
-    jam_ring *r = random_ring(&rng, 10, 300, JAM_VMAX_INF, 1);
+    jam_ring *r = random_ring(&rng, 10, 300, JAM_RING_VMAX_INF, 1);
     jam_steady_result res = run(r, JAM_UPDATE_LEFT, 1000000);
-    ck_assert_int_eq(res.outcome, JAM_SETTLED);
+    ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
     ck_assert_int_eq(jam_ring_clusters(r), 1);
     for (int32_t i = 0; i < r->N; i++)
       ck_assert_int_eq(r->v[i], r->L - r->N);
@@ -242,7 +243,7 @@ START_TEST(left_unlimited_one_cluster) {
     if (r->L - r->N >= 2) {
       ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_LEFT, &rng, &car), JAM_OK);
       jam_steady_result d = run(r, JAM_UPDATE_LEFT, 1000000);
-      ck_assert_int_eq(d.outcome, JAM_SETTLED);
+      ck_assert_int_eq(d.outcome, JAM_STEADY_SETTLED);
       ck_assert_int_eq(d.tau, car == 0 ? 2 : 3);
     }
     jam_ring_free(r);
@@ -257,9 +258,9 @@ START_TEST(right_circular_cycles) {
   jam_rng rng;
   jam_rng_init(&rng, 104, 0);
   for (int k = 0; k < 300; k++) {
-    jam_ring *r = random_ring(&rng, 20, 200, JAM_VMAX_INF, 4);
+    jam_ring *r = random_ring(&rng, 20, 200, JAM_RING_VMAX_INF, 4);
     jam_steady_result res = run(r, JAM_UPDATE_RIGHT, 1000000);
-    ck_assert_int_eq(res.outcome, JAM_CYCLE);
+    ck_assert_int_eq(res.outcome, JAM_STEADY_CYCLE);
     ck_assert_int_eq(res.period, r->N - 1);
     jam_ring_free(r);
   }

@@ -1,4 +1,5 @@
 /* check_table.c -- tests of the .dat table reader. */
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <check.h>
 #include <math.h>

@@ -1,4 +1,5 @@
 /* check_update.c -- hand-worked steps and invariants of the three update schemes. */
+/* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,7 +31,7 @@ START_TEST(parallel_hand_worked) {
   /* v = min(v+1, gap): car 0 min(1,1)=1, car 1 min(6,4)=4, car 2 min(4,2)=2;
      moves to 1, 6, 9. Step 2: gaps 4, 2, 1 -> v = min(2,4)=2, min(5,2)=2,
      min(3,1)=1; cells 3, 8, 0 (9+1 wraps to 0). */
-  jam_ring *r = ring_of(10, 3, JAM_VMAX_INF, X0, V0);
+  jam_ring *r = ring_of(10, 3, JAM_RING_VMAX_INF, X0, V0);
   jam_update_step(r, JAM_UPDATE_PARALLEL);
   assert_cars(r, (int32_t[]){1, 6, 9}, (int32_t[]){1, 4, 2});
   jam_update_step(r, JAM_UPDATE_PARALLEL);
@@ -52,7 +53,7 @@ START_TEST(right_hand_worked) {
   /* car 0: gap 1 -> v 1, moves to 1. car 1: sees car 2 still at 7, gap 4
      -> v 4, to 6. car 2: sees car 0 already at 1: gap (1-7-1) mod 10 = 3
      -> v min(4,3) = 3 (parallel gives 2), to 10 mod 10 = 0. */
-  jam_ring *r = ring_of(10, 3, JAM_VMAX_INF, X0, V0);
+  jam_ring *r = ring_of(10, 3, JAM_RING_VMAX_INF, X0, V0);
   jam_update_step(r, JAM_UPDATE_RIGHT);
   assert_cars(r, (int32_t[]){1, 6, 0}, (int32_t[]){1, 4, 3});
   jam_ring_free(r);
@@ -63,7 +64,7 @@ START_TEST(left_hand_worked) {
   /* car 0: sees car 1 at 2, gap 1 -> v 1, to 1. car 2: sees car 0 at 1,
      gap 3 -> v min(4,3)=3, to 0. car 1: sees car 2 at 0, gap (0-2-1) mod
      10 = 7 -> v min(6,7)=6, to 8. */
-  jam_ring *r = ring_of(10, 3, JAM_VMAX_INF, X0, V0);
+  jam_ring *r = ring_of(10, 3, JAM_RING_VMAX_INF, X0, V0);
   jam_update_step(r, JAM_UPDATE_LEFT);
   assert_cars(r, (int32_t[]){1, 8, 0}, (int32_t[]){1, 6, 3});
   jam_ring_free(r);
@@ -75,7 +76,7 @@ START_TEST(single_car_sees_itself) {
      at 9 whatever the scheme; after 9 steps it is at 1+2+...+9 = 45 = 5
      mod 10. */
   for (int s = 0; s < 3; s++) {
-    jam_ring *r = ring_of(10, 1, JAM_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
+    jam_ring *r = ring_of(10, 1, JAM_RING_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
     for (int t = 1; t <= 9; t++) {
       jam_update_step(r, (enum jam_update_scheme)s);
       ck_assert_int_eq(r->v[0], t);
@@ -96,7 +97,7 @@ START_TEST(disturbed_steps_hand_worked) {
   /* parallel, L=10, cars at 0, 1, 2 at rest: the speed update gives 0, 0, 1
      (only car 2 has room); the disturbance takes car 2 back to 0 before the
      motion, so nobody moves. */
-  jam_ring *r = ring_of(10, 3, JAM_VMAX_INF, (int32_t[]){0, 1, 2},
+  jam_ring *r = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){0, 1, 2},
                         (int32_t[]){0, 0, 0});
   ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_PARALLEL, &rng, &car), JAM_OK);
   ck_assert_int_eq(car, 2);
@@ -105,7 +106,7 @@ START_TEST(disturbed_steps_hand_worked) {
   /* left, L=10, cars at 0 (v 4) and 5 (v 0): car 0 gap 4 -> v 4, to 4; car
      1 sees it at 4: gap 8 -> v 1, to 6. After the motion the only car with
      v >= 2, car 0, loses 2: speeds 2, 1 and cells unchanged. */
-  r = ring_of(10, 2, JAM_VMAX_INF, (int32_t[]){0, 5}, (int32_t[]){4, 0});
+  r = ring_of(10, 2, JAM_RING_VMAX_INF, (int32_t[]){0, 5}, (int32_t[]){4, 0});
   ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_LEFT, &rng, &car), JAM_OK);
   ck_assert_int_eq(car, 0);
   assert_cars(r, (int32_t[]){4, 6}, (int32_t[]){2, 1});
@@ -127,7 +128,7 @@ START_TEST(right_disturbing_car0_keeps_last_car_behind) {
     jam_rng rng;
     jam_rng_init(&rng, seed, 0);
     int32_t car = -1;
-    jam_ring *r = ring_of(10, 2, JAM_VMAX_INF, (int32_t[]){0, 9}, (int32_t[]){1, 1});
+    jam_ring *r = ring_of(10, 2, JAM_RING_VMAX_INF, (int32_t[]){0, 9}, (int32_t[]){1, 1});
     ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_RIGHT, &rng, &car), JAM_OK);
     ck_assert_int_eq(jam_ring_check(r), JAM_OK);
     if (car == 0)
@@ -194,12 +195,12 @@ START_TEST(invariants_over_random_starts) {
     int32_t N = 1 + (int32_t)jam_rng_below(&rng, (uint64_t)L);
     int32_t vmax = (int32_t)jam_rng_below(&rng, 8);
     if (vmax == 0)
-      vmax = JAM_VMAX_INF;
+      vmax = JAM_RING_VMAX_INF;
     for (int s = 0; s < 3; s++) {
       jam_ring *r, *ref;
       ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax), JAM_OK);
       ck_assert_int_eq(jam_ring_alloc(&ref, L, N, vmax), JAM_OK);
-      jam_ring_random(r, &rng, JAM_VINIT_RING);
+      jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
       jam_ring_copy(ref, r);
       int32_t *gap = malloc((size_t)N * sizeof *gap);
       for (int t = 0; t < 60; t++) {

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-badinput.sh -- bad input exits 2 with a one-line reason and writes no file.
 . "${srcdir:-.}/tests/cli-lib.sh"
 

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-basic.sh -- --help and --version on every level, unknown commands.
 . "${srcdir:-.}/tests/cli-lib.sh"
 

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-datload.sh -- a .dat reads as the README says: numpy.loadtxt when numpy is installed, else awk.
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-ensemble.sh -- transient and flow: thread-count reproducibility, the header, the paper's laws.
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99

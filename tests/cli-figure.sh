@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-figure.sh -- jamlab figure: the figure table, each figure's files, standalone scripts, failures.
 . "${srcdir:-.}/tests/cli-lib.sh"
 top=$(cd "${srcdir:-.}" && pwd)

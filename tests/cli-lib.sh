@@ -1,4 +1,5 @@
 # cli-lib.sh -- helpers sourced by the command-line tests.
+# SPDX-License-Identifier: MIT
 # JAMLAB is set by the test harness (tests/local.mk); standalone use:
 #   JAMLAB=./jamlab sh tests/cli-basic.sh
 : "${JAMLAB:?set JAMLAB to the jamlab program}"

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-open.sh -- jamlab open: the diagram, the measurement table, variants on any thread count, bad input.
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99

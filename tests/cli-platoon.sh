@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-platoon.sh -- jamlab platoon: the histogram table, thread-count reproducibility, traces, bad input.
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-readme.sh -- the README's example outputs are what the program prints ("$ jamlab ..." blocks).
 . "${srcdir:-.}/tests/cli-lib.sh"
 readme=${srcdir:-.}/README

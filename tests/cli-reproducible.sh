@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-reproducible.sh -- every command that draws random numbers: the same bytes for any thread count, other bytes for another seed.
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-signals.sh -- SIGINT and SIGTERM stop a long ensemble within a second, with no output file.
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-spacetime.sh -- the text diagram, the .dat file, the gnuplot script, reproducibility.
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-valgrind.sh -- memcheck on a few small runs of every command: no errors, no definite leaks.
 . "${srcdir:-.}/tests/cli-lib.sh"
 command -v valgrind >/dev/null 2>&1 || { echo "valgrind not installed: skipped"; exit 77; }

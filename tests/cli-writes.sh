@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-writes.sh -- every output of every command: a failed write exits 1 with a message and leaves no file.
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99

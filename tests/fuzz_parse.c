@@ -1,4 +1,5 @@
 /* fuzz_parse.c -- libFuzzer target: option-value parsers and the .dat table reader. */
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <stdint.h>
 #include <stdio.h>

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # gallery-browser.sh -- open a figure gallery in headless Chromium: every image must load, and a screenshot is taken.
 # Usage: sh gallery-browser.sh FIGURES_DIR [EXPECTED_IMAGES]. Exit 0 (pass), 1 (fail) or 77 (no chromium).
 set -u

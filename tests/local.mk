@@ -1,4 +1,5 @@
 ## tests/local.mk -- Check suites and command-line tests (included by Makefile.am).
+# SPDX-License-Identifier: MIT
 
 # Each suite tests/check_<module> is built from tests/check_<module>.c (the
 # default source) and linked with the global LDADD.
@@ -6,7 +7,7 @@ CHECK_SUITES = tests/check_rng tests/check_ring tests/check_update \
 	tests/check_steady tests/check_output tests/check_stats tests/check_ensemble \
 	tests/check_table tests/check_open tests/check_cont
 check_PROGRAMS += $(CHECK_SUITES)
-LDADD = src/libjam.a $(CHECK_LIBS) $(LIBS)
+LDADD = lib/libjamlab.la $(CHECK_LIBS) $(LIBS)
 EXTRA_DIST += tests/check_main.h
 
 CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
@@ -14,7 +15,7 @@ CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-signals.sh tests/cli-valgrind.sh tests/cli-reproducible.sh \
 	tests/cli-writes.sh tests/cli-datload.sh tests/cli-figure.sh tests/cli-readme.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
-EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh
+EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh tests/same-dat.sh
 AM_TESTS_ENVIRONMENT = \
 	JAMLAB='$(abs_top_builddir)/jamlab$(EXEEXT)'; export JAMLAB; \
 	srcdir='$(srcdir)'; export srcdir; \
@@ -24,16 +25,16 @@ AM_TESTS_ENVIRONMENT = \
 # 'make fuzz': the libFuzzer target of the option-value parsers and the .dat
 # reader (needs clang), run for FUZZ_SECONDS on a copy of the seed corpus.
 FUZZ_SECONDS = 60
-FUZZ_SRCS = $(srcdir)/tests/fuzz_parse.c $(srcdir)/src/jam_cli.c $(srcdir)/src/jam_table.c \
-	$(srcdir)/src/jam_open.c $(srcdir)/src/jam_update.c $(srcdir)/src/jam_ring.c \
-	$(srcdir)/src/jam_rng.c $(srcdir)/src/jam_status.c
+FUZZ_SRCS = $(srcdir)/tests/fuzz_parse.c $(srcdir)/src/jam_cli.c $(srcdir)/lib/jam_table.c \
+	$(srcdir)/lib/jam_open.c $(srcdir)/lib/jam_update.c $(srcdir)/lib/jam_ring.c \
+	$(srcdir)/lib/jam_rng.c $(srcdir)/lib/jam_status.c
 EXTRA_DIST += tests/fuzz_parse.c tests/fuzz-corpus
 CLEANFILES += tests/fuzz_parse
 .PHONY: fuzz
 tests/fuzz_parse: $(FUZZ_SRCS)
 	@if test -z "$(CLANG)"; then echo "make fuzz: clang is missing (apt-get install clang)" >&2; exit 1; fi
 	$(AM_V_GEN)$(MKDIR_P) tests && $(CLANG) -g -O1 -fsanitize=fuzzer,address,undefined \
-	  -I$(top_srcdir)/src -I$(top_builddir) -I$(top_builddir)/src $(FUZZ_SRCS) -lm -o $@
+	  -I$(top_srcdir)/lib -I$(top_srcdir)/src -I$(top_builddir) -I$(top_builddir)/src $(FUZZ_SRCS) -lm -o $@
 fuzz: tests/fuzz_parse
 	rm -rf fuzz-corpus && cp -r $(srcdir)/tests/fuzz-corpus fuzz-corpus && chmod -R u+w fuzz-corpus
 	./tests/fuzz_parse -max_total_time=$(FUZZ_SECONDS) -max_len=4096 fuzz-corpus

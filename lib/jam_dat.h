@@ -1,0 +1,68 @@
+/* jam_dat.h -- atomic writing of .dat tables with the provenance header. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_DAT_H
+#define JAM_DAT_H
+
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "jam_status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* An output file being written. A regular file (or a new one) is written to
+   a temporary file in the same directory and renamed into place by
+   jam_dat_close, so readers never see half a file; a path that exists and is
+   not a regular file (a device such as /dev/stdout or /dev/full, a FIFO) is
+   written directly. */
+typedef struct jam_dat jam_dat;
+
+/* jam_dat_open: start writing `path`. Stores the writer in *out. Returns
+   JAM_OK, JAM_EIO (errno set: directory missing, not writable, ...) or
+   JAM_ENOMEM. */
+int jam_dat_open(jam_dat **out, const char *path);
+
+/* jam_dat_use_stream: write to an already open stream f (e.g. stdout)
+   instead of a file; jam_dat_close then flushes f but does not close it.
+   Returns JAM_OK or JAM_ENOMEM. */
+int jam_dat_use_stream(jam_dat **out, FILE *f);
+
+/* jam_dat_stream: the stdio stream to write rows to (owned by d). */
+FILE *jam_dat_stream(jam_dat *d);
+
+/* jam_dat_printf: formatted text to the file; errors are remembered and
+   reported by jam_dat_close. */
+void jam_dat_printf(jam_dat *d, const char *fmt, ...)
+    JAM_PRINTF(2, 3);
+
+/* jam_dat_provenance: the header contract of DESIGN.md: "# <package>
+   <version>", "# command: <cmdline>", "# seed: <seed>". Parameters follow
+   with jam_dat_param, and the column line with jam_dat_columns. */
+void jam_dat_provenance(jam_dat *d, const char *package_version,
+                        const char *cmdline, uint64_t seed);
+
+/* jam_dat_param: one "# param <name> = <value>" header line. */
+void jam_dat_param(jam_dat *d, const char *name, const char *fmt, ...)
+    JAM_PRINTF(3, 4);
+
+/* jam_dat_columns: the "# columns: ..." line naming every column. */
+void jam_dat_columns(jam_dat *d, const char *names);
+
+/* jam_dat_close: flush and close; for a regular file, rename the temporary
+   file into place. On any write, flush or close error the temporary file is
+   removed, the destination is left as it was, errno tells why and JAM_EIO is
+   returned. Frees d in every case. */
+int jam_dat_close(jam_dat *d);
+
+/* jam_dat_discard: abandon the file (remove the temporary file) and free d;
+   NULL is a no-op. Used when a run fails after the file was opened. */
+void jam_dat_discard(jam_dat *d);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

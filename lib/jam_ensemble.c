@@ -1,0 +1,63 @@
+/* jam_ensemble.c -- the OpenMP ensemble runner: parallel over samples, not time steps. */
+/* SPDX-License-Identifier: MIT */
+#include <config.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#define JAM_OMP(directive) _Pragma(#directive)
+#else
+#define JAM_OMP(directive) /* a serial build: no pragma, no warning */
+#endif
+
+#include "jam_ensemble.h"
+#include "jam_status.h"
+
+int jam_ensemble_threads(int requested) {
+#ifdef _OPENMP
+  return requested >= 1 ? requested : omp_get_max_threads();
+#else
+  (void)requested;
+  return 1;
+#endif
+}
+
+int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+                     void *results, size_t result_size,
+                     jam_ensemble_progress progress, void *progress_arg) {
+  return jam_ensemble_run_stoppable(n, threads, fn, ctx, results, result_size, progress,
+                                    progress_arg, NULL);
+}
+
+int jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+                               void *results, size_t result_size,
+                               jam_ensemble_progress progress, void *progress_arg,
+                               const volatile sig_atomic_t *stop) {
+  int64_t done = 0, first_failed = n;
+  int failed_status = JAM_OK;
+  char *slots = results;
+  threads = jam_ensemble_threads(threads);
+  (void)threads;
+  JAM_OMP(omp parallel for schedule(dynamic, 1) num_threads(threads))
+  for (int64_t i = 0; i < n; i++) {
+    int status = stop && *stop ? JAM_ECANCELED : fn(ctx, i, slots + (size_t)i * result_size);
+    int64_t now;
+    JAM_OMP(omp atomic capture)
+    now = ++done;
+    if (status != JAM_OK) {
+      JAM_OMP(omp critical(jam_ensemble_failure))
+      if (i < first_failed) {
+        first_failed = i;
+        failed_status = status;
+      }
+    }
+#ifdef _OPENMP
+    if (progress && omp_get_thread_num() == 0)
+#else
+    if (progress)
+#endif
+      progress(progress_arg, now, n);
+  }
+  if (stop && *stop)
+    return JAM_ECANCELED;
+  return failed_status;
+}

@@ -1,0 +1,50 @@
+/* jam_ensemble.h -- independent samples spread over OpenMP threads, results by slot. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_ENSEMBLE_H
+#define JAM_ENSEMBLE_H
+
+#include <signal.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* One sample: compute sample `i` (0-based) into `result` (the caller's slot
+   i, result_size bytes). It must draw only from its own stream, derived from
+   (seed, i), and touch no shared state, so that the results do not depend on
+   which thread ran it. Returns JAM_OK or a status. */
+typedef int (*jam_ensemble_fn)(void *ctx, int64_t i, void *result);
+
+/* Progress report: `done` of `total` samples finished. Called from one
+   thread only (the first), after each of its samples. */
+typedef void (*jam_ensemble_progress)(void *arg, int64_t done, int64_t total);
+
+/* jam_ensemble_threads: the thread count a run with `requested` threads
+   uses: requested if >= 1, else OpenMP's default (OMP_NUM_THREADS or the
+   cores); always 1 without OpenMP. */
+int jam_ensemble_threads(int requested);
+
+/* jam_ensemble_run: run samples 0..n-1 over `threads` threads (see
+   jam_ensemble_threads), result i going to results + i * result_size.
+   Samples are handed out dynamically, one parallel region for the whole
+   run, never one per time step. progress may be NULL. Returns JAM_OK, or the
+   status of the lowest-numbered sample that failed (the others still run). */
+int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+                     void *results, size_t result_size,
+                     jam_ensemble_progress progress, void *progress_arg);
+
+/* jam_ensemble_run_stoppable: jam_ensemble_run that starts no further
+   sample once *stop is non-zero (set from a signal handler); returns
+   JAM_ECANCELED then. stop may be NULL. */
+int jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+                               void *results, size_t result_size,
+                               jam_ensemble_progress progress, void *progress_arg,
+                               const volatile sig_atomic_t *stop);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,85 @@
+/* jam_measure.h -- one ensemble sample: transient time, damage time, steady flow. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_MEASURE_H
+#define JAM_MEASURE_H
+
+#include <stdint.h>
+
+#include "jam_ring.h"
+#include "jam_stats.h"
+#include "jam_steady.h"
+#include "jam_update.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* What to measure on each sample of one grid point (L, N). */
+typedef struct jam_measure_spec {
+  enum jam_update_scheme scheme;
+  int32_t L, N, vmax;        /* cells, cars, speed limit (or JAM_RING_VMAX_INF) */
+  enum jam_ring_vinit vinit; /* initial speeds */
+  int64_t max_steps;         /* cap of each run (transient, then damage) */
+  uint64_t seed;
+  int damage;                /* 1: disturb the steady state, measure tau_d */
+  const volatile sig_atomic_t *stop; /* a run gives up (JAM_ECANCELED) once set; may be NULL */
+} jam_measure_spec;
+
+/* How the damage run ended. */
+enum jam_measure_damage {
+  JAM_MEASURE_DAMAGE_SETTLED = 0,  /* tau_d measured */
+  JAM_MEASURE_DAMAGE_CENSORED = 1, /* no new steady state within the cap */
+  JAM_MEASURE_DAMAGE_CYCLE = 2,    /* the disturbed system ended in a cycle */
+  JAM_MEASURE_DAMAGE_NONE = 3,     /* no car fast enough to disturb */
+  JAM_MEASURE_DAMAGE_SKIPPED = 4   /* not measured (not asked, or no steady state) */
+};
+
+typedef struct jam_measure_result {
+  int8_t outcome;  /* enum jam_steady_outcome of the transient run */
+  int8_t damage;   /* enum jam_measure_damage */
+  int64_t tau_t;   /* settled: tau_t; cycle: its onset; censored: -1 */
+  int64_t period;  /* 1 settled, p for a cycle, 0 censored */
+  int64_t tau_d;   /* damage time when damage == JAM_MEASURE_DAMAGE_SETTLED, else -1 */
+  double flow;     /* sum of speeds / L (cars per cell and step) averaged
+                      over one period of the final state; NaN if censored */
+  int64_t steps;   /* steps simulated (both runs) */
+} jam_measure_result;
+
+/* jam_measure_stream: the stream number of sample i at grid point (L, N):
+   a hash of (L, N) plus i, so every sample of every point has its own
+   stream of the seed, whatever the rest of the grid is. */
+uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i);
+
+/* jam_measure_sample: sample i: the paper's random initial condition from
+   stream jam_measure_stream(L, N, i) of spec->seed, run to a steady state
+   or cycle (jam_steady_run), its flow, then, if asked and settled, the
+   paper's disturbance and the damage run. Returns JAM_OK, JAM_EINVAL or
+   JAM_ENOMEM. */
+int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res);
+
+/* The reduction of one grid point's samples, in sample order. Means and
+   errors are over the samples that reached the state in question only;
+   censored runs and cycles are counted, never averaged in. */
+typedef struct jam_measure_summary {
+  int32_t L, N;
+  int64_t samples;
+  int64_t settled, cycles, censored;  /* outcomes of the transient runs */
+  int64_t damage_censored, damage_cycles, undisturbed;
+  jam_stats_moments tau_t;        /* over settled samples */
+  jam_stats_moments tau_d;        /* over samples whose damage run settled */
+  jam_stats_moments cycle_onset;  /* over cycling samples */
+  jam_stats_moments cycle_period; /* over cycling samples */
+  jam_stats_moments flow;         /* over settled and cycling samples */
+  int64_t steps;            /* steps simulated in all */
+} jam_measure_summary;
+
+/* jam_measure_summarize: fold results[0..n-1] of one grid point, in order,
+   into *out (L and N taken from spec). */
+void jam_measure_summarize(const jam_measure_spec *spec, const jam_measure_result *results,
+                           int64_t n, jam_measure_summary *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,90 @@
+/* jam_open.h -- the integer model on an open road: injection, exit, forced acceleration. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_OPEN_H
+#define JAM_OPEN_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* How cars enter at the left end (paper, section 5, Figs 8 and 9; the paper
+   does not define the rule, these are the readings jamlab offers). */
+enum jam_open_inject {
+  JAM_OPEN_INJECT_NONE = 0,      /* nothing enters (Fig. 7: outflow from a jam) */
+  JAM_OPEN_INJECT_AFTER = 1,     /* after the motion, a car with v = vmax into cell 0 if empty */
+  JAM_OPEN_INJECT_BEFORE = 2,    /* before the speed update, a car with v = vmax into cell 0
+                               if empty: it moves in the same step */
+  JAM_OPEN_INJECT_GAP = 3,       /* after the motion, into cell 0 if empty, with v = min(vmax,
+                               gap to the car ahead) */
+  JAM_OPEN_INJECT_OUTSIDE = 4,   /* a car always waits at cell -1 with v = vmax and enters by
+                               the ordinary rule when it moves */
+  JAM_OPEN_INJECT_RESERVOIR = 5  /* a car always waits at cell -1 at rest (a queue whose
+                               head is always at the entrance) and enters by the
+                               ordinary rule */
+};
+
+/* Which car, if any, accelerates at once: v <- min(vmax, gap) instead of
+   min(v+1, gap, vmax) (paper, Fig. 9: "a particle instantly can accelerate
+   from zero to the maximum speed"). */
+enum jam_open_forced {
+  JAM_OPEN_FORCED_NONE = 0,
+  JAM_OPEN_FORCED_CELL0 = 1,    /* the car in cell 0 */
+  JAM_OPEN_FORCED_LEFTMOST = 2, /* the leftmost car on the road, wherever it is */
+  JAM_OPEN_FORCED_ENTRY = 3     /* the car waiting at cell -1 (outside, reservoir) */
+};
+
+/* An open road of L cells (0..L-1); cars move right and leave past cell
+   L-1. Cars are stored left to right: car 0 is the leftmost. */
+typedef struct jam_open {
+  int32_t L, vmax;
+  enum jam_open_inject inject;
+  enum jam_open_forced forced;
+  int32_t n;       /* cars on the road */
+  int32_t *x, *v;  /* capacity L + 1, owned */
+  int32_t *x_old;  /* cells at the start of the last step (for diagrams), owned */
+  int32_t *v_old;  /* the speeds taken in the last step, owned */
+  int32_t n_old;   /* cars that took part in the last step (a waiting car that
+                      stayed outside has x_old = -1) */
+  int64_t t;       /* steps made */
+  int64_t entered, exited;
+} jam_open;
+
+/* jam_open_alloc: an empty road of L >= 2 cells with speed limit vmax >= 1
+   and the given boundary rules. Returns JAM_OK, JAM_EINVAL or JAM_ENOMEM. */
+int jam_open_alloc(jam_open **out, int32_t L, int32_t vmax, enum jam_open_inject inject,
+                   enum jam_open_forced forced);
+
+/* jam_open_free: release o; NULL is a no-op. */
+void jam_open_free(jam_open *o);
+
+/* jam_open_jam: put a jam on the road: cars at rest in cells lo..hi-1
+   (0 <= lo < hi <= L), replacing any cars there were. */
+void jam_open_jam(jam_open *o, int32_t lo, int32_t hi);
+
+/* jam_open_set: put n cars at the increasing cells x[] with speeds v[].
+   Returns JAM_OK or JAM_EINVAL. */
+int jam_open_set(jam_open *o, int32_t n, const int32_t *x, const int32_t *v);
+
+/* jam_open_step: one parallel step: (injection before), speed update of
+   every car v <- min(v+1, gap, vmax) (the front car sees free road),
+   forced acceleration, the disturbance (if slow_cell >= 0: the first car at
+   or right of cell slow_cell loses 1 of its speed, if it has any), motion,
+   exit of the cars past L-1, (injection after). x_old, v_old and n_old
+   describe the step for diagrams. Returns the number of cars that left. */
+int32_t jam_open_step(jam_open *o, int32_t slow_cell);
+
+/* jam_open_parse_inject / jam_open_parse_forced: names as in the options
+   (none, after, before, gap, outside, reservoir / none, cell0, leftmost,
+   entry). Return JAM_OK or JAM_EINVAL. */
+int jam_open_parse_inject(const char *name, enum jam_open_inject *out);
+int jam_open_parse_forced(const char *name, enum jam_open_forced *out);
+const char *jam_open_inject_name(enum jam_open_inject i);
+const char *jam_open_forced_name(enum jam_open_forced f);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,129 @@
+/* jam_openrun.c -- one open-road run with its measurements (paper, section 5, Figs 7-9). */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdlib.h>
+
+#include "jam_openrun.h"
+#include "jam_stats.h"
+#include "jam_status.h"
+
+/* Least-squares slope of y against t (NaN with fewer than 3 points). */
+struct slope {
+  double n, st, sy, stt, sty;
+};
+
+static void slope_add(struct slope *s, double t, double y) {
+  s->n++;
+  s->st += t;
+  s->sy += y;
+  s->stt += t * t;
+  s->sty += t * y;
+}
+
+static double slope_value(const struct slope *s) {
+  double d = s->n * s->stt - s->st * s->st;
+  return s->n >= 3 && d > 0 ? (s->n * s->sty - s->st * s->sy) / d : NAN;
+}
+
+int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observer observer,
+                    void *arg, int keep_headways, jam_openrun_result *res) {
+  jam_open *o;
+  int st = jam_open_alloc(&o, sp->L, sp->vmax, sp->inject, sp->forced);
+  if (st != JAM_OK)
+    return st;
+  int64_t *hist = calloc((size_t)sp->L + 2, sizeof *hist);
+  if (!hist) {
+    jam_open_free(o);
+    return JAM_ENOMEM;
+  }
+  if (sp->init == JAM_OPENRUN_JAM) {
+    jam_open_jam(o, 0, sp->jam);
+  } else if (sp->init == JAM_OPENRUN_RANDOM) {
+    o->n = 0;
+    for (int32_t c = 0; c < sp->L; c++)
+      if (jam_rng_uniform(rng) < sp->density) {
+        o->x[o->n] = c;
+        o->v[o->n++] = 0;
+      }
+  }
+  *res = (jam_openrun_result){.initial = o->n, .wave_speed = NAN, .gap_speed = NAN};
+  int64_t exits = 0, passes = 0, measured = 0;
+  double occupancy = 0;
+  jam_stats_moments head = JAM_STATS_MOMENTS_ZERO;
+  struct slope wave = {0}, gap = {0};
+  const int32_t lo = sp->L / 4, hi = 3 * sp->L / 4;
+  for (int64_t t = 0; t < sp->steps && st == JAM_OK; t++) {
+    if ((t & 1023) == 0 && sp->stop && *sp->stop) {
+      st = JAM_ECANCELED;
+      break;
+    }
+    int32_t e = jam_open_step(o, t == sp->disturb_at ? sp->point : -1);
+    if (observer)
+      st = observer(arg, o);
+    if (t >= sp->measure_from) {
+      measured++;
+      exits += e;
+      int32_t c = 0;
+      for (int32_t i = 0; i < o->n; i++)
+        c += o->x[i] >= lo && o->x[i] < hi;
+      occupancy += (double)c / (hi - lo);
+      /* cars that crossed into `point` this step, and their headway */
+      for (int32_t i = 0; i < o->n_old; i++) {
+        int32_t x1 = o->x_old[i] + o->v_old[i];
+        if (o->x_old[i] < sp->point && x1 >= sp->point && i + 1 < o->n_old) {
+          int32_t dx = o->x_old[i + 1] + o->v_old[i + 1] - x1;
+          passes++;
+          jam_stats_moments_add(&head, dx);
+          hist[dx < sp->L ? dx : sp->L]++;
+        } else if (o->x_old[i] < sp->point && x1 >= sp->point) {
+          passes++; /* the front car: no car ahead to measure */
+        }
+      }
+    }
+    if (sp->disturb_at >= 0 && t > sp->disturb_at) {
+      /* the slow-down front: the leftmost car below vmax clear of the
+         entrance; the gap: the rightmost car with more than vmax free cells */
+      int32_t slow = -1, wide = -1;
+      for (int32_t i = 0; i < o->n_old; i++) {
+        if (slow < 0 && o->v_old[i] < sp->vmax && o->x_old[i] > 2 * sp->vmax)
+          slow = o->x_old[i];
+        if (i + 1 < o->n_old && o->x_old[i + 1] - o->x_old[i] - 1 > sp->vmax)
+          wide = o->x_old[i];
+      }
+      if (slow >= 0 && slow < sp->point)
+        slope_add(&wave, (double)t, slow);
+      if (wide >= sp->point)
+        slope_add(&gap, (double)t, wide);
+    }
+  }
+  if (st == JAM_OK) {
+    res->exit_flow = measured ? (double)exits / measured : NAN;
+    res->point_flow = measured ? (double)passes / measured : NAN;
+    res->bulk_density = measured ? occupancy / measured : NAN;
+    res->headways = head.n;
+    res->headway_mean = jam_stats_moments_mean(&head);
+    res->headway_min = res->headway_max = res->headway_mode = 0;
+    for (int32_t d = 0; d <= sp->L; d++)
+      if (hist[d]) {
+        if (!res->headway_min)
+          res->headway_min = d;
+        res->headway_max = d;
+        if (hist[d] > hist[res->headway_mode])
+          res->headway_mode = d;
+      }
+    if (sp->disturb_at >= 0) {
+      res->wave_speed = slope_value(&wave);
+      res->gap_speed = slope_value(&gap);
+    }
+    res->entered = o->entered;
+    res->exited = o->exited;
+    res->on_road = o->n;
+  }
+  if (st == JAM_OK && keep_headways) {
+    res->headway_counts = hist;
+    hist = NULL;
+  }
+  free(hist);
+  jam_open_free(o);
+  return st;
+}

@@ -1,0 +1,71 @@
+/* jam_openrun.h -- measurements on an open road: exit flow, bulk density, headways, wave speeds. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_OPENRUN_H
+#define JAM_OPENRUN_H
+
+#include <signal.h>
+#include <stdint.h>
+
+#include "jam_open.h"
+#include "jam_rng.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* How the road starts. */
+enum jam_openrun_init {
+  JAM_OPENRUN_JAM = 0,    /* cars at rest in cells 0..jam-1 (a dense situation) */
+  JAM_OPENRUN_EMPTY = 1,  /* no car */
+  JAM_OPENRUN_RANDOM = 2  /* each cell taken with probability `density`, at rest */
+};
+
+typedef struct jam_openrun_spec {
+  int32_t L, vmax;
+  enum jam_open_inject inject;
+  enum jam_open_forced forced;
+  enum jam_openrun_init init;
+  int32_t jam;         /* cars of the initial jam */
+  double density;      /* of the random start */
+  int64_t steps;       /* steps in all */
+  int64_t measure_from;/* first step measured (steps before are transient) */
+  int32_t point;       /* the cell where flow and headways are measured */
+  int64_t disturb_at;  /* step of the disturbance (first car at or right of
+                          `point` loses 1), or -1 */
+  const volatile sig_atomic_t *stop; /* checked every 1024 steps (JAM_ECANCELED); may be NULL */
+} jam_openrun_spec;
+
+typedef struct jam_openrun_result {
+  double exit_flow;      /* cars leaving per step, measured steps */
+  double point_flow;     /* cars passing `point` per step */
+  double bulk_density;   /* mean occupancy of the cells L/4 .. 3L/4 */
+  int64_t headways;      /* cars that passed `point` while measured */
+  double headway_mean;   /* distance (cells) to the car ahead as they pass */
+  int32_t headway_min, headway_max, headway_mode;
+  double wave_speed;     /* cells/step of the slow-down front (negative: to
+                            the left), NaN without a disturbance */
+  double gap_speed;      /* cells/step of the gap the disturbance leaves */
+  int64_t entered, exited, on_road; /* car balance: entered + initial = exited + on_road */
+  int64_t initial;
+  int64_t *headway_counts; /* headway_counts[d]: cars that passed `point` at
+                              distance d from the car ahead, d = 0..L; NULL
+                              unless asked for (then owned by the caller) */
+} jam_openrun_result;
+
+/* Per-step observer: called after every step with the road (x_old, v_old
+   describe the step); may be NULL. */
+typedef int (*jam_openrun_observer)(void *arg, const jam_open *o);
+
+/* jam_openrun_run: build the road of spec, draw the random start (if any)
+   from rng, run it, measure. If keep_headways, res->headway_counts is the
+   whole histogram of the headways (L+1 entries, the caller frees it). observer (with arg) sees every step; a
+   non-zero return from it stops the run with that status. Returns JAM_OK,
+   JAM_EINVAL, JAM_ENOMEM or the observer's status. */
+int jam_openrun_run(const jam_openrun_spec *spec, jam_rng *rng, jam_openrun_observer observer,
+                    void *arg, int keep_headways, jam_openrun_result *res);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

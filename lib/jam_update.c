@@ -1,0 +1,251 @@
+/* jam_update.c -- parallel, right circular and left circular updates (paper, sec. 2). */
+/* SPDX-License-Identifier: MIT */
+#include <string.h>
+
+#include "jam_kernel.h"
+#include "jam_status.h"
+#include "jam_update.h"
+
+int jam_update_parse(const char *name, enum jam_update_scheme *out) {
+  static const char *const names[] = {"parallel", "right", "left"};
+  for (int s = 0; s < 3; s++)
+    if (strcmp(name, names[s]) == 0) {
+      *out = (enum jam_update_scheme)s;
+      return JAM_OK;
+    }
+  return JAM_EINVAL;
+}
+
+const char *jam_update_name(enum jam_update_scheme s) {
+  switch (s) {
+  case JAM_UPDATE_PARALLEL: return "parallel";
+  case JAM_UPDATE_RIGHT: return "right";
+  case JAM_UPDATE_LEFT: return "left";
+  }
+  return "?";
+}
+
+int jam_update_pinned(enum jam_update_scheme s) {
+  return s != JAM_UPDATE_PARALLEL;
+}
+
+static inline int32_t min3(int32_t a, int32_t b, int32_t c) {
+  int32_t m = a < b ? a : b;
+  return m < c ? m : c;
+}
+
+/* The rule v <- min(v+1, gap, vcap) for cars 0..n-1 of x, with the car
+   ahead of car i at x[i+1] (not yet moved). Branch-free so it vectorizes. */
+JAM_KERNEL
+static void speeds_from_cells(int32_t n, int32_t L, int32_t cap,
+                              const int32_t *restrict x, int32_t *restrict v) {
+  for (int32_t i = 0; i < n; i++) {
+    int32_t g = x[i + 1] - x[i] - 1;
+    g += (g >> 31) & L; /* + L where the road wraps */
+    v[i] = min3(v[i] + 1, g, cap);
+  }
+}
+
+/* Propagation: every car moves v cells, wrapping at L (v <= L-1). */
+JAM_KERNEL
+static void move_all(int32_t n, int32_t L, int32_t *restrict x,
+                     const int32_t *restrict v) {
+  for (int32_t i = 0; i < n; i++) {
+    int32_t y = x[i] + v[i];
+    x[i] = y >= L ? y - L : y;
+  }
+}
+
+/* Speed update and motion in one pass for cars 0..n-1, car i seeing car
+   i+1 at its old cell: ascending i, the cell x[i+1] is read before it is
+   overwritten, so each car still sees the configuration of the start of the
+   step (the vectorizer keeps that order within a vector, too). */
+JAM_KERNEL
+static void step_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
+                       int32_t *restrict v) {
+  for (int32_t i = 0; i < n; i++) {
+    int32_t g = x[i + 1] - x[i] - 1;
+    g += (g >> 31) & L;
+    int32_t w = min3(v[i] + 1, g, cap);
+    int32_t y = x[i] + w;
+    v[i] = w;
+    x[i] = y >= L ? y - L : y;
+  }
+}
+
+/* Speed of car i from its gap to a car ahead at cell `ahead`. */
+static inline int32_t speed_to(const jam_ring *r, int32_t i, int32_t ahead,
+                               int32_t cap) {
+  int32_t g = ahead - r->x[i] - 1;
+  if (g < 0)
+    g += r->L;
+  return min3(r->v[i] + 1, g, cap);
+}
+
+static inline void move_one(jam_ring *r, int32_t i) {
+  int32_t y = r->x[i] + r->v[i];
+  r->x[i] = y >= r->L ? y - r->L : y;
+}
+
+/* The speed phase of the parallel and right circular schemes: the speeds
+   with which the cars will move, before any car moves. Right circular
+   differs only for car N-1, which sees car 0 already moved. */
+static void speed_phase(jam_ring *r, enum jam_update_scheme s, int32_t cap) {
+  const int32_t N = r->N;
+  if (N == 1) { /* a single car sees itself L-1 cells ahead */
+    r->v[0] = min3(r->v[0] + 1, r->L - 1, cap);
+    return;
+  }
+  speeds_from_cells(N - 1, r->L, cap, r->x, r->v); /* cars 0..N-2 */
+  int32_t ahead = r->x[0];
+  if (s == JAM_UPDATE_RIGHT) {
+    ahead += r->v[0];
+    if (ahead >= r->L)
+      ahead -= r->L;
+  }
+  r->v[N - 1] = speed_to(r, N - 1, ahead, cap);
+}
+
+/* Left circular: car 0 sees car 1 unmoved; then cars N-1, ..., 1 each see
+   the car ahead at its new cell. Written as a scan instead of the textbook
+   loop: unwrap the cells from car 1 on (u_1 < ... < u_{N-1} < u_N, u_N being
+   car 0 one lap on), so car i reaches u'_i = min(a_i, u'_{i+1} - 1) with
+   a_i = u_i + min(v_i + 1, vcap). With w_i = u'_i - i this is the running
+   minimum w_i = min(a_i - i, w_{i+1}), taken from the front car backwards.
+   It runs in blocks of 16 cars from the top: a log-step suffix minimum
+   inside the block (gcc vector extensions), then the carry from the block
+   ahead; only the carry is sequential. */
+typedef int32_t jam_v16 __attribute__((vector_size(64)));
+
+/* lane-wise minimum and select (macros: functions passing 64-byte vectors
+   would change the ABI between the clones) */
+#define VSEL16(m, a, b) (((a) & (m)) | ((b) & ~(m)))
+#define VMIN16(a, b) VSEL16((a) < (b), a, b)
+
+/* lanes moved down by k (lane j takes lane j+k; lanes past 15 take `fill`):
+   gcc's __builtin_shuffle, or clang's __builtin_shufflevector */
+#if defined(__clang__)
+#define SHIFT_SEQ(k)                                                                      \
+  (k), (k) + 1, (k) + 2, (k) + 3, (k) + 4, (k) + 5, (k) + 6, (k) + 7, (k) + 8, (k) + 9,     \
+      (k) + 10, (k) + 11, (k) + 12, (k) + 13, (k) + 14, (k) + 15
+#define SHIFT16(v, fill, k, sel) __builtin_shufflevector(v, fill, SHIFT_SEQ(k))
+#else
+#define SHIFT16(v, fill, k, sel) __builtin_shuffle(v, fill, sel)
+#endif
+
+/* The cars 2..N-1 of the scan, from the top down, given w_N = m.
+   Returns w_2 (or m when N <= 2). */
+JAM_KERNEL
+static int32_t left_scan(int32_t N, int32_t L, int32_t cap, int32_t *restrict x,
+                         int32_t *restrict v, int32_t m) {
+  const int32_t x1 = x[1];
+  const jam_v16 zero = {0}, iota = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  const jam_v16 inf = zero + INT32_MAX, vL = zero + L, vcap = zero + cap, vx1 = zero + x1;
+  const jam_v16 s1 = iota + 1, s2 = iota + 2, s4 = iota + 4, s8 = iota + 8;
+  int32_t i = N;
+  for (; i - 16 >= 2; i -= 16) {
+    jam_v16 X, V, t;
+    memcpy(&X, x + i - 16, sizeof X);
+    memcpy(&V, v + i - 16, sizeof V);
+    jam_v16 idx = iota + (i - 16);
+    jam_v16 U = X + (vL & (X < vx1));
+    jam_v16 W = V + 1;
+    jam_v16 B = U + VMIN16(W, vcap) - idx;
+    t = SHIFT16(B, inf, 1, s1);
+    B = VMIN16(B, t);
+    t = SHIFT16(B, inf, 2, s2);
+    B = VMIN16(B, t);
+    t = SHIFT16(B, inf, 4, s4);
+    B = VMIN16(B, t);
+    t = SHIFT16(B, inf, 8, s8);
+    B = VMIN16(B, t);
+    int32_t block_min = B[0];
+    t = zero + m;
+    B = VMIN16(B, t);
+    m = block_min < m ? block_min : m;
+    jam_v16 S = B + idx - U;
+    jam_v16 Y = X + S;
+    Y = Y - (vL & (Y >= vL));
+    memcpy(v + i - 16, &S, sizeof S);
+    memcpy(x + i - 16, &Y, sizeof Y);
+  }
+  for (i--; i >= 2; i--) {
+    int32_t u = x[i] + (x[i] < x1 ? L : 0);
+    int32_t w = v[i] + 1;
+    int32_t b = u + (w < cap ? w : cap) - i;
+    m = b < m ? b : m;
+    int32_t y = x[i] + (m + i - u);
+    v[i] = m + i - u;
+    x[i] = y >= L ? y - L : y;
+  }
+  return m;
+}
+
+static void left_sweep(jam_ring *r, int32_t cap) {
+  const int32_t N = r->N, L = r->L;
+  int32_t *x = r->x, *v = r->v;
+  if (N == 1) {
+    v[0] = min3(v[0] + 1, L - 1, cap);
+    move_one(r, 0);
+    return;
+  }
+  /* car 0 first, against car 1 unmoved; uN is car 0 unwrapped past car 1 */
+  int32_t uN = x[0] + (x[0] < x[1] ? L : 0);
+  v[0] = min3(v[0] + 1, x[1] + L - uN - 1, cap);
+  move_one(r, 0);
+  int32_t m = left_scan(N, L, cap, x, v, uN + v[0] - N);
+  /* car 1: u_1 = x_1, a_1 = x_1 + min(v_1 + 1, vcap), w_1 = min(a_1 - 1, w_2) */
+  int32_t a1 = x[1] + (v[1] + 1 < cap ? v[1] + 1 : cap) - 1;
+  int32_t w1 = a1 < m ? a1 : m;
+  v[1] = w1 + 1 - x[1];
+  move_one(r, 1);
+}
+
+void jam_update_step(jam_ring *r, enum jam_update_scheme s) {
+  const int32_t cap = jam_ring_vcap(r), N = r->N;
+  if (s == JAM_UPDATE_LEFT) {
+    left_sweep(r, cap);
+    return;
+  }
+  if (N == 1) {
+    speed_phase(r, s, cap);
+    move_one(r, 0);
+    return;
+  }
+  if (s == JAM_UPDATE_PARALLEL) {
+    /* car N-1 sees car 0 at its old cell: a copy of it in the slot x[N] */
+    r->x[N] = r->x[0];
+    step_cells(N, r->L, cap, r->x, r->v);
+    return;
+  }
+  /* right circular: car N-1 sees car 0 at its new cell */
+  step_cells(N - 1, r->L, cap, r->x, r->v);
+  r->v[N - 1] = speed_to(r, N - 1, r->x[0], cap);
+  move_one(r, N - 1);
+}
+
+int jam_update_step_disturbed(jam_ring *r, enum jam_update_scheme s,
+                              jam_rng *rng, int32_t *car) {
+  const int32_t cap = jam_ring_vcap(r);
+  int status;
+  if (s == JAM_UPDATE_LEFT) {
+    left_sweep(r, cap);
+    return jam_ring_disturb(r, rng, 2, 2, car);
+  }
+  speed_phase(r, s, cap);
+  status = jam_ring_disturb(r, rng, 1, 1, car);
+  if (status == JAM_OK && s == JAM_UPDATE_RIGHT && *car == 0 && r->N > 1) {
+    /* car N-1 chose its speed seeing car 0 at x0+v0; car 0 now stops one
+       cell short, so car N-1 must too if it was right behind */
+    int32_t ahead = r->x[0] + r->v[0];
+    if (ahead >= r->L)
+      ahead -= r->L;
+    int32_t g = ahead - r->x[r->N - 1] - 1;
+    if (g < 0)
+      g += r->L;
+    if (r->v[r->N - 1] > g)
+      r->v[r->N - 1] = g;
+  }
+  move_all(r->N, r->L, r->x, r->v);
+  return status;
+}

@@ -1,0 +1,24 @@
+/* jamlab.h -- the umbrella header of libjamlab: every public module at once. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAMLAB_H
+#define JAMLAB_H
+
+/* Each module's header can also be included alone; all of them are
+   installed beside this one in $(includedir)/jamlab/. */
+#include "jam_status.h"
+#include "jam_rng.h"
+#include "jam_ring.h"
+#include "jam_update.h"
+#include "jam_steady.h"
+#include "jam_diagram.h"
+#include "jam_dat.h"
+#include "jam_table.h"
+#include "jam_stats.h"
+#include "jam_ensemble.h"
+#include "jam_measure.h"
+#include "jam_open.h"
+#include "jam_openrun.h"
+#include "jam_cont.h"
+#include "jam_platoon.h"
+
+#endif
