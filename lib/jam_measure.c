@@ -12,19 +12,19 @@ uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i) {
 
 int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
   jam_ring *r = NULL;
-  jam_steady *det = NULL;
+  jam_transient *det = NULL;
   *res = (jam_measure_result){JAM_STEADY_CENSORED, JAM_MEASURE_DAMAGE_SKIPPED, -1, 0, -1, NAN, 0};
   int status = jam_ring_alloc(&r, spec->L, spec->N, spec->vmax);
   if (status == JAM_OK)
-    status = jam_steady_alloc(&det, spec->N, jam_update_pinned(spec->scheme));
+    status = jam_transient_alloc(&det, spec->N, spec->rule);
   if (status != JAM_OK)
     goto done;
-  jam_steady_set_stop(det, spec->stop);
+  jam_transient_set_stop(det, spec->stop);
   jam_rng rng;
   jam_rng_init(&rng, spec->seed, jam_measure_stream(spec->L, spec->N, i));
   jam_ring_random(r, &rng, spec->vinit);
   jam_steady_result run;
-  if ((status = jam_steady_run(r, spec->scheme, spec->max_steps, det, &run)) != JAM_OK)
+  if ((status = jam_transient_run(det, r, spec->max_steps, &run)) != JAM_OK)
     goto done;
   res->outcome = (int8_t)run.outcome;
   res->tau_t = run.tau;
@@ -37,7 +37,7 @@ int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_resu
   if (run.outcome == JAM_STEADY_CYCLE) {
     sum = 0;
     for (int64_t k = 0; k < run.period; k++) {
-      jam_update_step(r, spec->scheme);
+      jam_rule_step(spec->rule, r, &rng);
       sum += jam_ring_speed_sum(r);
     }
   }
@@ -45,12 +45,16 @@ int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_resu
   if (!spec->damage || run.outcome != JAM_STEADY_SETTLED)
     goto done;
   int32_t car;
-  if (jam_update_step_disturbed(r, spec->scheme, &rng, &car) == JAM_ENONE) {
+  status = jam_rule_step_disturbed(spec->rule, r, &rng, &car);
+  if (status == JAM_ENONE) {
+    status = JAM_OK;
     res->damage = JAM_MEASURE_DAMAGE_NONE;
     goto done;
   }
+  if (status != JAM_OK)
+    goto done;
   jam_steady_result dmg;
-  if ((status = jam_steady_run(r, spec->scheme, spec->max_steps, det, &dmg)) != JAM_OK)
+  if ((status = jam_transient_run(det, r, spec->max_steps, &dmg)) != JAM_OK)
     goto done;
   res->steps += 1 + dmg.steps;
   res->damage = dmg.outcome == JAM_STEADY_SETTLED  ? JAM_MEASURE_DAMAGE_SETTLED
@@ -59,7 +63,7 @@ int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_resu
   if (dmg.outcome == JAM_STEADY_SETTLED)
     res->tau_d = dmg.tau;
 done:
-  jam_steady_free(det);
+  jam_transient_free(det);
   jam_ring_free(r);
   return status;
 }

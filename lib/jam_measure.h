@@ -7,8 +7,9 @@
 
 #include "jam_ring.h"
 #include "jam_stats.h"
+#include "jam_rule.h"
 #include "jam_steady.h"
-#include "jam_update.h"
+#include "jam_transient.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -16,7 +17,7 @@ extern "C" {
 
 /* What to measure on each sample of one grid point (L, N). */
 typedef struct jam_measure_spec {
-  enum jam_update_scheme scheme;
+  const jam_rule *rule;      /* a deterministic rule (jam_transient.h) */
   int32_t L, N, vmax;        /* cells, cars, speed limit (or JAM_RING_VMAX_INF) */
   enum jam_ring_vinit vinit; /* initial speeds */
   int64_t max_steps;         /* cap of each run (transient, then damage) */
@@ -52,9 +53,10 @@ uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i);
 
 /* jam_measure_sample: sample i: the paper's random initial condition from
    stream jam_measure_stream(L, N, i) of spec->seed, run to a steady state
-   or cycle (jam_steady_run), its flow, then, if asked and settled, the
-   paper's disturbance and the damage run. Returns JAM_OK, JAM_EINVAL or
-   JAM_ENOMEM. */
+   or cycle (jam_transient_run), its flow, then, if asked and settled, the
+   rule's disturbance (jam_rule_step_disturbed) and the damage run. Returns
+   JAM_OK, JAM_EINVAL, JAM_ERULE (a stochastic rule, or damage asked of a
+   rule without a perturbation), JAM_ECANCELED or JAM_ENOMEM. */
 int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res);
 
 /* The reduction of one grid point's samples, in sample order. Means and

@@ -24,8 +24,7 @@ int jam_ring_alloc(jam_ring **out, int32_t L, int32_t N, int32_t vmax) {
   r->vmax = vmax;
   r->x = alloc_cells(N + 1); /* x[N]: a sentinel copy of x[0] for the kernels */
   r->v = alloc_cells(N);
-  r->work = alloc_cells(N + 1);
-  if (!r->x || !r->v || !r->work) {
+  if (!r->x || !r->v) {
     jam_ring_free(r);
     return JAM_ENOMEM;
   }
@@ -42,7 +41,6 @@ void jam_ring_free(jam_ring *r) {
     return;
   free(r->x);
   free(r->v);
-  free(r->work);
   free(r);
 }
 

@@ -24,7 +24,6 @@ typedef struct jam_ring {
   int32_t vmax; /* speed limit in cells/step, or JAM_RING_VMAX_INF */
   int32_t *x;   /* N cells (+1 slot of kernel scratch), owned by the ring, 64-byte aligned */
   int32_t *v;   /* N speeds, owned by the ring (64-byte aligned) */
-  int32_t *work; /* N cells of kernel scratch, owned by the ring */
 } jam_ring;
 
 /* How jam_ring_random draws initial speeds. */

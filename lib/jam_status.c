@@ -11,6 +11,7 @@ const char *jam_status_string(int s) {
   case JAM_ENONE: return "nothing to act on";
   case JAM_EINVARIANT: return "model invariant broken";
   case JAM_ECANCELED: return "stopped on request";
+  case JAM_ERULE: return "the rule does not meet the contract of the call";
   default: return "unknown status";
   }
 }

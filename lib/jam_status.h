@@ -25,8 +25,13 @@ enum jam_status {
   JAM_EIO = 3,       /* reading or writing a file failed (errno is kept) */
   JAM_ENONE = 4,     /* nothing to act on (e.g. no car fast enough to disturb) */
   JAM_EINVARIANT = 5, /* a model invariant is broken (a bug, never user input) */
-  JAM_ECANCELED = 6   /* stopped on request (a signal) before the end */
+  JAM_ECANCELED = 6,  /* stopped on request (a signal) before the end */
+  JAM_ERULE = 7       /* the rule does not meet the call's contract (e.g. a stochastic
+                         rule given to a steady-state detector, or cars that overtook) */
 };
+
+/* The return type of every fallible library function. */
+typedef enum jam_status jam_status;
 
 /* jam_status_string: a short English description of status code s, never NULL;
    the string is static and owned by the library. */

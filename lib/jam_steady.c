@@ -1,116 +1,22 @@
-/* jam_steady.c -- translation fingerprints, Brent cycle detection, exact checks. */
+/* jam_steady.c -- the exact per-step steady-state and cycle detector (Brent), and exact equivalence. */
 /* SPDX-License-Identifier: MIT */
 #include <stdlib.h>
 #include <string.h>
 
-#include "jam_kernel.h"
+#include "jam_keys_impl.h"
 #include "jam_status.h"
 #include "jam_steady.h"
 
 struct jam_steady {
   int32_t N;
   int pinned;
+  const jam_rule *rule;
   uint64_t *cur, *prev, *snap; /* (gap, v) keys of C(t), C(t-1), snapshot */
   uint64_t fp_prev, fp_snap;   /* their fingerprints */
   int32_t *fail;               /* KMP failure table */
-  int64_t since_snap, power, period;
+  int64_t t, since_snap, power, period;
   int32_t *x0, *v0;            /* C(0), for the onset replay */
-  int32_t *xc, *vc;            /* checkpoint of jam_steady_run */
-  int32_t *xp, *vp;            /* the configuration before, in a replay */
-  uint32_t *coef;              /* the random odd words of quick_fp */
-  const volatile sig_atomic_t *stop; /* jam_steady_run gives up when set */
 };
-
-/* jam_steady_run compares configurations only every `stride` steps (the
-   pair C(t-1), C(t), and the Brent snapshot) and replays from its
-   checkpoint to find the exact step. The stride grows with t, from
-   STRIDE_MIN to STRIDE (t/8), so that the replay stays a small part of
-   short and of long transients alike; Brent's cycle search runs on every
-   STRIDE-th configuration once the stride has reached STRIDE. */
-#define STRIDE_MIN 8
-#define STRIDE 64
-
-/* The splitmix64 finalizer mixes the fingerprint terms; inlined here so the
-   fingerprint loops vectorize. */
-static inline uint64_t mix64(uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-/* One key per car: its gap in the high word, its speed in the low word. */
-JAM_KERNEL
-static void keys_from(int32_t N, int32_t L, const int32_t *restrict x, const int32_t *restrict v,
-                      uint64_t *restrict key) {
-  for (int32_t i = 0; i + 1 < N; i++) {
-    int32_t g = x[i + 1] - x[i] - 1;
-    g += (g >> 31) & L;
-    key[i] = (uint64_t)(uint32_t)g << 32 | (uint32_t)v[i];
-  }
-  int32_t g = x[0] - x[N - 1] - 1;
-  g += (g >> 31) & L;
-  key[N - 1] = (uint64_t)(uint32_t)g << 32 | (uint32_t)v[N - 1];
-}
-
-static void keys_of(const jam_ring *r, uint64_t *key) {
-  keys_from(r->N, r->L, r->x, r->v, key);
-}
-
-/* The cheap fingerprints of jam_steady_run, straight from the cells and
-   speeds: fp[0] = P_0 and, when `both`, fp[1] = P_-1, where
-   P_s = sum over cars j of c[(j + s) mod N] * key_j (mod 2^32), with
-   key_j = gap_j * 2^16 + v_j and c a fixed table of random odd words. C(t)
-   is C(t-1) rotated by r cars (key_i(t) = key_{i+r}(t-1)) only if
-   P_0(C(t)) = P_-r(C(t-1)): comparing P_0 with P_0 tests r = 0 (what the
-   pinned circular schemes need), with P_-1 tests r = 1, the shift of the
-   parallel scheme's jammed steady states ("each particle assumes the
-   velocity of the car in front"). It is a filter: a match is confirmed
-   exactly before anything is reported. */
-JAM_KERNEL
-static void quick_fp_body(int32_t N, int32_t L, const int32_t *restrict x,
-                          const int32_t *restrict v, const uint32_t *restrict c, int both,
-                          uint32_t *h0, uint32_t *h1) {
-  uint32_t a = 0, b = 0;
-  if (both) {
-    for (int32_t i = 1; i + 1 < N; i++) {
-      int32_t g = x[i + 1] - x[i] - 1;
-      g += (g >> 31) & L;
-      uint32_t key = (uint32_t)g << 16 ^ (uint32_t)v[i];
-      a += c[i] * key;
-      b += c[i - 1] * key;
-    }
-  } else {
-    for (int32_t i = 1; i + 1 < N; i++) {
-      int32_t g = x[i + 1] - x[i] - 1;
-      g += (g >> 31) & L;
-      a += c[i] * ((uint32_t)g << 16 ^ (uint32_t)v[i]);
-    }
-  }
-  *h0 = a;
-  *h1 = b;
-}
-
-static void quick_fp(const jam_steady *s, const jam_ring *r, int both, uint32_t fp[2]) {
-  const int32_t N = r->N;
-  const uint32_t *c = s->coef;
-  quick_fp_body(N, r->L, r->x, r->v, c, both, &fp[0], &fp[1]);
-  uint32_t k0 = (uint32_t)jam_ring_gap(r, 0) << 16 ^ (uint32_t)r->v[0];
-  fp[0] += c[0] * k0;
-  fp[1] += c[N - 1] * k0;
-  if (N > 1) {
-    uint32_t k = (uint32_t)jam_ring_gap(r, N - 1) << 16 ^ (uint32_t)r->v[N - 1];
-    fp[0] += c[N - 1] * k;
-    fp[1] += c[N - 2] * k;
-  }
-}
-
-/* Exact: key_i(b) == key_{(i+r) mod N}(a) for all i. */
-static int rotated_by(const uint64_t *a, const uint64_t *b, int32_t N, int32_t r) {
-  for (int32_t i = 0; i < N; i++)
-    if (b[i] != a[(i + r) % N])
-      return 0;
-  return 1;
-}
 
 /* Fingerprint of a key sequence for jam_steady_observe. Pinned: a sum over
    cars of a hash of (label, key). Free: a sum over cyclically adjacent key
@@ -130,67 +36,31 @@ static uint64_t fingerprint(const uint64_t *restrict key, int32_t N, int pinned)
   return h;
 }
 
-/* Is b a rotation of a? Knuth-Morris-Pratt search for a in b+b, O(N). */
-static int is_rotation(const uint64_t *a, const uint64_t *b, int32_t N,
-                       int32_t *fail) {
-  fail[0] = 0;
-  for (int32_t i = 1, k = 0; i < N; i++) {
-    while (k > 0 && a[i] != a[k])
-      k = fail[k - 1];
-    if (a[i] == a[k])
-      k++;
-    fail[i] = k;
-  }
-  for (int32_t j = 0, k = 0; j < 2 * N - 1; j++) {
-    uint64_t c = b[j < N ? j : j - N];
-    while (k > 0 && c != a[k])
-      k = fail[k - 1];
-    if (c == a[k] && ++k == N)
-      return 1;
-  }
-  return 0;
-}
-
-static int keys_equal(const uint64_t *a, const uint64_t *b, int32_t N,
-                      int pinned, int32_t *fail) {
-  if (pinned)
-    return memcmp(a, b, (size_t)N * sizeof *a) == 0;
-  return is_rotation(a, b, N, fail);
-}
-
-int jam_steady_alloc(jam_steady **out, int32_t N, int pinned) {
+int jam_steady_alloc(jam_steady **out, int32_t N, const jam_rule *rule) {
   *out = NULL;
-  if (N < 1)
+  if (N < 1 || jam_rule_check(rule) != JAM_OK)
     return JAM_EINVAL;
+  if (!jam_rule_is_deterministic(rule))
+    return JAM_ERULE;
   jam_steady *s = calloc(1, sizeof *s);
   if (!s)
     return JAM_ENOMEM;
   s->N = N;
-  s->pinned = pinned != 0;
+  s->rule = rule;
+  s->pinned = jam_rule_is_pinned(rule);
   s->cur = malloc((size_t)N * sizeof *s->cur);
   s->prev = malloc((size_t)N * sizeof *s->prev);
   s->snap = malloc((size_t)N * sizeof *s->snap);
   s->fail = malloc((size_t)N * sizeof *s->fail);
   s->x0 = malloc((size_t)N * sizeof *s->x0);
   s->v0 = malloc((size_t)N * sizeof *s->v0);
-  s->xc = malloc((size_t)N * sizeof *s->xc);
-  s->vc = malloc((size_t)N * sizeof *s->vc);
-  s->xp = malloc((size_t)N * sizeof *s->xp);
-  s->vp = malloc((size_t)N * sizeof *s->vp);
-  s->coef = malloc((size_t)N * sizeof *s->coef);
-  if (!s->cur || !s->prev || !s->snap || !s->fail || !s->x0 || !s->v0 || !s->xc ||
-      !s->vc || !s->xp || !s->vp || !s->coef) {
+  if (!s->cur || !s->prev || !s->snap || !s->fail || !s->x0 || !s->v0) {
     jam_steady_free(s);
     return JAM_ENOMEM;
   }
-  uint64_t z = 0x243f6a8885a308d3ULL; /* fixed: the table is part of the method */
-  for (int32_t i = 0; i < N; i++)
-    s->coef[i] = (uint32_t)mix64(z += 0x9e3779b97f4a7c15ULL) | 1u;
   *out = s;
   return JAM_OK;
 }
-
-void jam_steady_set_stop(jam_steady *s, const volatile sig_atomic_t *stop) { s->stop = stop; }
 
 void jam_steady_free(jam_steady *s) {
   if (!s)
@@ -201,28 +71,28 @@ void jam_steady_free(jam_steady *s) {
   free(s->fail);
   free(s->x0);
   free(s->v0);
-  free(s->xc);
-  free(s->vc);
-  free(s->xp);
-  free(s->vp);
-  free(s->coef);
   free(s);
 }
 
-void jam_steady_start(jam_steady *s, const jam_ring *r) {
+int jam_steady_start(jam_steady *s, const jam_ring *r) {
+  if (r->N != s->N)
+    return JAM_EINVAL;
   keys_of(r, s->prev);
   s->fp_prev = fingerprint(s->prev, s->N, s->pinned);
   memcpy(s->snap, s->prev, (size_t)s->N * sizeof *s->snap);
   s->fp_snap = s->fp_prev;
+  s->t = 0;
   s->since_snap = 0;
   s->power = 1;
   s->period = 0;
   memcpy(s->x0, r->x, (size_t)s->N * sizeof *s->x0);
   memcpy(s->v0, r->v, (size_t)s->N * sizeof *s->v0);
+  return JAM_OK;
 }
 
 enum jam_steady_event jam_steady_observe(jam_steady *s, const jam_ring *r) {
   enum jam_steady_event ev = JAM_STEADY_EVENT_NONE;
+  s->t++;
   keys_of(r, s->cur);
   uint64_t fp = fingerprint(s->cur, s->N, s->pinned);
   if (fp == s->fp_prev && keys_equal(s->prev, s->cur, s->N, s->pinned, s->fail)) {
@@ -250,27 +120,32 @@ enum jam_steady_event jam_steady_observe(jam_steady *s, const jam_ring *r) {
 
 int64_t jam_steady_period(const jam_steady *s) { return s->period; }
 
-int jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned) {
+int64_t jam_steady_time(const jam_steady *s) { return s->t; }
+
+int jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned, int *equal) {
+  *equal = 0;
   if (a->N != b->N || a->L != b->L)
-    return 0;
+    return JAM_OK;
   const int32_t N = a->N;
   uint64_t *ka = malloc((size_t)N * sizeof *ka);
   uint64_t *kb = malloc((size_t)N * sizeof *kb);
   int32_t *fail = malloc((size_t)N * sizeof *fail);
-  int eq = -1;
+  int status = JAM_ENOMEM;
   if (ka && kb && fail) {
     keys_of(a, ka);
     keys_of(b, kb);
-    eq = keys_equal(ka, kb, N, pinned, fail);
+    *equal = keys_equal(ka, kb, N, pinned, fail);
+    status = JAM_OK;
   }
   free(ka);
   free(kb);
   free(fail);
-  return eq;
+  return status;
 }
 
-int jam_steady_onset(jam_steady *s, const jam_ring *shape,
-                     enum jam_update_scheme sch, int64_t p, int64_t *onset) {
+int jam_steady_onset(jam_steady *s, const jam_ring *shape, int64_t p, int64_t *onset) {
+  if (p < 1 || shape->N != s->N)
+    return JAM_EINVAL;
   jam_ring *a = NULL, *b = NULL;
   int status = jam_ring_alloc(&a, shape->L, shape->N, shape->vmax);
   if (status == JAM_OK)
@@ -283,190 +158,23 @@ int jam_steady_onset(jam_steady *s, const jam_ring *shape,
   memcpy(a->v, s->v0, (size_t)s->N * sizeof *a->v);
   jam_ring_copy(b, a);
   for (int64_t k = 0; k < p; k++)
-    jam_update_step(b, sch);
+    jam_rule_step(s->rule, b, NULL);
   uint64_t *ka = s->cur, *kb = s->snap; /* scratch: the detector is done */
+  /* the cycle was seen at step s->t, so its onset is at most s->t - p */
   int64_t t = 0;
-  for (;;) {
-    uint32_t fa[2], fb[2];
-    quick_fp(s, a, 0, fa);
-    quick_fp(s, b, 0, fb);
-    /* pinned: equal keys need equal P_0; free: any rotation, so no filter */
-    if (!s->pinned || fa[0] == fb[0]) {
-      keys_of(a, ka);
-      keys_of(b, kb);
-      if (keys_equal(ka, kb, s->N, s->pinned, s->fail))
-        break;
-    }
-    jam_update_step(a, sch);
-    jam_update_step(b, sch);
-    t++;
-  }
-  *onset = t;
-  jam_ring_free(a);
-  jam_ring_free(b);
-  return JAM_OK;
-}
-
-/* Replay from the checkpoint C(t_cp) for up to n steps, looking for the
-   first t with C(t+1) = C(t) rotated by 0 (or, not pinned, 1) cars. Returns
-   that t with r at C(t+1), or -1 with r at C(t_cp + n) (the check was a
-   fingerprint collision). */
-static int64_t replay_steady(jam_steady *s, jam_ring *r, enum jam_update_scheme sch,
-                             int64_t t_cp, int64_t n) {
-  const size_t bytes = (size_t)s->N * sizeof *r->x;
-  const int both = !s->pinned;
-  memcpy(r->x, s->xc, bytes);
-  memcpy(r->v, s->vc, bytes);
-  uint32_t fp_prev[2], fp[2];
-  quick_fp(s, r, both, fp_prev);
-  for (int64_t k = 1; k <= n; k++) {
-    memcpy(s->xp, r->x, bytes);
-    memcpy(s->vp, r->v, bytes);
-    jam_update_step(r, sch);
-    quick_fp(s, r, both, fp);
-    if (fp[0] == fp_prev[0] || (both && fp[0] == fp_prev[1])) {
-      keys_from(r->N, r->L, s->xp, s->vp, s->prev);
-      keys_of(r, s->cur);
-      if (rotated_by(s->prev, s->cur, s->N, 0) ||
-          (both && rotated_by(s->prev, s->cur, s->N, 1)))
-        return t_cp + k - 1;
-    }
-    fp_prev[0] = fp[0];
-    fp_prev[1] = fp[1];
-  }
-  return -1;
-}
-
-/* The least d among the candidates unit, then (pow2) 2 unit, 4 unit, ... or
-   (otherwise) 2 unit, 3 unit, ..., below max, with C(t+d) equal to r = C(t)
-   (labels pinned, or up to rotation); max when none is. */
-static int least_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme sch,
-                        int64_t unit, int64_t max, int pow2, int pinned, int64_t *period) {
-  jam_ring *a;
-  int status = jam_ring_alloc(&a, r->L, r->N, r->vmax);
-  if (status != JAM_OK)
-    return status;
-  jam_ring_copy(a, r);
-  keys_of(r, s->snap);
-  *period = max;
-  for (int64_t d = unit, done = 0; d < max; d = pow2 ? 2 * d : d + unit) {
-    for (; done < d; done++)
-      jam_update_step(a, sch);
-    keys_of(a, s->cur);
-    if (pinned ? rotated_by(s->snap, s->cur, s->N, 0) : is_rotation(s->snap, s->cur, s->N, s->fail)) {
-      *period = d;
+  status = JAM_EINVARIANT;
+  for (; t <= s->t; t++) {
+    keys_of(a, ka);
+    keys_of(b, kb);
+    if (keys_equal(ka, kb, s->N, s->pinned, s->fail)) {
+      status = JAM_OK;
       break;
     }
+    jam_rule_step(s->rule, a, NULL);
+    jam_rule_step(s->rule, b, NULL);
   }
+  *onset = status == JAM_OK ? t : -1;
   jam_ring_free(a);
-  return JAM_OK;
-}
-
-/* r is on a cycle (labels pinned) whose period divides q * STRIDE and is a
-   multiple of q (q = the period of the configurations seen every STRIDE
-   steps): the least d = q*g, g a divisor of STRIDE, with C(t+d) = C(t). */
-static int exact_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme sch,
-                        int64_t q, int64_t *period) {
-  return least_period(s, r, sch, q, q * STRIDE, 1, 1, period);
-}
-
-/* The least d in 1..p with C(t+d) a translation of C(t) in the label-free
-   sense, for r = C(t) on a cycle of pinned period p (the parallel scheme:
-   its labels may rotate while the configuration repeats sooner). */
-static int free_period(jam_steady *s, const jam_ring *r, enum jam_update_scheme sch, int64_t p,
-                       int64_t *period) {
-  return least_period(s, r, sch, 1, p, 0, 0, period);
-}
-
-/* The first t with C(t+1) ~ C(t), by the step-by-step detector from C(0)
-   (a steady state whose translation the quick checks do not look for). */
-static int replay_from_start(jam_steady *s, jam_ring *r, enum jam_update_scheme sch,
-                             int64_t *tau) {
-  memcpy(r->x, s->x0, (size_t)s->N * sizeof *r->x);
-  memcpy(r->v, s->v0, (size_t)s->N * sizeof *r->v);
-  jam_steady_start(s, r);
-  for (int64_t t = 1;; t++) {
-    jam_update_step(r, sch);
-    if (jam_steady_observe(s, r) == JAM_STEADY_EVENT_FIXED) {
-      *tau = t - 1;
-      return JAM_OK;
-    }
-  }
-}
-
-int jam_steady_run(jam_ring *r, enum jam_update_scheme sch, int64_t max_steps,
-                   jam_steady *s, jam_steady_result *res) {
-  if (s->N != r->N)
-    return JAM_EINVAL;
-  const size_t bytes = (size_t)s->N * sizeof *r->x;
-  const int both = !s->pinned;
-  memcpy(s->x0, r->x, bytes); /* C(0), for the onset replay */
-  memcpy(s->v0, r->v, bytes);
-  memcpy(s->xc, r->x, bytes);
-  memcpy(s->vc, r->v, bytes);
-  int64_t t = 0, t_cp = 0, since = 0, power = 1;
-  int brent = 0; /* Brent's snapshot (labels pinned), on every STRIDE-th step */
-  uint32_t fp_prev[2], fp[2], fp_snap = 0;
-  while (t < max_steps) {
-    int64_t stride = t / 8 < STRIDE_MIN ? STRIDE_MIN : t / 8 > STRIDE ? STRIDE : t / 8;
-    int64_t tc = t + stride < max_steps ? t + stride : max_steps;
-    if (s->stop && *s->stop)
-      return JAM_ECANCELED;
-    for (; t < tc - 1; t++)
-      jam_update_step(r, sch);
-    quick_fp(s, r, both, fp_prev); /* C(tc-1) */
-    jam_update_step(r, sch);
-    t++;
-    quick_fp(s, r, 0, fp); /* C(tc) */
-    if (fp[0] == fp_prev[0] || (both && fp[0] == fp_prev[1])) {
-      int64_t tau = replay_steady(s, r, sch, t_cp, t - t_cp);
-      if (tau >= 0) {
-        *res = (jam_steady_result){JAM_STEADY_SETTLED, tau, 1, t};
-        return JAM_OK;
-      }
-    }
-    if (tc - t_cp < STRIDE) { /* Brent waits for the full stride */
-      memcpy(s->xc, r->x, bytes);
-      memcpy(s->vc, r->v, bytes);
-      t_cp = t;
-      continue;
-    }
-    if (!brent) { /* its first snapshot */
-      brent = 1;
-      since = -1;
-    }
-    since++;
-    if (since > 0 && fp[0] == fp_snap) {
-      keys_of(r, s->cur);
-      if (rotated_by(s->snap, s->cur, s->N, 0)) {
-        int64_t p = 0, onset = 0;
-        int status = exact_period(s, r, sch, since, &p);
-        if (status == JAM_OK && !s->pinned)
-          status = free_period(s, r, sch, p, &p);
-        if (status == JAM_OK && p == 1) { /* steady, under a rarer translation */
-          status = replay_from_start(s, r, sch, &onset);
-          *res = (jam_steady_result){JAM_STEADY_SETTLED, onset, 1, t};
-          return status;
-        }
-        if (status == JAM_OK)
-          status = jam_steady_onset(s, r, sch, p, &onset);
-        if (status != JAM_OK)
-          return status;
-        *res = (jam_steady_result){JAM_STEADY_CYCLE, onset, p, t};
-        return JAM_OK;
-      }
-    }
-    if (since == 0 || since == power) {
-      if (since > 0)
-        power *= 2;
-      keys_of(r, s->snap);
-      fp_snap = fp[0];
-      since = 0;
-    }
-    memcpy(s->xc, r->x, bytes);
-    memcpy(s->vc, r->v, bytes);
-    t_cp = t;
-  }
-  *res = (jam_steady_result){JAM_STEADY_CENSORED, -1, 0, max_steps};
-  return JAM_OK;
+  jam_ring_free(b);
+  return status;
 }

@@ -6,29 +6,6 @@
 #include "jam_status.h"
 #include "jam_update.h"
 
-int jam_update_parse(const char *name, enum jam_update_scheme *out) {
-  static const char *const names[] = {"parallel", "right", "left"};
-  for (int s = 0; s < 3; s++)
-    if (strcmp(name, names[s]) == 0) {
-      *out = (enum jam_update_scheme)s;
-      return JAM_OK;
-    }
-  return JAM_EINVAL;
-}
-
-const char *jam_update_name(enum jam_update_scheme s) {
-  switch (s) {
-  case JAM_UPDATE_PARALLEL: return "parallel";
-  case JAM_UPDATE_RIGHT: return "right";
-  case JAM_UPDATE_LEFT: return "left";
-  }
-  return "?";
-}
-
-int jam_update_pinned(enum jam_update_scheme s) {
-  return s != JAM_UPDATE_PARALLEL;
-}
-
 static inline int32_t min3(int32_t a, int32_t b, int32_t c) {
   int32_t m = a < b ? a : b;
   return m < c ? m : c;
@@ -90,7 +67,7 @@ static inline void move_one(jam_ring *r, int32_t i) {
 /* The speed phase of the parallel and right circular schemes: the speeds
    with which the cars will move, before any car moves. Right circular
    differs only for car N-1, which sees car 0 already moved. */
-static void speed_phase(jam_ring *r, enum jam_update_scheme s, int32_t cap) {
+static void speed_phase(jam_ring *r, int right, int32_t cap) {
   const int32_t N = r->N;
   if (N == 1) { /* a single car sees itself L-1 cells ahead */
     r->v[0] = min3(r->v[0] + 1, r->L - 1, cap);
@@ -98,7 +75,7 @@ static void speed_phase(jam_ring *r, enum jam_update_scheme s, int32_t cap) {
   }
   speeds_from_cells(N - 1, r->L, cap, r->x, r->v); /* cars 0..N-2 */
   int32_t ahead = r->x[0];
-  if (s == JAM_UPDATE_RIGHT) {
+  if (right) {
     ahead += r->v[0];
     if (ahead >= r->L)
       ahead -= r->L;
@@ -201,40 +178,42 @@ static void left_sweep(jam_ring *r, int32_t cap) {
   move_one(r, 1);
 }
 
-void jam_update_step(jam_ring *r, enum jam_update_scheme s) {
+void jam_update_parallel(jam_ring *r, jam_rng *rng) {
+  (void)rng;
   const int32_t cap = jam_ring_vcap(r), N = r->N;
-  if (s == JAM_UPDATE_LEFT) {
-    left_sweep(r, cap);
-    return;
-  }
   if (N == 1) {
-    speed_phase(r, s, cap);
+    speed_phase(r, 0, cap);
     move_one(r, 0);
     return;
   }
-  if (s == JAM_UPDATE_PARALLEL) {
-    /* car N-1 sees car 0 at its old cell: a copy of it in the slot x[N] */
-    r->x[N] = r->x[0];
-    step_cells(N, r->L, cap, r->x, r->v);
+  /* car N-1 sees car 0 at its old cell: a copy of it in the slot x[N] */
+  r->x[N] = r->x[0];
+  step_cells(N, r->L, cap, r->x, r->v);
+}
+
+void jam_update_parallel_speeds(jam_ring *r, jam_rng *rng) {
+  (void)rng;
+  speed_phase(r, 0, jam_ring_vcap(r));
+}
+
+void jam_update_right(jam_ring *r, jam_rng *rng) {
+  (void)rng;
+  const int32_t cap = jam_ring_vcap(r), N = r->N;
+  if (N == 1) {
+    speed_phase(r, 1, cap);
+    move_one(r, 0);
     return;
   }
-  /* right circular: car N-1 sees car 0 at its new cell */
+  /* car N-1 sees car 0 at its new cell */
   step_cells(N - 1, r->L, cap, r->x, r->v);
   r->v[N - 1] = speed_to(r, N - 1, r->x[0], cap);
   move_one(r, N - 1);
 }
 
-int jam_update_step_disturbed(jam_ring *r, enum jam_update_scheme s,
-                              jam_rng *rng, int32_t *car) {
-  const int32_t cap = jam_ring_vcap(r);
-  int status;
-  if (s == JAM_UPDATE_LEFT) {
-    left_sweep(r, cap);
-    return jam_ring_disturb(r, rng, 2, 2, car);
-  }
-  speed_phase(r, s, cap);
-  status = jam_ring_disturb(r, rng, 1, 1, car);
-  if (status == JAM_OK && s == JAM_UPDATE_RIGHT && *car == 0 && r->N > 1) {
+int jam_update_right_disturbed(jam_ring *r, jam_rng *rng, int32_t *car) {
+  speed_phase(r, 1, jam_ring_vcap(r));
+  int status = jam_ring_disturb(r, rng, 1, 1, car);
+  if (status == JAM_OK && *car == 0 && r->N > 1) {
     /* car N-1 chose its speed seeing car 0 at x0+v0; car 0 now stops one
        cell short, so car N-1 must too if it was right behind */
     int32_t ahead = r->x[0] + r->v[0];
@@ -246,6 +225,13 @@ int jam_update_step_disturbed(jam_ring *r, enum jam_update_scheme s,
     if (r->v[r->N - 1] > g)
       r->v[r->N - 1] = g;
   }
-  move_all(r->N, r->L, r->x, r->v);
+  jam_update_move(r);
   return status;
 }
+
+void jam_update_left(jam_ring *r, jam_rng *rng) {
+  (void)rng;
+  left_sweep(r, jam_ring_vcap(r));
+}
+
+void jam_update_move(jam_ring *r) { move_all(r->N, r->L, r->x, r->v); }

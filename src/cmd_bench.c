@@ -19,8 +19,8 @@
 #include "jam_gridcli.h"
 #include "jam_ring.h"
 #include "jam_status.h"
-#include "jam_steady.h"
-#include "jam_update.h"
+#include "jam_rule.h"
+#include "jam_transient.h"
 
 #define CMD "bench"
 #define DENSITY 0.2
@@ -98,14 +98,14 @@ static double now_seconds(void) {
 struct work {
   jam_ring **rings;
   int nrings;
-  enum jam_update_scheme scheme;
+  const jam_rule *rule;
   int64_t steps;
 };
 
 static int step_ring(void *ctx, int64_t i, void *result) {
   const struct work *w = ctx;
   for (int64_t t = 0; t < w->steps; t++)
-    jam_update_step(w->rings[i], w->scheme);
+    jam_rule_step(w->rule, w->rings[i], NULL);
   (void)result;
   return JAM_OK;
 }
@@ -152,30 +152,28 @@ static int make_rings(jam_ring **rings, int n, int32_t L, uint64_t seed) {
    on all threads, then time on 1 and on all threads. */
 static void kernel_rows(jam_dat *d, const struct opts *o, const char *workload, jam_ring **rings,
                         int per_thread, int32_t L, int all) {
-  static const enum jam_update_scheme schemes[] = {JAM_UPDATE_PARALLEL, JAM_UPDATE_RIGHT,
-                                                   JAM_UPDATE_LEFT};
-  for (int k = 0; k < 3; k++) {
+  for (int k = 0; jam_rule_builtin[k]; k++) {
     const int counts[2] = {1, all};
     for (int c = 0; c < (all > 1 ? 2 : 1); c++) {
       int threads = counts[c];
-      struct work w = {rings, per_thread ? threads : 64, schemes[k], 1};
+      struct work w = {rings, per_thread ? threads : 64, jam_rule_builtin[k], 1};
       double cars = (double)w.nrings * rings[0]->N;
       /* calibrate: double the steps until a run takes a tenth of the target */
       while (median_time(&w, threads, 1) < 0.1 * o->seconds && w.steps < (INT64_C(1) << 40))
         w.steps *= 2;
       w.steps = (int64_t)ceil((double)w.steps * o->seconds / (median_time(&w, threads, 1) + 1e-9));
       double sec = median_time(&w, threads, o->reps);
-      row(d, jam_update_name(schemes[k]), workload, threads, o->reps, cars * (double)w.steps, sec,
+      row(d, jam_rule_builtin[k]->name, workload, threads, o->reps, cars * (double)w.steps, sec,
           NAN);
     }
   }
   (void)L;
 }
 
-/* Detection cost: transient runs (jam_steady_run) of 64 random rings of 1000
+/* Detection cost: transient runs (jam_transient_run) of 64 random rings of 1000
    cells against plain stepping for the same number of steps, 1 thread. */
 struct steady_work {
-  enum jam_update_scheme scheme;
+  const jam_rule *rule;
   int32_t L, N;
   uint64_t seed;
   int detect;
@@ -185,11 +183,11 @@ struct steady_work {
 static int steady_ring(void *ctx, int64_t i, void *result) {
   const struct steady_work *w = ctx;
   jam_ring *r;
-  jam_steady *det;
+  jam_transient *det;
   (void)result;
   if (jam_ring_alloc(&r, w->L, w->N, VMAX) != JAM_OK)
     return JAM_ENOMEM;
-  if (jam_steady_alloc(&det, w->N, jam_update_pinned(w->scheme)) != JAM_OK) {
+  if (jam_transient_alloc(&det, w->N, w->rule) != JAM_OK) {
     jam_ring_free(r);
     return JAM_ENOMEM;
   }
@@ -198,13 +196,13 @@ static int steady_ring(void *ctx, int64_t i, void *result) {
   jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
   if (w->detect) {
     jam_steady_result res;
-    jam_steady_run(r, w->scheme, 1000000, det, &res);
+    jam_transient_run(det, r, 1000000, &res);
     w->steps[i] = res.steps;
   } else {
     for (int64_t t = 0; t < w->steps[i]; t++)
-      jam_update_step(r, w->scheme);
+      jam_rule_step(w->rule, r, NULL);
   }
-  jam_steady_free(det);
+  jam_transient_free(det);
   jam_ring_free(r);
   return JAM_OK;
 }
@@ -212,7 +210,7 @@ static int steady_ring(void *ctx, int64_t i, void *result) {
 /* One detection row: n transient runs of L cells with N cars, each timed
    with detection and as plain stepping of the same steps from the same
    start (both include drawing the start), medians of reps. */
-static void steady_row(jam_dat *d, const struct opts *o, enum jam_update_scheme sch, int32_t L,
+static void steady_row(jam_dat *d, const struct opts *o, const jam_rule *sch, int32_t L,
                        int32_t N, int n, const char *workload) {
   int64_t steps[256];
   char dummy[1];
@@ -234,14 +232,14 @@ static void steady_row(jam_dat *d, const struct opts *o, enum jam_update_scheme 
   qsort(tp, (size_t)o->reps, sizeof tp[0], cmp_double);
   double sd = td[o->reps / 2], sp = tp[o->reps / 2];
   char name[32];
-  snprintf(name, sizeof name, "%s-steady", jam_update_name(sch));
+  snprintf(name, sizeof name, "%s-steady", sch->name);
   row(d, name, workload, 1, o->reps, total, sd, sd / sp - 1);
 }
 
 static void steady_rows(jam_dat *d, const struct opts *o) {
-  steady_row(d, o, JAM_UPDATE_PARALLEL, 1000, 200, 256, "transient-L1000");
-  steady_row(d, o, JAM_UPDATE_LEFT, 1000, 200, 256, "transient-L1000");
-  steady_row(d, o, JAM_UPDATE_PARALLEL, 6000, 1000, 32, "transient-rhoc-L6000");
+  steady_row(d, o, &jam_rule_parallel, 1000, 200, 256, "transient-L1000");
+  steady_row(d, o, &jam_rule_left, 1000, 200, 256, "transient-L1000");
+  steady_row(d, o, &jam_rule_parallel, 6000, 1000, 32, "transient-rhoc-L6000");
 }
 
 /* The continuous kernel: platoons of 1900 cars in both precisions, one per

@@ -17,15 +17,15 @@
 #include "jam_gpscript.h"
 #include "jam_ring.h"
 #include "jam_status.h"
+#include "jam_rule.h"
 #include "jam_steady.h"
-#include "jam_update.h"
 
 #define CMD "spacetime"
 #define MAX_LENGTH 100000000
 #define MAX_STEPS 1000000000
 
 struct opts {
-  enum jam_update_scheme scheme;
+  const jam_rule *rule;
   int64_t L, N;
   double density;
   int have_cars, have_density;
@@ -104,7 +104,7 @@ static int parse(int argc, char **argv, struct opts *o) {
       {"help", no_argument, NULL, 'h'},
       {"version", no_argument, NULL, 'V'},
       {NULL, 0, NULL, 0}};
-  *o = (struct opts){.scheme = JAM_UPDATE_PARALLEL, .L = 70, .density = 0.27,
+  *o = (struct opts){.rule = &jam_rule_parallel, .L = 70, .density = 0.27,
                      .vmax = JAM_RING_VMAX_INF, .vinit = JAM_RING_VINIT_RING,
                      .steps = 30, .max_steps = 100000, .seed = 1};
   int c;
@@ -112,7 +112,7 @@ static int parse(int argc, char **argv, struct opts *o) {
   while ((c = getopt_long(argc, argv, ":u:L:N:r:t:s:hV", longopts, NULL)) != -1) {
     int bad = 0;
     switch (c) {
-    case 'u': bad = jam_cli_scheme(CMD, "--update", optarg, &o->scheme); break;
+    case 'u': bad = jam_cli_rule(CMD, "--update", optarg, &o->rule); break;
     case 'L': bad = jam_cli_int(CMD, "--length", optarg, 1, MAX_LENGTH, &o->L); break;
     case 'N':
       bad = jam_cli_int(CMD, "--cars", optarg, 1, MAX_LENGTH, &o->N);
@@ -208,9 +208,9 @@ static void draw_step(struct run *s, int disturbed, int *status, int32_t *car) {
   jam_ring *r = s->ring;
   memcpy(s->x_old, r->x, (size_t)r->N * sizeof *r->x);
   if (disturbed)
-    *status = jam_update_step_disturbed(r, s->o->scheme, &s->rng, car);
+    *status = jam_rule_step_disturbed(s->o->rule, r, &s->rng, car);
   else
-    jam_update_step(r, s->o->scheme);
+    jam_rule_step(s->o->rule, r, &s->rng);
   s->t++;
   jam_diagram_line(s->line, r->L, r->N, s->x_old, r->v);
   fprintf(s->out, "%s\n", s->line);
@@ -237,7 +237,7 @@ static int draw_until_steady(struct run *s, jam_steady *det, const char *what) {
     }
     if (ev == JAM_STEADY_EVENT_CYCLE) {
       int64_t p = jam_steady_period(det), onset = 0;
-      int st = jam_steady_onset(det, s->ring, s->o->scheme, p, &onset);
+      int st = jam_steady_onset(det, s->ring, p, &onset);
       if (st != JAM_OK)
         return -st;
       event(s, "cycle of period %lld entered %lld steps after the start of this "
@@ -257,13 +257,13 @@ static void write_header(struct run *s, const char *cmdline) {
   else
     snprintf(vmax, sizeof vmax, "%d", o->vmax);
   fprintf(s->out, "# %s: update=%s L=%lld N=%lld vmax=%s seed=%llu\n", cmdline,
-          jam_update_name(o->scheme), (long long)o->L, (long long)o->N, vmax,
+          o->rule->name, (long long)o->L, (long long)o->N, vmax,
           (unsigned long long)o->seed);
   if (!s->dat)
     return;
   jam_dat *d = s->dat;
   jam_dat_provenance(d, PACKAGE_STRING, cmdline, o->seed);
-  jam_dat_param(d, "update", "%s", jam_update_name(o->scheme));
+  jam_dat_param(d, "update", "%s", o->rule->name);
   jam_dat_param(d, "length", "%lld", (long long)o->L);
   jam_dat_param(d, "cars", "%lld", (long long)o->N);
   jam_dat_param(d, "density", "%.17g", (double)o->N / (double)o->L);
@@ -286,7 +286,7 @@ static void write_header(struct run *s, const char *cmdline) {
 static int write_gnuplot(const struct opts *o, const char *cmdline) {
   char title[160];
   snprintf(title, sizeof title, "jamlab spacetime: %s update, L = %lld, N = %lld, seed %llu",
-           jam_update_name(o->scheme), (long long)o->L, (long long)o->N,
+           o->rule->name, (long long)o->L, (long long)o->N,
            (unsigned long long)o->seed);
   return jam_gpscript_spacetime(o->gnuplot, o->dat, cmdline, o->L, title);
 }
@@ -296,7 +296,7 @@ static int run(const struct opts *o, const char *cmdline) {
   jam_steady *det = NULL;
   int st = jam_ring_alloc(&s.ring, (int32_t)o->L, (int32_t)o->N, o->vmax);
   if (st == JAM_OK && o->until_steady)
-    st = jam_steady_alloc(&det, (int32_t)o->N, jam_update_pinned(o->scheme));
+    st = jam_steady_alloc(&det, (int32_t)o->N, o->rule);
   s.x_old = malloc((size_t)o->N * sizeof *s.x_old);
   s.line = malloc((size_t)o->L + 1);
   if (st == JAM_OK && (!s.x_old || !s.line))
@@ -325,18 +325,22 @@ static int run(const struct opts *o, const char *cmdline) {
       if (res == 0 && o->disturb) {
         int dst = JAM_OK;
         int32_t car = -1;
-        int left = o->scheme == JAM_UPDATE_LEFT;
-        if (!left)
-          event(&s, "disturbance in the next step: one car with v >= 1 loses 1 "
-                    "before moving");
+        const jam_rule *rule = o->rule;
+        int after = rule->damage == JAM_RULE_DAMAGE_AFTER_MOVE;
+        if (!after)
+          event(&s, "disturbance in the next step: one car with v >= %d loses %d "
+                    "before moving", rule->damage_vmin, rule->damage_dv);
         draw_step(&s, 1, &dst, &car);
         if (dst == JAM_OK)
           event(&s, "disturbance: car %d slowed by %d %s (step %lld)", car,
-                left ? 2 : 1, left ? "after moving" : "before moving",
+                rule->damage_dv, after ? "after moving" : "before moving",
                 (long long)s.t);
-        else
+        else if (dst == JAM_ENONE)
           event(&s, "disturbance: no car fast enough to slow down");
-        res = draw_until_steady(&s, det, "tau_d");
+        else
+          res = -dst;
+        if (res == 0)
+          res = draw_until_steady(&s, det, "tau_d");
         for (int64_t k = 0; res == 0 && k < o->after; k++)
           draw_step(&s, 0, NULL, NULL);
       }

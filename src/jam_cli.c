@@ -179,13 +179,17 @@ int jam_cli_vinit(const char *cmd, const char *opt, const char *arg, enum jam_ri
   return 0;
 }
 
-int jam_cli_scheme(const char *cmd, const char *opt, const char *arg,
-                   enum jam_update_scheme *out) {
-  if (jam_update_parse(arg, out) != JAM_OK) {
-    jam_cli_error(cmd, "%s: unknown update scheme '%s' (parallel, right, left)",
-                  opt, arg);
+int jam_cli_rule(const char *cmd, const char *opt, const char *arg, const jam_rule **out) {
+  const jam_rule *r = jam_rule_find(arg);
+  if (!r) {
+    char names[256] = "";
+    for (int k = 0; jam_rule_builtin[k]; k++)
+      snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", k ? ", " : "",
+               jam_rule_builtin[k]->name);
+    jam_cli_error(cmd, "%s: unknown update rule '%s' (%s)", opt, arg, names);
     return -1;
   }
+  *out = r;
   return 0;
 }
 

@@ -7,7 +7,7 @@
 #include <stdint.h>
 
 #include "jam_ring.h"
-#include "jam_update.h"
+#include "jam_rule.h"
 
 /* These helpers belong to the command layer: they print the one-line
    "jamlab <cmd>: ..." messages on stderr themselves. Each parser returns 0
@@ -53,9 +53,9 @@ int jam_cli_vinit(const char *cmd, const char *opt, const char *arg, enum jam_ri
 int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
                  int32_t *out);
 
-/* jam_cli_scheme: parse an update scheme name (parallel, right, left). */
-int jam_cli_scheme(const char *cmd, const char *opt, const char *arg,
-                   enum jam_update_scheme *out);
+/* jam_cli_rule: the built-in update rule called arg (jam_rule_find:
+   parallel, right, left). */
+int jam_cli_rule(const char *cmd, const char *opt, const char *arg, const jam_rule **out);
 
 /* jam_cli_cmdline: the command line "jamlab <argv...>" with shell quoting
    where needed, so that it can be pasted to re-run. Returns a malloc'ed

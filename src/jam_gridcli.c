@@ -57,7 +57,7 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
       {"version", no_argument, NULL, 'V'},
       {NULL, 0, NULL, 0}};
   *o = (struct jam_gridcli_opts){.samples = default_samples};
-  o->base = (jam_measure_spec){.scheme = JAM_UPDATE_PARALLEL, .vmax = JAM_RING_VMAX_INF,
+  o->base = (jam_measure_spec){.rule = &jam_rule_parallel, .vmax = JAM_RING_VMAX_INF,
                                .vinit = JAM_RING_VINIT_RING, .max_steps = 1000000, .seed = 1};
   const char *lengths = default_lengths, *densities = default_densities, *cars = NULL;
   int64_t n;
@@ -66,7 +66,7 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
   while ((c = getopt_long(argc, argv, ":u:L:r:N:n:s:j:o:hV", longopts, NULL)) != -1) {
     int bad = 0;
     switch (c) {
-    case 'u': bad = jam_cli_scheme(cmd, "--update", optarg, &o->base.scheme); break;
+    case 'u': bad = jam_cli_rule(cmd, "--update", optarg, &o->base.rule); break;
     case O_VMAX: bad = jam_cli_vmax(cmd, "--vmax", optarg, &o->base.vmax); break;
     case 'L': lengths = optarg; break;
     case 'r': densities = optarg; break;
@@ -222,7 +222,7 @@ int jam_gridcli_open(const char *cmd, const struct jam_gridcli_opts *o, const ch
   }
   const jam_measure_spec *b = &o->base;
   jam_dat_provenance(*d, PACKAGE_STRING, cmdline, b->seed);
-  jam_dat_param(*d, "update", "%s", jam_update_name(b->scheme));
+  jam_dat_param(*d, "update", "%s", b->rule->name);
   if (b->vmax == JAM_RING_VMAX_INF)
     jam_dat_param(*d, "vmax", "inf");
   else

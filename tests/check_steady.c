@@ -6,7 +6,8 @@
 #include "jam_ring.h"
 #include "jam_status.h"
 #include "jam_steady.h"
-#include "jam_update.h"
+#include "jam_transient.h"
+#include "jam_rule.h"
 
 static jam_ring *ring_of(int32_t L, int32_t N, int32_t vmax, const int32_t *x,
                          const int32_t *v) {
@@ -16,13 +17,20 @@ static jam_ring *ring_of(int32_t L, int32_t N, int32_t vmax, const int32_t *x,
   return r;
 }
 
-static jam_steady_result run(jam_ring *r, enum jam_update_scheme s, int64_t cap) {
-  jam_steady *d;
+static jam_steady_result run(jam_ring *r, const jam_rule *s, int64_t cap) {
+  jam_transient *d;
   jam_steady_result res;
-  ck_assert_int_eq(jam_steady_alloc(&d, r->N, jam_update_pinned(s)), JAM_OK);
-  ck_assert_int_eq(jam_steady_run(r, s, cap, d, &res), JAM_OK);
-  jam_steady_free(d);
+  ck_assert_int_eq(jam_transient_alloc(&d, r->N, s), JAM_OK);
+  ck_assert_int_eq(jam_transient_run(d, r, cap, &res), JAM_OK);
+  jam_transient_free(d);
   return res;
+}
+
+/* jam_steady_equivalent's answer (its status must be JAM_OK) */
+static int equiv(const jam_ring *a, const jam_ring *b, int pinned) {
+  int eq = -1;
+  ck_assert_int_eq(jam_steady_equivalent(a, b, pinned, &eq), JAM_OK);
+  return eq;
 }
 
 START_TEST(equivalence_is_translation) {
@@ -34,10 +42,10 @@ START_TEST(equivalence_is_translation) {
   jam_ring *b = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){0, 3, 5}, (int32_t[]){2, 1, 4});
   jam_ring *c = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){4, 6, 1}, (int32_t[]){1, 4, 2});
   jam_ring *d = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){0, 2, 7}, (int32_t[]){1, 2, 4});
-  ck_assert_int_eq(jam_steady_equivalent(a, b, 0), 1);
-  ck_assert_int_eq(jam_steady_equivalent(a, b, 1), 0);
-  ck_assert_int_eq(jam_steady_equivalent(a, c, 1), 1); /* same labels, shifted 4 */
-  ck_assert_int_eq(jam_steady_equivalent(a, d, 0), 0); /* speeds swapped */
+  ck_assert_int_eq(equiv(a, b, 0), 1);
+  ck_assert_int_eq(equiv(a, b, 1), 0);
+  ck_assert_int_eq(equiv(a, c, 1), 1); /* same labels, shifted 4 */
+  ck_assert_int_eq(equiv(a, d, 0), 0); /* speeds swapped */
   jam_ring_free(a);
   jam_ring_free(b);
   jam_ring_free(c);
@@ -50,7 +58,7 @@ START_TEST(single_car_settles_at_L_minus_1) {
      tau = 9; the run checks every 8 steps at first (C(7)/C(8), C(15)/C(16)),
      so it stops after step 16 and replays to find tau */
   jam_ring *r = ring_of(10, 1, JAM_RING_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
-  jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000);
+  jam_steady_result res = run(r, &jam_rule_parallel, 1000);
   ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
   ck_assert_int_eq(res.tau, 9);
   ck_assert_int_eq(res.period, 1);
@@ -65,7 +73,7 @@ START_TEST(two_cars_hand_worked) {
      C(2): 1, 4 / 1, 2; C(3): 3, 7 / 2, 3; C(4): 6, 1 / 3, 4 (gaps 4, 4);
      C(5): 0, 5 / 4, 4; C(6): 4, 9 / 4, 4 ~ C(5). tau = 5, sum v = L-N = 8. */
   jam_ring *r = ring_of(10, 2, JAM_RING_VMAX_INF, (int32_t[]){0, 1}, (int32_t[]){0, 0});
-  jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000);
+  jam_steady_result res = run(r, &jam_rule_parallel, 1000);
   ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
   ck_assert_int_eq(res.tau, 5);
   ck_assert_int_eq(r->x[0], 4);
@@ -77,7 +85,7 @@ END_TEST
 
 START_TEST(cap_gives_censored) {
   jam_ring *r = ring_of(10, 1, JAM_RING_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
-  jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 9);
+  jam_steady_result res = run(r, &jam_rule_parallel, 9);
   ck_assert_int_eq(res.outcome, JAM_STEADY_CENSORED);
   ck_assert_int_eq(res.tau, -1);
   ck_assert_int_eq(res.steps, 9);
@@ -87,18 +95,18 @@ END_TEST
 
 /* Brute force: the first t with C(t+p) ~ C(t) for some p, and the least
    such p, from the stored history of T configurations. */
-static void brute_force(jam_ring *r, enum jam_update_scheme s, int T,
+static void brute_force(jam_ring *r, const jam_rule *s, int T,
                         int64_t *tau, int64_t *period) {
   jam_ring **h = malloc((size_t)(T + 1) * sizeof *h);
   for (int t = 0; t <= T; t++) {
     ck_assert_int_eq(jam_ring_alloc(&h[t], r->L, r->N, r->vmax), JAM_OK);
     jam_ring_copy(h[t], r);
-    jam_update_step(r, s);
+    jam_rule_step(s, r, NULL);
   }
   *tau = -1;
   for (int t = 0; t <= T && *tau < 0; t++)
     for (int p = 1; t + p <= T; p++)
-      if (jam_steady_equivalent(h[t], h[t + p], jam_update_pinned(s)) == 1) {
+      if (equiv(h[t], h[t + p], jam_rule_is_pinned(s)) == 1) {
         *tau = t;
         *period = p;
         break;
@@ -124,9 +132,9 @@ START_TEST(detector_matches_brute_force) {
       jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
       jam_ring_copy(copy, r);
       int64_t tau, period;
-      brute_force(copy, (enum jam_update_scheme)s, 300, &tau, &period);
+      brute_force(copy, jam_rule_builtin[s], 300, &tau, &period);
       ck_assert_int_ge(tau, 0);
-      jam_steady_result res = run(r, (enum jam_update_scheme)s, 100000);
+      jam_steady_result res = run(r, jam_rule_builtin[s], 100000);
       ck_assert_int_eq(res.tau, tau);
       ck_assert_int_eq(res.period, period);
       ck_assert_int_eq(res.outcome, period == 1 ? JAM_STEADY_SETTLED : JAM_STEADY_CYCLE);
@@ -137,7 +145,7 @@ START_TEST(detector_matches_brute_force) {
 END_TEST
 
 START_TEST(run_matches_step_by_step_detection) {
-  /* jam_steady_run checks every 16th step and replays; on 300 rings of up
+  /* jam_transient_run checks every 8th to 64th step and replays; on 300 rings of up
      to 400 cells per scheme its tau and period equal those of the detector
      fed every step (jam_steady_observe, plus jam_steady_onset for cycles). */
   jam_rng rng;
@@ -153,27 +161,27 @@ START_TEST(run_matches_step_by_step_detection) {
       jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
       jam_ring_copy(q, r);
       jam_steady *d;
-      ck_assert_int_eq(jam_steady_alloc(&d, N, jam_update_pinned((enum jam_update_scheme)s)), JAM_OK);
+      ck_assert_int_eq(jam_steady_alloc(&d, N, jam_rule_builtin[s]), JAM_OK);
       jam_steady_start(d, q);
       int64_t tau = -1, period = 0;
       for (int64_t t = 1; t <= 200000 && tau < 0; t++) {
-        jam_update_step(q, (enum jam_update_scheme)s);
+        jam_rule_step(jam_rule_builtin[s], q, NULL);
         enum jam_steady_event ev = jam_steady_observe(d, q);
         if (ev == JAM_STEADY_EVENT_FIXED) {
           tau = t - 1;
           period = 1;
         } else if (ev == JAM_STEADY_EVENT_CYCLE) {
           period = jam_steady_period(d);
-          ck_assert_int_eq(jam_steady_onset(d, q, (enum jam_update_scheme)s, period, &tau), JAM_OK);
+          ck_assert_int_eq(jam_steady_onset(d, q, period, &tau), JAM_OK);
         }
       }
       jam_steady_free(d);
-      jam_steady_result res = run(r, (enum jam_update_scheme)s, 200000);
+      jam_steady_result res = run(r, jam_rule_builtin[s], 200000);
       ck_assert_int_ge(tau, 0);
       ck_assert_int_eq(res.tau, tau);
       ck_assert_int_eq(res.period, period);
       if (period == 1) /* r holds C(tau+1): one more step is a translation */
-        ck_assert_int_eq(jam_steady_equivalent(r, q, jam_update_pinned((enum jam_update_scheme)s)), 1);
+        ck_assert_int_eq(equiv(r, q, jam_rule_is_pinned(jam_rule_builtin[s])), 1);
       jam_ring_free(r);
       jam_ring_free(q);
     }
@@ -200,7 +208,7 @@ START_TEST(parallel_unlimited_mean_speed) {
   jam_rng_init(&rng, 101, 0);
   for (int k = 0; k < 500; k++) {
     jam_ring *r = random_ring(&rng, 10, 300, JAM_RING_VMAX_INF, 1);
-    jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000000);
+    jam_steady_result res = run(r, &jam_rule_parallel, 1000000);
     ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
     ck_assert_int_eq(jam_ring_speed_sum(r), r->L - r->N);
     jam_ring_free(r);
@@ -215,7 +223,7 @@ START_TEST(parallel_vmax5_flow) {
   jam_rng_init(&rng, 102, 0);
   for (int k = 0; k < 500; k++) {
     jam_ring *r = random_ring(&rng, 10, 300, 5, 1);
-    jam_steady_result res = run(r, JAM_UPDATE_PARALLEL, 1000000);
+    jam_steady_result res = run(r, &jam_rule_parallel, 1000000);
     ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
     int64_t free_flow = 5 * (int64_t)r->N, jammed = r->L - r->N;
     ck_assert_int_eq(jam_ring_speed_sum(r), free_flow < jammed ? free_flow : jammed);
@@ -234,15 +242,15 @@ START_TEST(left_unlimited_one_cluster) {
   jam_rng_init(&rng, 103, 0);
   for (int k = 0; k < 500; k++) {
     jam_ring *r = random_ring(&rng, 10, 300, JAM_RING_VMAX_INF, 1);
-    jam_steady_result res = run(r, JAM_UPDATE_LEFT, 1000000);
+    jam_steady_result res = run(r, &jam_rule_left, 1000000);
     ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
     ck_assert_int_eq(jam_ring_clusters(r), 1);
     for (int32_t i = 0; i < r->N; i++)
       ck_assert_int_eq(r->v[i], r->L - r->N);
     int32_t car;
     if (r->L - r->N >= 2) {
-      ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_LEFT, &rng, &car), JAM_OK);
-      jam_steady_result d = run(r, JAM_UPDATE_LEFT, 1000000);
+      ck_assert_int_eq(jam_rule_step_disturbed(&jam_rule_left, r, &rng, &car), JAM_OK);
+      jam_steady_result d = run(r, &jam_rule_left, 1000000);
       ck_assert_int_eq(d.outcome, JAM_STEADY_SETTLED);
       ck_assert_int_eq(d.tau, car == 0 ? 2 : 3);
     }
@@ -259,7 +267,7 @@ START_TEST(right_circular_cycles) {
   jam_rng_init(&rng, 104, 0);
   for (int k = 0; k < 300; k++) {
     jam_ring *r = random_ring(&rng, 20, 200, JAM_RING_VMAX_INF, 4);
-    jam_steady_result res = run(r, JAM_UPDATE_RIGHT, 1000000);
+    jam_steady_result res = run(r, &jam_rule_right, 1000000);
     ck_assert_int_eq(res.outcome, JAM_STEADY_CYCLE);
     ck_assert_int_eq(res.period, r->N - 1);
     jam_ring_free(r);

@@ -6,7 +6,7 @@
 
 #include "jam_ring.h"
 #include "jam_status.h"
-#include "jam_update.h"
+#include "jam_rule.h"
 
 static jam_ring *ring_of(int32_t L, int32_t N, int32_t vmax, const int32_t *x,
                          const int32_t *v) {
@@ -32,9 +32,9 @@ START_TEST(parallel_hand_worked) {
      moves to 1, 6, 9. Step 2: gaps 4, 2, 1 -> v = min(2,4)=2, min(5,2)=2,
      min(3,1)=1; cells 3, 8, 0 (9+1 wraps to 0). */
   jam_ring *r = ring_of(10, 3, JAM_RING_VMAX_INF, X0, V0);
-  jam_update_step(r, JAM_UPDATE_PARALLEL);
+  jam_rule_step(&jam_rule_parallel, r, NULL);
   assert_cars(r, (int32_t[]){1, 6, 9}, (int32_t[]){1, 4, 2});
-  jam_update_step(r, JAM_UPDATE_PARALLEL);
+  jam_rule_step(&jam_rule_parallel, r, NULL);
   assert_cars(r, (int32_t[]){3, 8, 0}, (int32_t[]){2, 2, 1});
   jam_ring_free(r);
 }
@@ -43,7 +43,7 @@ END_TEST
 START_TEST(parallel_vmax_hand_worked) {
   /* vmax = 2: v = min(1,1,2)=1, min(6,4,2)=2, min(4,2,2)=2; cells 1, 4, 9 */
   jam_ring *r = ring_of(10, 3, 2, X0, V0);
-  jam_update_step(r, JAM_UPDATE_PARALLEL);
+  jam_rule_step(&jam_rule_parallel, r, NULL);
   assert_cars(r, (int32_t[]){1, 4, 9}, (int32_t[]){1, 2, 2});
   jam_ring_free(r);
 }
@@ -54,7 +54,7 @@ START_TEST(right_hand_worked) {
      -> v 4, to 6. car 2: sees car 0 already at 1: gap (1-7-1) mod 10 = 3
      -> v min(4,3) = 3 (parallel gives 2), to 10 mod 10 = 0. */
   jam_ring *r = ring_of(10, 3, JAM_RING_VMAX_INF, X0, V0);
-  jam_update_step(r, JAM_UPDATE_RIGHT);
+  jam_rule_step(&jam_rule_right, r, NULL);
   assert_cars(r, (int32_t[]){1, 6, 0}, (int32_t[]){1, 4, 3});
   jam_ring_free(r);
 }
@@ -65,7 +65,7 @@ START_TEST(left_hand_worked) {
      gap 3 -> v min(4,3)=3, to 0. car 1: sees car 2 at 0, gap (0-2-1) mod
      10 = 7 -> v min(6,7)=6, to 8. */
   jam_ring *r = ring_of(10, 3, JAM_RING_VMAX_INF, X0, V0);
-  jam_update_step(r, JAM_UPDATE_LEFT);
+  jam_rule_step(&jam_rule_left, r, NULL);
   assert_cars(r, (int32_t[]){1, 8, 0}, (int32_t[]){1, 6, 3});
   jam_ring_free(r);
 }
@@ -78,11 +78,11 @@ START_TEST(single_car_sees_itself) {
   for (int s = 0; s < 3; s++) {
     jam_ring *r = ring_of(10, 1, JAM_RING_VMAX_INF, (int32_t[]){0}, (int32_t[]){0});
     for (int t = 1; t <= 9; t++) {
-      jam_update_step(r, (enum jam_update_scheme)s);
+      jam_rule_step(jam_rule_builtin[s], r, NULL);
       ck_assert_int_eq(r->v[0], t);
     }
     ck_assert_int_eq(r->x[0], 5);
-    jam_update_step(r, (enum jam_update_scheme)s);
+    jam_rule_step(jam_rule_builtin[s], r, NULL);
     ck_assert_int_eq(r->v[0], 9);
     ck_assert_int_eq(r->x[0], 4);
     jam_ring_free(r);
@@ -99,7 +99,7 @@ START_TEST(disturbed_steps_hand_worked) {
      motion, so nobody moves. */
   jam_ring *r = ring_of(10, 3, JAM_RING_VMAX_INF, (int32_t[]){0, 1, 2},
                         (int32_t[]){0, 0, 0});
-  ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_PARALLEL, &rng, &car), JAM_OK);
+  ck_assert_int_eq(jam_rule_step_disturbed(&jam_rule_parallel, r, &rng, &car), JAM_OK);
   ck_assert_int_eq(car, 2);
   assert_cars(r, (int32_t[]){0, 1, 2}, (int32_t[]){0, 0, 0});
   jam_ring_free(r);
@@ -107,14 +107,14 @@ START_TEST(disturbed_steps_hand_worked) {
      1 sees it at 4: gap 8 -> v 1, to 6. After the motion the only car with
      v >= 2, car 0, loses 2: speeds 2, 1 and cells unchanged. */
   r = ring_of(10, 2, JAM_RING_VMAX_INF, (int32_t[]){0, 5}, (int32_t[]){4, 0});
-  ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_LEFT, &rng, &car), JAM_OK);
+  ck_assert_int_eq(jam_rule_step_disturbed(&jam_rule_left, r, &rng, &car), JAM_OK);
   ck_assert_int_eq(car, 0);
   assert_cars(r, (int32_t[]){4, 6}, (int32_t[]){2, 1});
   jam_ring_free(r);
   /* a full ring: no car can move, nothing to disturb */
   r = ring_of(3, 3, 5, (int32_t[]){0, 1, 2}, (int32_t[]){0, 0, 0});
-  ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_PARALLEL, &rng, &car), JAM_ENONE);
-  ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_LEFT, &rng, &car), JAM_ENONE);
+  ck_assert_int_eq(jam_rule_step_disturbed(&jam_rule_parallel, r, &rng, &car), JAM_ENONE);
+  ck_assert_int_eq(jam_rule_step_disturbed(&jam_rule_left, r, &rng, &car), JAM_ENONE);
   jam_ring_free(r);
 }
 END_TEST
@@ -129,7 +129,7 @@ START_TEST(right_disturbing_car0_keeps_last_car_behind) {
     jam_rng_init(&rng, seed, 0);
     int32_t car = -1;
     jam_ring *r = ring_of(10, 2, JAM_RING_VMAX_INF, (int32_t[]){0, 9}, (int32_t[]){1, 1});
-    ck_assert_int_eq(jam_update_step_disturbed(r, JAM_UPDATE_RIGHT, &rng, &car), JAM_OK);
+    ck_assert_int_eq(jam_rule_step_disturbed(&jam_rule_right, r, &rng, &car), JAM_OK);
     ck_assert_int_eq(jam_ring_check(r), JAM_OK);
     if (car == 0)
       assert_cars(r, (int32_t[]){1, 0}, (int32_t[]){1, 1});
@@ -141,24 +141,31 @@ START_TEST(right_disturbing_car0_keeps_last_car_behind) {
 END_TEST
 
 START_TEST(names_round_trip) {
-  enum jam_update_scheme s;
-  for (int k = 0; k < 3; k++) {
-    ck_assert_int_eq(jam_update_parse(jam_update_name((enum jam_update_scheme)k), &s), JAM_OK);
-    ck_assert_int_eq(s, k);
+  /* the table holds the paper's three schemes in --help order, each found
+     by its name; lookups are exact (case matters) */
+  static const char *const names[] = {"parallel", "right", "left"};
+  int k = 0;
+  for (; jam_rule_builtin[k]; k++) {
+    ck_assert_str_eq(jam_rule_builtin[k]->name, names[k]);
+    ck_assert_ptr_eq(jam_rule_find(names[k]), jam_rule_builtin[k]);
+    ck_assert_int_eq(jam_rule_check(jam_rule_builtin[k]), JAM_OK);
+    ck_assert_int_eq(jam_rule_is_deterministic(jam_rule_builtin[k]), 1);
   }
-  ck_assert_int_eq(jam_update_parse("Parallel", &s), JAM_EINVAL);
-  ck_assert_int_eq(jam_update_parse("", &s), JAM_EINVAL);
-  ck_assert_int_eq(jam_update_pinned(JAM_UPDATE_PARALLEL), 0);
-  ck_assert_int_eq(jam_update_pinned(JAM_UPDATE_LEFT), 1);
+  ck_assert_int_eq(k, 3);
+  ck_assert_ptr_null(jam_rule_find("Parallel"));
+  ck_assert_ptr_null(jam_rule_find(""));
+  ck_assert_int_eq(jam_rule_is_pinned(&jam_rule_parallel), 0);
+  ck_assert_int_eq(jam_rule_is_pinned(&jam_rule_right), 1);
+  ck_assert_int_eq(jam_rule_is_pinned(&jam_rule_left), 1);
 }
 END_TEST
 
 /* The textbook update, one car at a time in the scheme's order, each car
    seeing the current cell of the car ahead: the reference the kernels must
    match. Parallel: all speeds first, from the old cells. */
-static void reference_step(jam_ring *r, enum jam_update_scheme s) {
+static void reference_step(jam_ring *r, const jam_rule *s) {
   const int32_t N = r->N, cap = jam_ring_vcap(r);
-  if (s == JAM_UPDATE_PARALLEL) {
+  if (s == &jam_rule_parallel) {
     int32_t *g = malloc((size_t)N * sizeof *g);
     jam_ring_gaps(r, g);
     for (int32_t i = 0; i < N; i++) {
@@ -172,7 +179,7 @@ static void reference_step(jam_ring *r, enum jam_update_scheme s) {
     return;
   }
   for (int32_t k = 0; k < N; k++) {
-    int32_t i = s == JAM_UPDATE_RIGHT ? k : (N - k) % N;
+    int32_t i = s == &jam_rule_right ? k : (N - k) % N;
     int32_t g = jam_ring_gap(r, i), w = r->v[i] + 1;
     w = w < g ? w : g;
     r->v[i] = w < cap ? w : cap;
@@ -205,13 +212,13 @@ START_TEST(invariants_over_random_starts) {
       int32_t *gap = malloc((size_t)N * sizeof *gap);
       for (int t = 0; t < 60; t++) {
         jam_ring_gaps(r, gap);
-        jam_update_step(r, (enum jam_update_scheme)s);
-        reference_step(ref, (enum jam_update_scheme)s);
+        jam_rule_step(jam_rule_builtin[s], r, NULL);
+        reference_step(ref, jam_rule_builtin[s]);
         broken += jam_ring_check(r) != JAM_OK;
         for (int32_t i = 0; i < N; i++) {
           differ += r->x[i] != ref->x[i] || r->v[i] != ref->v[i];
           too_fast += r->v[i] > vmax;
-          if (s == JAM_UPDATE_PARALLEL)
+          if (jam_rule_builtin[s] == &jam_rule_parallel)
             too_fast += r->v[i] > gap[i];
         }
         checked++;

@@ -48,14 +48,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   double x, *list = NULL;
   int32_t v;
   int n;
-  enum jam_update_scheme sch;
+  const jam_rule *sch;
   enum jam_open_inject inj;
   enum jam_open_forced frc;
   (void)jam_cli_int("fuzz", "--int", s, -1000, 1000, &i);
   (void)jam_cli_u64("fuzz", "--seed", s, &u);
   (void)jam_cli_real("fuzz", "--real", s, 0, 1, 1, &x);
   (void)jam_cli_vmax("fuzz", "--vmax", s, &v);
-  (void)jam_cli_scheme("fuzz", "--update", s, &sch);
+  (void)jam_cli_rule("fuzz", "--update", s, &sch);
   if (jam_cli_list("fuzz", "--list", s, 0, 1, 1e6, 0, &list, &n) == 0)
     free(list);
   (void)jam_open_parse_inject(s, &inj);

@@ -27,7 +27,7 @@ AM_TESTS_ENVIRONMENT = \
 FUZZ_SECONDS = 60
 FUZZ_SRCS = $(srcdir)/tests/fuzz_parse.c $(srcdir)/src/jam_cli.c $(srcdir)/lib/jam_table.c \
 	$(srcdir)/lib/jam_open.c $(srcdir)/lib/jam_update.c $(srcdir)/lib/jam_ring.c \
-	$(srcdir)/lib/jam_rng.c $(srcdir)/lib/jam_status.c
+	$(srcdir)/lib/jam_rng.c $(srcdir)/lib/jam_status.c $(srcdir)/lib/jam_rule.c
 EXTRA_DIST += tests/fuzz_parse.c tests/fuzz-corpus
 CLEANFILES += tests/fuzz_parse
 .PHONY: fuzz

@@ -1,0 +1,98 @@
+/* jam_rule.h -- update rules as values: const descriptors, in the manner of gsl_rng_type. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_RULE_H
+#define JAM_RULE_H
+
+#include <stdint.h>
+
+#include "jam_ring.h"
+#include "jam_rng.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Properties of a rule (the flags field). */
+#define JAM_RULE_STOCHASTIC 1u /* the step draws from its rng: no steady-state detection */
+#define JAM_RULE_PINNED 2u     /* the sweep starts at car 0 (an "update demon"): a steady
+                                  state must map car 0 onto itself */
+
+/* The damage perturbation of section 3 of the paper that a rule takes. */
+enum jam_rule_damage {
+  JAM_RULE_DAMAGE_NONE = 0,        /* none defined: damage runs give JAM_ERULE */
+  JAM_RULE_DAMAGE_BEFORE_MOVE = 1, /* after the speed update, just before the motion, a
+                                      car with v >= damage_vmin loses damage_dv (parallel) */
+  JAM_RULE_DAMAGE_AFTER_MOVE = 2   /* right after the motion, the same (left circular) */
+};
+
+/* A rule: one time step t -> t+1 of the integer model on a ring. A rule is a
+   const object with static storage; the library's three are below, and a
+   user's own rule is a descriptor in the user's program. The step functions
+   are called once per time step, never per car, so a rule pays one
+   indirect call per step.
+
+   Contract of the step functions: they change r->x and r->v in place,
+   keep every cell in 0..L-1, keep the cars in ring order (no overtaking:
+   car i+1 stays the car ahead of car i) and every speed in 0..vcap (see
+   jam_ring_vcap), and draw random numbers only from rng (which is NULL
+   for a rule without JAM_RULE_STOCHASTIC). The speed that a car carries
+   after step is the one it moved with in that step. */
+typedef struct jam_rule {
+  const char *name;        /* for --update NAME: lower case, no spaces */
+  const char *description; /* one line, for --help and the .dat headers */
+  unsigned flags;          /* JAM_RULE_STOCHASTIC, JAM_RULE_PINNED */
+  /* the whole step */
+  void (*step)(jam_ring *r, jam_rng *rng);
+  /* The speed update alone, every car moving later by its new v cells at
+     once (what JAM_RULE_DAMAGE_BEFORE_MOVE needs); NULL if the rule has no
+     such split. */
+  void (*speeds)(jam_ring *r, jam_rng *rng);
+  enum jam_rule_damage damage;
+  int32_t damage_dv, damage_vmin; /* cells/step: 1 <= damage_dv <= damage_vmin */
+  /* A step carrying the damage perturbation, when the generic one built
+     from step, speeds and damage (jam_rule_step_disturbed) is not right for
+     the rule; else NULL. Returns as jam_rule_step_disturbed. */
+  int (*step_disturbed)(jam_ring *r, jam_rng *rng, int32_t *car);
+} jam_rule;
+
+/* The three update schemes of the paper (section 2). Every sweep starts at
+   car 0: the "update demon" travels with car 0 (DESIGN.md). */
+extern const jam_rule jam_rule_parallel; /* all speeds from one configuration, then all move */
+extern const jam_rule jam_rule_right;    /* cars 0, 1, ..., N-1, each moving after its update */
+extern const jam_rule jam_rule_left;     /* cars 0, N-1, ..., 1: each sees the moved car ahead */
+
+/* jam_rule_builtin: the library's rules, ending with NULL (parallel, right,
+   left: the order of --help). */
+extern const jam_rule *const jam_rule_builtin[];
+
+/* jam_rule_find: the built-in rule called name, or NULL. */
+const jam_rule *jam_rule_find(const char *name);
+
+/* jam_rule_check: JAM_OK if rule is usable (a name, a step function, a
+   consistent damage description), else JAM_EINVAL. */
+int jam_rule_check(const jam_rule *rule);
+
+/* jam_rule_is_deterministic: 1 unless the rule has JAM_RULE_STOCHASTIC. */
+int jam_rule_is_deterministic(const jam_rule *rule);
+
+/* jam_rule_is_pinned: 1 if the rule has JAM_RULE_PINNED. */
+int jam_rule_is_pinned(const jam_rule *rule);
+
+/* jam_rule_step: one time step of r under rule (rng may be NULL for a
+   deterministic rule). */
+static inline void jam_rule_step(const jam_rule *rule, jam_ring *r, jam_rng *rng) {
+  rule->step(r, rng);
+}
+
+/* jam_rule_step_disturbed: one step carrying the rule's damage perturbation
+   on one car drawn from rng among those fast enough (jam_ring_disturb); its
+   label goes to *car. Returns JAM_OK, JAM_ENONE when no car was fast enough
+   (the step is then a plain step), or JAM_ERULE when the rule defines no
+   perturbation (nothing changes). */
+int jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
