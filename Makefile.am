@@ -41,7 +41,17 @@ installcheck-local:
 	"$$bin" figure all --scale smoke --outdir installcheck-fig/smoke; \
 	test `ls installcheck-fig/smoke/*.gp | wc -l` -eq $(words $(ALL_FIGS)); \
 	rm -rf installcheck-fig; \
-	echo "installcheck: the installed jamlab made fig01 and every smoke figure"
+	echo "installcheck: the installed jamlab made fig01 and every smoke figure"; \
+	pcdir="$(DESTDIR)$(libdir)/pkgconfig"; \
+	flags=`PKG_CONFIG_PATH="$$pcdir" $(PKG_CONFIG) --define-variable=prefix="$(DESTDIR)$(prefix)" \
+	  --cflags --libs jamlab`; \
+	for e in $(JAM_EXAMPLES); do \
+	  n=installcheck-`basename $$e`; \
+	  $(CC) -std=c11 -Wall -Wextra -Werror $(CFLAGS) $(srcdir)/$$e.c $$flags -lm -o $$n; \
+	  LD_LIBRARY_PATH="$(DESTDIR)$(libdir)" ./$$n > $$n.out; \
+	  tail -n 1 $$n.out; rm -f $$n $$n.out; \
+	done; \
+	echo "installcheck: the examples built with pkg-config against the installed libjamlab and passed"
 
 # The gnuplot scripts: installed, and embedded in the program (src/local.mk).
 PLOT_GP_FILES = plots/common.gp plots/render.gp plots/spacetime.gp \
@@ -52,4 +62,5 @@ PLOT_GP_FILES = plots/common.gp plots/render.gp plots/spacetime.gp \
 include lib/local.mk
 include src/local.mk
 include tests/local.mk
+include examples/local.mk
 include plots/local.mk

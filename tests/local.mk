@@ -3,7 +3,7 @@
 
 # Each suite tests/check_<module> is built from tests/check_<module>.c (the
 # default source) and linked with the global LDADD.
-CHECK_SUITES = tests/check_rng tests/check_ring tests/check_update \
+CHECK_SUITES = tests/check_rng tests/check_ring tests/check_update tests/check_rule \
 	tests/check_steady tests/check_output tests/check_stats tests/check_ensemble \
 	tests/check_table tests/check_open tests/check_cont
 check_PROGRAMS += $(CHECK_SUITES)
@@ -13,7 +13,8 @@ EXTRA_DIST += tests/check_main.h
 CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-ensemble.sh tests/cli-open.sh tests/cli-platoon.sh \
 	tests/cli-signals.sh tests/cli-valgrind.sh tests/cli-reproducible.sh \
-	tests/cli-writes.sh tests/cli-datload.sh tests/cli-figure.sh tests/cli-readme.sh
+	tests/cli-writes.sh tests/cli-datload.sh tests/cli-figure.sh tests/cli-readme.sh \
+	tests/cli-examples.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh tests/same-dat.sh
 AM_TESTS_ENVIRONMENT = \
