@@ -4,7 +4,7 @@
 #include <config.h>
 
 #include <errno.h>
-#include <getopt.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,6 +19,7 @@
 #include "jam_gridcli.h"
 #include "jam_ring.h"
 #include "jam_status.h"
+#include "jam_opt.h"
 #include "jam_rule.h"
 #include "jam_transient.h"
 
@@ -57,35 +58,19 @@ static void usage(void) {
          "  -V, --version          show the version and exit\n");
 }
 
+static const struct jam_opt options[] = {
+    {.name = "reps", .short_name = 'r', .type = JAM_OPT_INT, .field = offsetof(struct opts, reps),
+     .lo = 1, .hi = 1000},
+    {.name = "seconds", .type = JAM_OPT_REAL, .field = offsetof(struct opts, seconds), .lo = 0,
+     .lo_open = 1, .hi = 60},
+    JAM_OPT_THREADS_OPT(struct opts, threads),
+    JAM_OPT_SEED(struct opts, seed),
+    JAM_OPT_OUTPUT(struct opts, output),
+    JAM_OPT_END};
+
 static int parse(int argc, char **argv, struct opts *o) {
-  static const struct option longopts[] = {
-      {"reps", required_argument, NULL, 'r'},   {"seconds", required_argument, NULL, 'S'},
-      {"threads", required_argument, NULL, 'j'}, {"seed", required_argument, NULL, 's'},
-      {"output", required_argument, NULL, 'o'}, {"help", no_argument, NULL, 'h'},
-      {"version", no_argument, NULL, 'V'},      {NULL, 0, NULL, 0}};
   *o = (struct opts){.reps = 5, .seconds = 0.3, .seed = 1};
-  int c;
-  int64_t n;
-  jam_cli_getopt_reset();
-  while ((c = getopt_long(argc, argv, ":r:j:s:o:hV", longopts, NULL)) != -1) {
-    int bad = 0;
-    switch (c) {
-    case 'r': bad = jam_cli_int(CMD, "--reps", optarg, 1, 1000, &o->reps); break;
-    case 'S': bad = jam_cli_real(CMD, "--seconds", optarg, 0, 1, 60, &o->seconds); break;
-    case 'j':
-      bad = jam_cli_int(CMD, "--threads", optarg, 1, 4096, &n);
-      o->threads = (int)n;
-      break;
-    case 's': bad = jam_cli_u64(CMD, "--seed", optarg, &o->seed); break;
-    case 'o': o->output = optarg; break;
-    default: return jam_cli_other_option(CMD, c, argv, usage);
-    }
-    if (bad)
-      return JAM_EXIT_USAGE;
-  }
-  if (jam_cli_no_operands(CMD, argc, argv))
-    return JAM_EXIT_USAGE;
-  return -1;
+  return jam_opt_parse(CMD, argc, argv, options, o, usage, NULL);
 }
 
 static double now_seconds(void) {

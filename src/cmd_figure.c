@@ -4,7 +4,7 @@
 #include <config.h>
 
 #include <errno.h>
-#include <getopt.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,6 +14,7 @@
 #include "jam_cli.h"
 #include "jam_cmd.h"
 #include "jam_figure.h"
+#include "jam_opt.h"
 #include "jam_gpscript.h"
 #include "jam_status.h"
 
@@ -63,58 +64,42 @@ static void add_figure(struct opts *o, const struct jam_figure *f) {
     o->figs[o->nfigs++] = f;
 }
 
+static const char *const scale_names[] = {"smoke", "default", "paper", NULL};
+_Static_assert(sizeof(enum jam_scale) == sizeof(int), "--scale is an int choice");
+static const struct jam_opt options[] = {
+    {.name = "scale", .type = JAM_OPT_CHOICE, .field = offsetof(struct opts, scale),
+     .choices = scale_names},
+    {.name = "outdir", .short_name = 'd', .type = JAM_OPT_STRING,
+     .field = offsetof(struct opts, outdir), .nonempty = 1},
+    {.name = "no-script", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, no_script)},
+    {.name = "script-only", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, script_only)},
+    {.name = "scripts", .type = JAM_OPT_STRING, .field = offsetof(struct opts, scripts),
+     .nonempty = 1},
+    {.name = "print", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, print)},
+    {.name = "list", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, list)},
+    JAM_OPT_END};
+
 static int parse(int argc, char **argv, struct opts *o) {
-  enum { O_SCALE = 256, O_NOSCRIPT, O_PRINT, O_LIST, O_SCRIPTS, O_SCRIPTONLY };
-  static const struct option longopts[] = {
-      {"scale", required_argument, NULL, O_SCALE}, {"outdir", required_argument, NULL, 'd'},
-      {"no-script", no_argument, NULL, O_NOSCRIPT}, {"print", no_argument, NULL, O_PRINT},
-      {"list", no_argument, NULL, O_LIST},          {"help", no_argument, NULL, 'h'},
-      {"scripts", required_argument, NULL, O_SCRIPTS},
-      {"script-only", no_argument, NULL, O_SCRIPTONLY},
-      {"version", no_argument, NULL, 'V'},          {NULL, 0, NULL, 0}};
   *o = (struct opts){.scale = JAM_SCALE_DEFAULT, .outdir = "."};
-  int c;
-  jam_cli_getopt_reset();
-  while ((c = getopt_long(argc, argv, ":d:hV", longopts, NULL)) != -1) {
-    switch (c) {
-    case O_SCALE:
-      if (jam_figure_scale_parse(optarg, &o->scale)) {
-        jam_cli_error(CMD, "--scale: '%s' is not smoke, default or paper", optarg);
-        return JAM_EXIT_USAGE;
-      }
-      break;
-    case 'd':
-      if (!*optarg) {
-        jam_cli_error(CMD, "--outdir: empty directory name");
-        return JAM_EXIT_USAGE;
-      }
-      o->outdir = optarg;
-      break;
-    case O_NOSCRIPT: o->no_script = 1; break;
-    case O_SCRIPTONLY: o->script_only = 1; break;
-    case O_SCRIPTS:
-      if (!*optarg) {
-        jam_cli_error(CMD, "--scripts: empty directory name");
-        return JAM_EXIT_USAGE;
-      }
-      o->scripts = optarg;
-      break;
-    case O_PRINT: o->print = 1; break;
-    case O_LIST: o->list = 1; break;
-    default: return jam_cli_other_option(CMD, c, argv, usage);
-    }
-  }
+  int first, code = jam_opt_parse(CMD, argc, argv, options, o, usage, &first);
+  if (code >= 0)
+    return code;
   if (o->print + o->no_script + o->script_only > 1) {
     jam_cli_error(CMD, "give at most one of --print, --no-script and --script-only");
     return JAM_EXIT_USAGE;
   }
-  if (o->list)
-    return jam_cli_no_operands(CMD, argc, argv) ? JAM_EXIT_USAGE : -1;
-  if (optind == argc) {
+  if (o->list) {
+    if (first < argc) {
+      jam_cli_error(CMD, "unexpected argument '%s'", argv[first]);
+      return JAM_EXIT_USAGE;
+    }
+    return -1;
+  }
+  if (first == argc) {
     jam_cli_error(CMD, "name a figure (try 'jamlab figure --list')");
     return JAM_EXIT_USAGE;
   }
-  for (int i = optind; i < argc; i++) {
+  for (int i = first; i < argc; i++) {
     if (strcmp(argv[i], "all") == 0) {
       for (size_t k = 0; k < jam_figure_count(); k++)
         add_figure(o, jam_figure_at(k));

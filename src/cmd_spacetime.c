@@ -3,7 +3,6 @@
 #include <config.h>
 
 #include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -17,6 +16,7 @@
 #include "jam_gpscript.h"
 #include "jam_ring.h"
 #include "jam_status.h"
+#include "jam_opt.h"
 #include "jam_rule.h"
 #include "jam_steady.h"
 
@@ -30,7 +30,7 @@ struct opts {
   double density;
   int have_cars, have_density;
   int32_t vmax;
-  enum jam_ring_vinit vinit;
+  int vinit; /* enum jam_ring_vinit */
   int64_t steps, max_steps, after;
   int have_steps, have_max_steps, have_after;
   int until_steady, disturb;
@@ -82,73 +82,38 @@ static void usage(void) {
       "  -V, --version          show the version and exit\n");
 }
 
+static const struct jam_opt options[] = {
+    JAM_OPT_UPDATE(struct opts, rule),
+    {.name = "length", .short_name = 'L', .type = JAM_OPT_INT, .field = offsetof(struct opts, L),
+     .lo = 1, .hi = MAX_LENGTH},
+    {.name = "cars", .short_name = 'N', .type = JAM_OPT_INT, .field = offsetof(struct opts, N),
+     .lo = 1, .hi = MAX_LENGTH, .seen = JAM_OPT_SEEN(struct opts, have_cars)},
+    {.name = "density", .short_name = 'r', .type = JAM_OPT_REAL,
+     .field = offsetof(struct opts, density), .lo = 0, .lo_open = 1, .hi = 1,
+     .seen = JAM_OPT_SEEN(struct opts, have_density)},
+    JAM_OPT_VMAX_INT(struct opts, vmax),
+    JAM_OPT_INIT_SPEED(struct opts, vinit),
+    {.name = "steps", .short_name = 't', .type = JAM_OPT_INT, .field = offsetof(struct opts, steps),
+     .lo = 1, .hi = MAX_STEPS, .seen = JAM_OPT_SEEN(struct opts, have_steps)},
+    {.name = "until-steady", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, until_steady)},
+    {.name = "max-steps", .type = JAM_OPT_INT, .field = offsetof(struct opts, max_steps), .lo = 1,
+     .hi = MAX_STEPS, .seen = JAM_OPT_SEEN(struct opts, have_max_steps)},
+    {.name = "after", .type = JAM_OPT_INT, .field = offsetof(struct opts, after), .lo = 0,
+     .hi = MAX_STEPS, .seen = JAM_OPT_SEEN(struct opts, have_after)},
+    {.name = "disturb", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, disturb)},
+    JAM_OPT_SEED(struct opts, seed),
+    {.name = "text", .type = JAM_OPT_STRING, .field = offsetof(struct opts, text)},
+    {.name = "dat", .type = JAM_OPT_STRING, .field = offsetof(struct opts, dat)},
+    {.name = "gnuplot", .type = JAM_OPT_STRING, .field = offsetof(struct opts, gnuplot)},
+    JAM_OPT_END};
+
 static int parse(int argc, char **argv, struct opts *o) {
-  enum { O_VMAX = 256, O_INIT, O_UNTIL, O_MAX, O_AFTER, O_DISTURB, O_TEXT,
-         O_DAT, O_GP };
-  static const struct option longopts[] = {
-      {"update", required_argument, NULL, 'u'},
-      {"length", required_argument, NULL, 'L'},
-      {"cars", required_argument, NULL, 'N'},
-      {"density", required_argument, NULL, 'r'},
-      {"vmax", required_argument, NULL, O_VMAX},
-      {"init-speed", required_argument, NULL, O_INIT},
-      {"steps", required_argument, NULL, 't'},
-      {"until-steady", no_argument, NULL, O_UNTIL},
-      {"max-steps", required_argument, NULL, O_MAX},
-      {"after", required_argument, NULL, O_AFTER},
-      {"disturb", no_argument, NULL, O_DISTURB},
-      {"seed", required_argument, NULL, 's'},
-      {"text", required_argument, NULL, O_TEXT},
-      {"dat", required_argument, NULL, O_DAT},
-      {"gnuplot", required_argument, NULL, O_GP},
-      {"help", no_argument, NULL, 'h'},
-      {"version", no_argument, NULL, 'V'},
-      {NULL, 0, NULL, 0}};
   *o = (struct opts){.rule = &jam_rule_parallel, .L = 70, .density = 0.27,
                      .vmax = JAM_RING_VMAX_INF, .vinit = JAM_RING_VINIT_RING,
                      .steps = 30, .max_steps = 100000, .seed = 1};
-  int c;
-  jam_cli_getopt_reset();
-  while ((c = getopt_long(argc, argv, ":u:L:N:r:t:s:hV", longopts, NULL)) != -1) {
-    int bad = 0;
-    switch (c) {
-    case 'u': bad = jam_cli_rule(CMD, "--update", optarg, &o->rule); break;
-    case 'L': bad = jam_cli_int(CMD, "--length", optarg, 1, MAX_LENGTH, &o->L); break;
-    case 'N':
-      bad = jam_cli_int(CMD, "--cars", optarg, 1, MAX_LENGTH, &o->N);
-      o->have_cars = 1;
-      break;
-    case 'r':
-      bad = jam_cli_real(CMD, "--density", optarg, 0, 1, 1, &o->density);
-      o->have_density = 1;
-      break;
-    case O_VMAX: bad = jam_cli_vmax(CMD, "--vmax", optarg, &o->vmax); break;
-    case O_INIT: bad = jam_cli_vinit(CMD, "--init-speed", optarg, &o->vinit); break;
-    case 't':
-      bad = jam_cli_int(CMD, "--steps", optarg, 1, MAX_STEPS, &o->steps);
-      o->have_steps = 1;
-      break;
-    case O_UNTIL: o->until_steady = 1; break;
-    case O_MAX:
-      bad = jam_cli_int(CMD, "--max-steps", optarg, 1, MAX_STEPS, &o->max_steps);
-      o->have_max_steps = 1;
-      break;
-    case O_AFTER:
-      bad = jam_cli_int(CMD, "--after", optarg, 0, MAX_STEPS, &o->after);
-      o->have_after = 1;
-      break;
-    case O_DISTURB: o->disturb = 1; break;
-    case 's': bad = jam_cli_u64(CMD, "--seed", optarg, &o->seed); break;
-    case O_TEXT: o->text = optarg; break;
-    case O_DAT: o->dat = optarg; break;
-    case O_GP: o->gnuplot = optarg; break;
-    default: return jam_cli_other_option(CMD, c, argv, usage);
-    }
-    if (bad)
-      return JAM_EXIT_USAGE;
-  }
-  if (jam_cli_no_operands(CMD, argc, argv))
-    return JAM_EXIT_USAGE;
+  int code = jam_opt_parse(CMD, argc, argv, options, o, usage, NULL);
+  if (code >= 0)
+    return code;
   if (o->have_cars && o->have_density) {
     jam_cli_error(CMD, "give --cars or --density, not both");
     return JAM_EXIT_USAGE;
@@ -313,7 +278,7 @@ static int run(const struct opts *o, const char *cmdline) {
   int code = JAM_EXIT_OK;
   if (st == JAM_OK) {
     jam_rng_init(&s.rng, o->seed, 0);
-    jam_ring_random(s.ring, &s.rng, o->vinit);
+    jam_ring_random(s.ring, &s.rng, (enum jam_ring_vinit)o->vinit);
     write_header(&s, cmdline);
     if (!o->until_steady) {
       for (int64_t k = 0; k < o->steps; k++)

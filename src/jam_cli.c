@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
+#include <ctype.h>
 #include <errno.h>
 #include <getopt.h>
 #include <signal.h>
@@ -30,8 +31,19 @@ int jam_cli_int(const char *cmd, const char *opt, const char *arg, int64_t lo,
   char *end;
   errno = 0;
   long long n = strtoll(arg, &end, 10);
-  if (end == arg || *end != '\0' || errno == ERANGE || n < lo || n > hi) {
-    jam_cli_error(cmd, "%s: '%s' is not an integer in %lld..%lld", opt, arg,
+  if (end == arg || *end != '\0' || isspace((unsigned char)arg[0])) {
+    jam_cli_error(cmd, "%s: '%s' is not an integer (allowed: %lld..%lld)", opt, arg,
+                  (long long)lo, (long long)hi);
+    return -1;
+  }
+  if (errno == ERANGE || n < lo || n > hi) { /* a whole number, out of range: name the limit */
+    jam_cli_error(cmd, "%s: %s is %s the limit %lld (allowed: %lld..%lld)", opt, arg,
+                  errno == ERANGE ? (arg[0] == '-' ? "below" : "above")
+                  : n < lo        ? "below"
+                                  : "above",
+                  errno == ERANGE ? (arg[0] == '-' ? (long long)lo : (long long)hi)
+                  : n < lo        ? (long long)lo
+                                  : (long long)hi,
                   (long long)lo, (long long)hi);
     return -1;
   }
@@ -45,9 +57,9 @@ int jam_cli_u64(const char *cmd, const char *opt, const char *arg,
   errno = 0;
   unsigned long long n = strtoull(arg, &end, 10);
   if (end == arg || *end != '\0' || errno == ERANGE || arg[0] == '-' ||
-      arg[0] == '+' || arg[0] == ' ') {
-    jam_cli_error(cmd, "%s: '%s' is not an integer in 0..18446744073709551615",
-                  opt, arg);
+      arg[0] == '+' || isspace((unsigned char)arg[0])) {
+    jam_cli_error(cmd, "%s: '%s' is not %s (allowed: 0..18446744073709551615)", opt, arg,
+                  errno == ERANGE ? "below the limit 18446744073709551615" : "a whole number");
     return -1;
   }
   *out = n;
@@ -61,8 +73,13 @@ int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
   double x = strtod(arg, &end);
   if (end == arg || *end != '\0' || errno == ERANGE || !isfinite(x) ||
       (lo_open ? x <= lo : x < lo) || x > hi) {
-    jam_cli_error(cmd, "%s: '%s' is not a number in %s%g, %g]", opt, arg,
-                  lo_open ? "(" : "[", lo, hi);
+    if (end == arg || *end != '\0' || !isfinite(x))
+      jam_cli_error(cmd, "%s: '%s' is not a finite number (allowed: %s%g, %g])", opt, arg,
+                    lo_open ? "(" : "[", lo, hi);
+    else
+      jam_cli_error(cmd, "%s: %s is %s the limit %g (allowed: %s%g, %g])", opt, arg,
+                    x > hi ? "above" : lo_open && x == lo ? "at" : "below", x > hi ? hi : lo,
+                    lo_open ? "(" : "[", lo, hi);
     return -1;
   }
   *out = x;
@@ -317,6 +334,11 @@ int jam_cli_other_option(const char *cmd, int c, char **argv, void (*usage)(void
 }
 
 void jam_cli_version(void) {
+  /* the GNU standards' form: the name and version first, then the
+     copyright, the licence and the warranty lines */
   printf("%s\n", PACKAGE_STRING);
-  printf("Deterministic traffic-jam models after Nagel and Herrmann (1993).\n");
+  printf("Copyright (C) 2026 the jamlab authors (see AUTHORS).\n");
+  printf("License MIT: <https://opensource.org/license/mit>.\n");
+  printf("This is free software: you are free to change and redistribute it.\n");
+  printf("There is NO WARRANTY, to the extent permitted by law.\n");
 }

@@ -4,7 +4,7 @@
 #include <config.h>
 
 #include <errno.h>
-#include <getopt.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +15,7 @@
 #include "jam_cli.h"
 #include "jam_ensemble.h"
 #include "jam_gridcli.h"
+#include "jam_opt.h"
 #include "jam_status.h"
 
 void jam_gridcli_usage(int default_samples) {
@@ -40,60 +41,40 @@ void jam_gridcli_usage(int default_samples) {
 int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli_opts *o,
                       const char *default_lengths, const char *default_densities,
                       int64_t default_samples, void (*cmd_usage)(void)) {
-  enum { O_VMAX = 256, O_MAX, O_INIT };
-  static const struct option longopts[] = {
-      {"update", required_argument, NULL, 'u'},
-      {"vmax", required_argument, NULL, O_VMAX},
-      {"length", required_argument, NULL, 'L'},
-      {"density", required_argument, NULL, 'r'},
-      {"cars", required_argument, NULL, 'N'},
-      {"samples", required_argument, NULL, 'n'},
-      {"seed", required_argument, NULL, 's'},
-      {"max-steps", required_argument, NULL, O_MAX},
-      {"init-speed", required_argument, NULL, O_INIT},
-      {"threads", required_argument, NULL, 'j'},
-      {"output", required_argument, NULL, 'o'},
-      {"help", no_argument, NULL, 'h'},
-      {"version", no_argument, NULL, 'V'},
-      {NULL, 0, NULL, 0}};
+  typedef struct jam_gridcli_opts G;
+  _Static_assert(sizeof(enum jam_ring_vinit) == sizeof(int), "--init-speed is an int choice");
+  static const struct jam_opt options[] = {
+      JAM_OPT_UPDATE(G, base.rule),
+      JAM_OPT_VMAX_INT(G, base.vmax),
+      {.name = "length", .short_name = 'L', .type = JAM_OPT_STRING, .field = offsetof(G, arg_lengths)},
+      {.name = "density", .short_name = 'r', .type = JAM_OPT_STRING,
+       .field = offsetof(G, arg_densities)},
+      {.name = "cars", .short_name = 'N', .type = JAM_OPT_STRING, .field = offsetof(G, arg_cars)},
+      {.name = "samples", .short_name = 'n', .type = JAM_OPT_INT, .field = offsetof(G, samples),
+       .lo = 1, .hi = 100000000},
+      JAM_OPT_SEED(G, base.seed),
+      {.name = "max-steps", .type = JAM_OPT_INT, .field = offsetof(G, base.max_steps), .lo = 1,
+       .hi = (double)(INT64_C(1) << 40)},
+      JAM_OPT_INIT_SPEED(G, base.vinit),
+      JAM_OPT_THREADS_OPT(G, threads),
+      JAM_OPT_OUTPUT(G, output),
+      JAM_OPT_END};
   *o = (struct jam_gridcli_opts){.samples = default_samples};
   o->base = (jam_measure_spec){.rule = &jam_rule_parallel, .vmax = JAM_RING_VMAX_INF,
                                .vinit = JAM_RING_VINIT_RING, .max_steps = 1000000, .seed = 1};
-  const char *lengths = default_lengths, *densities = default_densities, *cars = NULL;
-  int64_t n;
-  int c;
-  jam_cli_getopt_reset();
-  while ((c = getopt_long(argc, argv, ":u:L:r:N:n:s:j:o:hV", longopts, NULL)) != -1) {
-    int bad = 0;
-    switch (c) {
-    case 'u': bad = jam_cli_rule(cmd, "--update", optarg, &o->base.rule); break;
-    case O_VMAX: bad = jam_cli_vmax(cmd, "--vmax", optarg, &o->base.vmax); break;
-    case 'L': lengths = optarg; break;
-    case 'r': densities = optarg; break;
-    case 'N': cars = optarg; break;
-    case 'n': bad = jam_cli_int(cmd, "--samples", optarg, 1, 100000000, &o->samples); break;
-    case 's': bad = jam_cli_u64(cmd, "--seed", optarg, &o->base.seed); break;
-    case O_MAX:
-      bad = jam_cli_int(cmd, "--max-steps", optarg, 1, INT64_C(1) << 40, &o->base.max_steps);
-      break;
-    case O_INIT: bad = jam_cli_vinit(cmd, "--init-speed", optarg, &o->base.vinit); break;
-    case 'j':
-      bad = jam_cli_int(cmd, "--threads", optarg, 1, 4096, &n);
-      o->threads = (int)n;
-      break;
-    case 'o': o->output = optarg; break;
-    case 'h':
-      cmd_usage();
-      jam_gridcli_usage((int)default_samples);
-      return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-    default: return jam_cli_other_option(cmd, c, argv, NULL);
-    }
-    if (bad)
-      return JAM_EXIT_USAGE;
+  int code = jam_opt_parse(cmd, argc, argv, options, o, NULL, NULL);
+  if (code == JAM_OPT_HELP) {
+    cmd_usage();
+    jam_gridcli_usage((int)default_samples);
+    jam_opt_help_footer();
+    return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
   }
-  if (jam_cli_no_operands(cmd, argc, argv))
-    return JAM_EXIT_USAGE;
-  if (cars && densities != default_densities) {
+  if (code >= 0)
+    return code;
+  const char *lengths = o->arg_lengths ? o->arg_lengths : default_lengths;
+  const char *densities = o->arg_densities ? o->arg_densities : default_densities;
+  const char *cars = o->arg_cars;
+  if (cars && o->arg_densities) {
     jam_cli_error(cmd, "give --cars or --density, not both");
     return JAM_EXIT_USAGE;
   }

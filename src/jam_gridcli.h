@@ -16,6 +16,7 @@ struct jam_gridcli_opts {
   int64_t samples;
   int threads; /* 0: OpenMP's default */
   const char *output;
+  const char *arg_lengths, *arg_densities, *arg_cars; /* the lists as given, or NULL */
 };
 
 /* jam_gridcli_usage: print the option lines common to the grid commands. */

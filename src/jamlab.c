@@ -7,6 +7,7 @@
 
 #include "jam_cli.h"
 #include "jam_cmd.h"
+#include "jam_opt.h"
 
 static void usage(void) {
   printf("Usage: jamlab COMMAND [OPTION]...\n"
@@ -15,8 +16,8 @@ static void usage(void) {
          "Commands:\n");
   for (size_t i = 0; jam_cmd_table[i]; i++)
     printf("  %-12s %s\n", jam_cmd_table[i]->name, jam_cmd_table[i]->summary);
-  printf("\n'jamlab COMMAND --help' describes the options of COMMAND.\n"
-         "Exit status: 0 success, 1 run-time failure, 2 bad usage.\n");
+  printf("\n'jamlab COMMAND --help' describes the options of COMMAND.\n");
+  jam_opt_help_footer();
 }
 
 int main(int argc, char **argv) {

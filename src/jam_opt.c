@@ -1,0 +1,193 @@
+/* jam_opt.c -- the one option parser of the jamlab commands (getopt_long over a declared table). */
+/* SPDX-License-Identifier: MIT */
+#define _POSIX_C_SOURCE 200809L
+#include <config.h>
+
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jam_cli.h"
+#include "jam_opt.h"
+#include "jam_ring.h"
+#include "jam_rule.h"
+
+/* getopt_long returns BASE + k for table entry k (and its letter for a
+   short name, mapped back to k). */
+#define BASE 1000
+#define O_HELP 'h'
+#define O_VERSION 'V'
+
+/* in the order of enum jam_ring_vinit */
+const char *const jam_opt_vinit_names[] = {"ring", "vmax", NULL};
+
+static void *at(void *opts, size_t off) { return (char *)opts + off; }
+
+/* "'a', 'b', 'c'" of a NULL-terminated list, into buf */
+static void name_list(const char *const *names, char *buf, size_t n) {
+  buf[0] = '\0';
+  for (int i = 0; names[i]; i++)
+    snprintf(buf + strlen(buf), n - strlen(buf), "%s'%s'", i ? ", " : "", names[i]);
+}
+
+/* One value for entry o: 0, or -1 after the message. */
+static int take(const char *cmd, const struct jam_opt *o, const char *arg, void *opts) {
+  char opt[64];
+  snprintf(opt, sizeof opt, "--%s", o->name);
+  void *p = at(opts, o->field);
+  switch (o->type) {
+  case JAM_OPT_FLAG: *(int *)p = 1; return 0;
+  case JAM_OPT_INT: return jam_cli_int(cmd, opt, arg, (int64_t)o->lo, (int64_t)o->hi, p);
+  case JAM_OPT_U64: return jam_cli_u64(cmd, opt, arg, p);
+  case JAM_OPT_REAL: return jam_cli_real(cmd, opt, arg, o->lo, o->lo_open, o->hi, p);
+  case JAM_OPT_VMAX: return jam_cli_vmax(cmd, opt, arg, p);
+  case JAM_OPT_RULE: return jam_cli_rule(cmd, opt, arg, p);
+  case JAM_OPT_STRING:
+    if (o->nonempty && !*arg) {
+      jam_cli_error(cmd, "%s: empty value", opt);
+      return -1;
+    }
+    *(const char **)p = arg;
+    return 0;
+  case JAM_OPT_THREADS: {
+    int64_t n;
+    if (jam_cli_int(cmd, opt, arg, 1, JAM_OPT_THREADS_MAX, &n))
+      return -1;
+    *(int *)p = (int)n;
+    return 0;
+  }
+  case JAM_OPT_CHOICE:
+    for (int k = 0; o->choices[k]; k++)
+      if (strcmp(arg, o->choices[k]) == 0) {
+        *(int *)p = k;
+        return 0;
+      }
+    {
+      char names[256];
+      name_list(o->choices, names, sizeof names);
+      jam_cli_error(cmd, "%s: '%s' is not one of %s", opt, arg, names);
+    }
+    return -1;
+  case JAM_OPT_LIST: {
+    double **v = p;
+    free(*v);
+    *v = NULL;
+    return jam_cli_list(cmd, opt, arg, o->lo, o->lo_open, o->hi, o->integer, v,
+                        at(opts, o->field2));
+  }
+  case JAM_OPT_CUSTOM: return o->parse(cmd, opt, arg, opts);
+  }
+  return -1;
+}
+
+/* The message for an option getopt refused (unknown, ambiguous, or a
+   value where none belongs), as GNU tools word them. */
+static void refused(const char *cmd, const char *word, const struct jam_opt *table) {
+  if (strncmp(word, "--", 2) == 0 && word[2]) {
+    const char *name = word + 2;
+    size_t len = strcspn(name, "=");
+    char matches[512] = "";
+    int n = 0, exact = 0;
+    for (const struct jam_opt *o = table; o->name; o++)
+      if (strncmp(o->name, name, len) == 0) {
+        exact |= strlen(o->name) == len;
+        snprintf(matches + strlen(matches), sizeof matches - strlen(matches), " --%s", o->name);
+        n++;
+      }
+    const char *builtin[] = {"help", "version"};
+    for (int k = 0; k < 2; k++)
+      if (strncmp(builtin[k], name, len) == 0) {
+        exact |= strlen(builtin[k]) == len;
+        snprintf(matches + strlen(matches), sizeof matches - strlen(matches), " --%s", builtin[k]);
+        n++;
+      }
+    if (n > 1 && !exact) {
+      jam_cli_error(cmd, "option '--%.*s' is ambiguous; possibilities:%s", (int)len, name, matches);
+      return;
+    }
+    if (n >= 1 && name[len] == '=') {
+      jam_cli_error(cmd, "option '--%.*s' takes no value", (int)len, name);
+      return;
+    }
+  }
+  jam_cli_error(cmd, "unknown option '%s' (try 'jamlab %s --help')", word, cmd);
+}
+
+void jam_opt_help_footer(void) {
+  printf("\nExit status: 0 success, 1 run-time failure, 2 bad usage.\n");
+  printf("Report bugs to: <%s>\n", PACKAGE_BUGREPORT);
+  printf("%s home page: <%s>\n", PACKAGE_NAME, PACKAGE_URL);
+}
+
+int jam_opt_parse(const char *cmd, int argc, char **argv, const struct jam_opt *table,
+                  void *opts, void (*usage)(void), int *first_operand) {
+  int n = 0;
+  while (table[n].name)
+    n++;
+  struct option *lo = calloc((size_t)n + 3, sizeof *lo);
+  char *so = malloc(3 * (size_t)n + 8);
+  if (!lo || !so) {
+    free(lo);
+    free(so);
+    jam_cli_error(cmd, "out of memory");
+    return JAM_EXIT_FAILURE;
+  }
+  char *s = so;
+  *s++ = ':'; /* a missing value returns ':' */
+  for (int k = 0; k < n; k++) {
+    int has_arg = table[k].type == JAM_OPT_FLAG ? no_argument : required_argument;
+    lo[k] = (struct option){table[k].name, has_arg, NULL, BASE + k};
+    if (table[k].short_name) {
+      *s++ = (char)table[k].short_name;
+      if (has_arg == required_argument)
+        *s++ = ':';
+    }
+  }
+  lo[n] = (struct option){"help", no_argument, NULL, O_HELP};
+  lo[n + 1] = (struct option){"version", no_argument, NULL, O_VERSION};
+  strcpy(s, "hV");
+  int code = -1, c;
+  jam_cli_getopt_reset();
+  while (code < 0 && (c = getopt_long(argc, argv, so, lo, NULL)) != -1) {
+    int k = -1;
+    if (c >= BASE && c < BASE + n)
+      k = c - BASE;
+    else
+      for (int j = 0; j < n && k < 0; j++)
+        if (table[j].short_name && table[j].short_name == c)
+          k = j;
+    if (k >= 0) {
+      if (take(cmd, &table[k], optarg, opts))
+        code = JAM_EXIT_USAGE;
+      else if (table[k].seen)
+        *(int *)at(opts, table[k].seen - 1) = 1;
+    } else if (c == O_HELP && !usage) {
+      free(lo);
+      free(so);
+      return JAM_OPT_HELP;
+    } else if (c == O_HELP) {
+      usage();
+      jam_opt_help_footer();
+      code = jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
+    } else if (c == O_VERSION) {
+      jam_cli_version();
+      code = jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
+    } else if (c == ':') {
+      jam_cli_error(cmd, "option '%s' needs a value", argv[optind - 1]);
+      code = JAM_EXIT_USAGE;
+    } else {
+      refused(cmd, argv[optind - 1], table);
+      code = JAM_EXIT_USAGE;
+    }
+  }
+  free(lo);
+  free(so);
+  if (code >= 0)
+    return code;
+  if (first_operand)
+    *first_operand = optind;
+  else if (jam_cli_no_operands(cmd, argc, argv))
+    return JAM_EXIT_USAGE;
+  return -1;
+}
