@@ -119,11 +119,20 @@ void jam_dat_columns(jam_dat *d, const char *names) {
   jam_dat_printf(d, "# columns: %s\n", names);
 }
 
-int jam_dat_close(jam_dat *d) {
+int jam_dat_finish(jam_dat *d) {
+  if (!d->f)
+    return d->err ? JAM_EIO : JAM_OK;
   if (fflush(d->f) != 0 || ferror(d->f))
     note_error(d);
   if (!d->borrowed && fclose(d->f) != 0)
     note_error(d);
+  d->f = NULL;
+  errno = d->err;
+  return d->err ? JAM_EIO : JAM_OK;
+}
+
+int jam_dat_close(jam_dat *d) {
+  jam_dat_finish(d);
   if (!d->err && d->tmp && rename(d->tmp, d->path) != 0)
     note_error(d);
   if (d->err && d->tmp)
@@ -139,7 +148,7 @@ int jam_dat_close(jam_dat *d) {
 void jam_dat_discard(jam_dat *d) {
   if (!d)
     return;
-  if (!d->borrowed)
+  if (!d->borrowed && d->f)
     fclose(d->f);
   if (d->tmp)
     unlink(d->tmp);

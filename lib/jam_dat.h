@@ -51,7 +51,14 @@ void jam_dat_param(jam_dat *d, const char *name, const char *fmt, ...)
 /* jam_dat_columns: the "# columns: ..." line naming every column. */
 void jam_dat_columns(jam_dat *d, const char *names);
 
-/* jam_dat_close: flush and close; for a regular file, rename the temporary
+/* jam_dat_finish: the first half of jam_dat_close: flush and close the
+   temporary file (or flush a direct or borrowed stream) without renaming
+   it, so that a caller with several outputs can rename all of them or
+   none. No writes may follow. Returns JAM_OK, or JAM_EIO (errno set) for
+   any write, flush or close error; d stays to be closed or discarded. */
+int jam_dat_finish(jam_dat *d);
+
+/* jam_dat_close: flush and close (jam_dat_finish, if not done yet); for a regular file, rename the temporary
    file into place. On any write, flush or close error the temporary file is
    removed, the destination is left as it was, errno tells why and JAM_EIO is
    returned. Frees d in every case. */

@@ -20,6 +20,7 @@
 #include "jam_ring.h"
 #include "jam_status.h"
 #include "jam_opt.h"
+#include "jam_out.h"
 #include "jam_rule.h"
 #include "jam_transient.h"
 
@@ -286,16 +287,14 @@ static int exec_bench(int argc, char **argv) {
   jam_ring *small[64] = {NULL}, **big = calloc((size_t)all, sizeof *big);
   char *cmdline = jam_cli_cmdline(argc, argv);
   jam_dat *d = NULL;
+  jam_out *out = jam_out_new(CMD); /* opened before the work, committed after it */
+  code = out ? jam_out_open(out, o.output, &d) : JAM_EXIT_FAILURE;
+  if (code >= 0)
+    goto done;
   code = JAM_EXIT_FAILURE;
   if (!big || !cmdline || make_rings(small, 64, 1000, o.seed) ||
       make_rings(big, all, 1000000, o.seed)) {
     jam_cli_error(CMD, "out of memory");
-    goto done;
-  }
-  int st = o.output ? jam_dat_open(&d, o.output) : jam_dat_use_stream(&d, stdout);
-  if (st != JAM_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", o.output ? o.output : "standard output",
-                  strerror(errno));
     goto done;
   }
   jam_dat_provenance(d, PACKAGE_STRING, cmdline, o.seed);
@@ -315,15 +314,10 @@ static int exec_bench(int argc, char **argv) {
   kernel_rows(d, &o, "ring1e6", big, 1, 1000000, all);
   steady_rows(d, &o);
   cont_rows(d, &o, all);
-  if (jam_dat_close(d) != JAM_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", o.output ? o.output : "standard output",
-                  strerror(errno));
-    goto done;
-  }
-  code = JAM_EXIT_OK;
-  if (!o.output && jam_cli_close_stdout(CMD))
-    code = JAM_EXIT_FAILURE;
+  code = jam_out_commit(out);
+  out = NULL;
 done:
+  jam_out_abort(out);
   for (int i = 0; i < 64; i++)
     jam_ring_free(small[i]);
   for (int i = 0; big && i < all; i++)

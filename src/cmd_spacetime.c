@@ -17,6 +17,7 @@
 #include "jam_ring.h"
 #include "jam_status.h"
 #include "jam_opt.h"
+#include "jam_out.h"
 #include "jam_rule.h"
 #include "jam_steady.h"
 
@@ -247,13 +248,13 @@ static void write_header(struct run *s, const char *cmdline) {
   jam_dat_columns(d, "t car x v");
 }
 
-/* Write the standalone gnuplot script for the .dat file. */
-static int write_gnuplot(const struct opts *o, const char *cmdline) {
+/* Write the standalone gnuplot script for the .dat file to g. */
+static void write_gnuplot(const struct opts *o, const char *cmdline, jam_dat *g) {
   char title[160];
   snprintf(title, sizeof title, "jamlab spacetime: %s update, L = %lld, N = %lld, seed %llu",
            o->rule->name, (long long)o->L, (long long)o->N,
            (unsigned long long)o->seed);
-  return jam_gpscript_spacetime(o->gnuplot, o->dat, cmdline, o->L, title);
+  jam_gpscript_spacetime_write(g, o->gnuplot, o->dat, cmdline, o->L, title);
 }
 
 static int run(const struct opts *o, const char *cmdline) {
@@ -266,15 +267,23 @@ static int run(const struct opts *o, const char *cmdline) {
   s.line = malloc((size_t)o->L + 1);
   if (st == JAM_OK && (!s.x_old || !s.line))
     st = JAM_ENOMEM;
-  const char *failed = NULL; /* the file that could not be written */
-  if (st == JAM_OK && o->text) {
-    if ((st = jam_dat_open(&s.text_file, o->text)) == JAM_OK)
-      s.out = jam_dat_stream(s.text_file);
-    else
-      failed = o->text;
+  /* every output opened before the work (jam_out), committed after it */
+  jam_out *out = jam_out_new(CMD);
+  jam_dat *gp = NULL;
+  int opened = out ? jam_out_open(out, o->text, &s.text_file) : JAM_EXIT_FAILURE;
+  if (opened < 0 && o->dat)
+    opened = jam_out_open(out, o->dat, &s.dat);
+  if (opened < 0 && o->gnuplot)
+    opened = jam_out_open(out, o->gnuplot, &gp);
+  if (opened >= 0) {
+    jam_out_abort(out);
+    jam_steady_free(det);
+    jam_ring_free(s.ring);
+    free(s.x_old);
+    free(s.line);
+    return opened;
   }
-  if (st == JAM_OK && o->dat && (st = jam_dat_open(&s.dat, o->dat)) != JAM_OK)
-    failed = o->dat;
+  s.out = jam_dat_stream(s.text_file);
   int code = JAM_EXIT_OK;
   if (st == JAM_OK) {
     jam_rng_init(&s.rng, o->seed, 0);
@@ -313,35 +322,19 @@ static int run(const struct opts *o, const char *cmdline) {
         st = -res;
     }
   }
-  if (st == JAM_OK && s.dat) {
-    st = jam_dat_close(s.dat);
-    s.dat = NULL;
-    if (st != JAM_OK)
-      failed = o->dat;
-  }
-  if (st == JAM_OK && o->gnuplot && (st = write_gnuplot(o, cmdline)) != JAM_OK)
-    failed = o->gnuplot;
-  if (st == JAM_OK && s.text_file) {
-    st = jam_dat_close(s.text_file);
-    s.text_file = NULL;
-    if (st != JAM_OK)
-      failed = o->text;
-  }
-  if (st != JAM_OK) {
-    if (failed)
-      jam_cli_error(CMD, "cannot write '%s': %s", failed, strerror(errno));
-    else
-      jam_cli_error(CMD, "%s", jam_status_string(st));
+  if (st == JAM_OK && gp)
+    write_gnuplot(o, cmdline, gp);
+  if (st == JAM_OK) {
+    code = jam_out_commit(out);
+  } else {
+    jam_cli_error(CMD, "%s", jam_status_string(st));
+    jam_out_abort(out);
     code = JAM_EXIT_FAILURE;
   }
-  jam_dat_discard(s.dat);
-  jam_dat_discard(s.text_file);
   jam_steady_free(det);
   jam_ring_free(s.ring);
   free(s.x_old);
   free(s.line);
-  if (!o->text && jam_cli_close_stdout(CMD))
-    code = JAM_EXIT_FAILURE;
   return code;
 }
 

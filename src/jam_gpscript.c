@@ -164,6 +164,12 @@ int jam_gpscript_spacetime(const char *path, const char *dat, const char *cmdlin
   int st = jam_dat_open(&g, path);
   if (st != 0)
     return st;
+  jam_gpscript_spacetime_write(g, path, dat, cmdline, L, title);
+  return jam_dat_close(g);
+}
+
+void jam_gpscript_spacetime_write(jam_dat *g, const char *path, const char *dat,
+                                  const char *cmdline, int64_t L, const char *title) {
   size_t n = strlen(dat);
   int strip = n > 4 && strcmp(dat + n - 4, ".dat") == 0;
   jam_dat_printf(g, "# gnuplot script written by %s: draws %s as a space-time image.\n"
@@ -175,5 +181,4 @@ int jam_gpscript_spacetime(const char *path, const char *dat, const char *cmdlin
                  strip ? " - 4" : "", (long long)L);
   quoted(g, title);
   jam_dat_printf(g, "\n%s", jam_gpscript_find("spacetime.gp"));
-  return jam_dat_close(g);
 }

@@ -16,6 +16,7 @@
 #include "jam_ensemble.h"
 #include "jam_gridcli.h"
 #include "jam_opt.h"
+#include "jam_out.h"
 #include "jam_status.h"
 
 void jam_gridcli_usage(int default_samples) {
@@ -193,14 +194,8 @@ int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damag
   return JAM_EXIT_OK;
 }
 
-int jam_gridcli_open(const char *cmd, const struct jam_gridcli_opts *o, const char *cmdline,
-                     jam_dat **d) {
-  int st = o->output ? jam_dat_open(d, o->output) : jam_dat_use_stream(d, stdout);
-  if (st != JAM_OK) {
-    jam_cli_error(cmd, "cannot write '%s': %s", o->output ? o->output : "standard output",
-                  st == JAM_EIO ? strerror(errno) : jam_status_string(st));
-    return JAM_EXIT_FAILURE;
-  }
+/* The output's provenance header and the common parameters. */
+static void write_header(const struct jam_gridcli_opts *o, const char *cmdline, jam_dat **d) {
   const jam_measure_spec *b = &o->base;
   jam_dat_provenance(*d, PACKAGE_STRING, cmdline, b->seed);
   jam_dat_param(*d, "update", "%s", b->rule->name);
@@ -213,18 +208,6 @@ int jam_gridcli_open(const char *cmd, const struct jam_gridcli_opts *o, const ch
   jam_dat_param(*d, "max_steps", "%lld", (long long)b->max_steps);
   jam_dat_printf(*d, "# streams: sample i of grid point (L, N) draws from stream "
                      "mix(L << 32 | N) + i of the seed\n");
-  return JAM_EXIT_OK;
-}
-
-int jam_gridcli_close(const char *cmd, const struct jam_gridcli_opts *o, jam_dat *d) {
-  if (jam_dat_close(d) != JAM_OK) {
-    jam_cli_error(cmd, "cannot write '%s': %s", o->output ? o->output : "standard output",
-                  strerror(errno));
-    return JAM_EXIT_FAILURE;
-  }
-  if (!o->output && jam_cli_close_stdout(cmd))
-    return JAM_EXIT_FAILURE;
-  return JAM_EXIT_OK;
 }
 
 int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default_lengths,
@@ -241,13 +224,18 @@ int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default
   jam_measure_summary *sum = NULL;
   int n = 0;
   jam_dat *d = NULL;
-  code = cmdline ? jam_gridcli_run(cmd, &o, damage, &sum, &n) : JAM_EXIT_FAILURE;
-  if (code == JAM_EXIT_OK)
-    code = jam_gridcli_open(cmd, &o, cmdline, &d);
+  /* the output is opened before the work, committed after it */
+  jam_out *out = cmdline ? jam_out_new(cmd) : NULL;
+  code = out ? jam_out_open(out, o.output, &d) : JAM_EXIT_FAILURE;
+  if (code < 0)
+    code = jam_gridcli_run(cmd, &o, damage, &sum, &n);
   if (code == JAM_EXIT_OK) {
+    write_header(&o, cmdline, &d);
     rows(d, &o, sum, n);
-    code = jam_gridcli_close(cmd, &o, d);
+    code = jam_out_commit(out);
+    out = NULL;
   }
+  jam_out_abort(out);
   free(sum);
   free(cmdline);
   jam_gridcli_free(&o);

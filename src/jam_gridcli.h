@@ -41,24 +41,15 @@ void jam_gridcli_free(struct jam_gridcli_opts *o);
 int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damage,
                     jam_measure_summary **out, int *n);
 
-/* jam_gridcli_open: open the output (-o FILE, or standard output) and
-   write the provenance header and the common parameters. Returns an exit
-   status, having printed any error. */
-int jam_gridcli_open(const char *cmd, const struct jam_gridcli_opts *o, const char *cmdline,
-                     jam_dat **d);
-
-/* jam_gridcli_close: finish the output; prints any error. Returns an exit
-   status. */
-int jam_gridcli_close(const char *cmd, const struct jam_gridcli_opts *o, jam_dat *d);
-
 /* What a grid command writes after the common header: its own comment
    lines, the columns line and one row per grid point. */
 typedef void (*jam_gridcli_rows)(jam_dat *d, const struct jam_gridcli_opts *o,
                                  const jam_measure_summary *sum, int n);
 
 /* jam_gridcli_exec: the whole of a grid command (transient, flow): parse
-   with these defaults, run the grid (damage as jam_measure_spec), write the
-   header and rows(). Returns the exit status. */
+   with these defaults, open the output (jam_out: before the work), run the
+   grid (damage as jam_measure_spec), write the header and rows(), commit
+   the output. Returns the exit status. */
 int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default_lengths,
                      const char *default_densities, int64_t default_samples,
                      void (*cmd_usage)(void), int damage, jam_gridcli_rows rows);
