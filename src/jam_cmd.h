@@ -19,6 +19,7 @@ extern const struct jam_cmd jam_cmd_platoon;
 extern const struct jam_cmd jam_cmd_bench;
 extern const struct jam_cmd jam_cmd_fit;
 extern const struct jam_cmd jam_cmd_figure;
+extern const struct jam_cmd jam_cmd_report;
 
 /* jam_cmd_find: the command called name in the program's table, or NULL
    (defined in jamlab.c, where the table is). */

@@ -15,6 +15,7 @@ static const struct jam_cmd *const commands[] = {
     &jam_cmd_platoon,
     &jam_cmd_fit,
     &jam_cmd_figure,
+    &jam_cmd_report,
     &jam_cmd_bench,
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])

@@ -24,8 +24,10 @@ jamlab_SOURCES = \
 	src/jam_gridcli.c src/jam_gridcli.h \
 	src/jam_gpscript.c src/jam_gpscript.h \
 	src/jam_figure.c src/jam_figure.h \
+	src/jam_report.c src/jam_report.h \
 	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
-	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c src/cmd_figure.c
+	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c src/cmd_figure.c \
+	src/cmd_report.c
 nodist_jamlab_SOURCES = src/plots_gp.h
 jamlab_LDADD = src/libjam.a $(LIBS)
 # where `make install` puts the gnuplot scripts (shown by jamlab figure --help)

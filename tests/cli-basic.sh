@@ -9,7 +9,7 @@ expect_status 0 "top-level version" -- --version
 grep -q '^jamlab [0-9]' "$tmp/out" || fail "version line missing"
 expect_status 0 "help command" -- help spacetime
 grep -q -- '--until-steady' "$tmp/out" || fail "help spacetime lacks options"
-for cmd in spacetime transient flow open platoon fit bench; do
+for cmd in spacetime transient flow open platoon fit bench figure report; do
   expect_status 0 "$cmd --help" -- "$cmd" --help
   grep -q "^Usage: jamlab $cmd" "$tmp/out" || fail "$cmd --help: no usage"
   expect_status 0 "$cmd --version" -- "$cmd" --version

@@ -12,7 +12,8 @@ EXTRA_DIST += tests/check_main.h
 CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-ensemble.sh tests/cli-open.sh tests/cli-platoon.sh \
 	tests/cli-signals.sh tests/cli-valgrind.sh tests/cli-reproducible.sh \
-	tests/cli-writes.sh tests/cli-datload.sh tests/cli-figure.sh tests/cli-readme.sh
+	tests/cli-writes.sh tests/cli-datload.sh tests/cli-figure.sh tests/cli-readme.sh \
+	tests/cli-report.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh
 AM_TESTS_ENVIRONMENT = \

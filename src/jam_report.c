@@ -1,0 +1,1584 @@
+/* jam_report.c -- the reproduction report: each claim, its verdict rule, the columns it reads. */
+/* SPDX-License-Identifier: MIT */
+#define _POSIX_C_SOURCE 200809L
+#include <config.h>
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "jam_report.h"
+#include "jam_status.h"
+#include "jam_table.h"
+
+/* Every verdict threshold, once: the code compares with these and the
+   report prints them (STR in the tables below, %g in the verdicts), so the
+   text cannot drift from the rule. */
+#define XSTR(x) #x
+#define STR(x) XSTR(x)
+#define EXP_NSE 3      /* an exponent agrees within EXP_NSE standard errors ... */
+#define EXP_ABS 0.05   /* ... or EXP_ABS of the paper's value */
+#define EXACT_TOL 1e-9 /* an exact law: every point within this */
+#define RATIO_PCT 5    /* row 5: the spread of the ratio at the largest L, percent */
+#define TAUD_NSE 4     /* row 6: standard errors from 3 - 1/N */
+#define PEAK_TOL 0.01  /* row 7: the peak's density from 1/6 */
+#define FLOW_TOL 0.01  /* row 12: right against parallel flow */
+#define HEADWAY 6      /* row 13: the headway of the critical state, cells */
+#define PLAIN_MAX 0.8  /* row 14: the largest plain exit flow below the jam outflow 5/6 */
+#define MLE_PAPER 2.2  /* rows 17-19: the paper's exponent ... */
+#define MLE_TOL 0.1    /* ... and its error */
+#define MLE_NSE 2      /* rows 17, 18: standard errors of the MLE added to MLE_TOL */
+#define READ_NSE 3     /* row 19: standard errors of the slope added to MLE_TOL */
+#define NEAR_32 0.5    /* row 19: "near 3.2" */
+#define FACTOR 1.5     /* row 20: times and rates agree within this factor */
+#define EXP_LO 1.5     /* row 21: the range of a power-law exponent */
+#define EXP_HI 3
+#define SLOW_LEAD 4.99 /* row 21: leaders below this are judged apart */
+
+/* One table a row reads, with the columns and header lines it reads. */
+#define NREADS 4
+struct read {
+  const char *table;   /* file name in the data directory */
+  const char *columns; /* column names, space-separated, or NULL */
+  const char *header;  /* header lines, space-separated: param:NAME ("# param NAME = V"),
+                          fit:NAME ("# fit NAME V ..."), rules ("# inject/forced K = NAME"),
+                          version ("# jamlab V"), scale ("# scale: S"), text (the whole file) */
+};
+
+struct ctx;
+struct sb;
+
+/* One row of the report: the claim, how its verdict is made, what it reads.
+   measure writes the measured text and the verdict from the tables. */
+struct claim {
+  int num;            /* the row number; 0 for a section without a verdict */
+  const char *claim;  /* the claim, as the paper states it */
+  const char *rule;   /* the rule of the verdict (or, for a section, what it is) */
+  const char *figure; /* the figure it belongs to ("-" for none) */
+  const char *tables; /* the report's "table" column */
+  struct read reads[NREADS];
+  void (*measure)(struct ctx *c, struct sb *m, struct sb *v);
+};
+
+/* A growing string; oom is set once an allocation failed. */
+struct sb {
+  char *s;
+  size_t len, cap;
+  int oom;
+};
+
+static void sb_printf(struct sb *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void sb_printf(struct sb *b, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int n = b->oom ? -1 : vsnprintf(NULL, 0, fmt, ap);
+  va_end(ap);
+  if (n < 0) {
+    b->oom = 1;
+    return;
+  }
+  if (b->len + (size_t)n + 1 > b->cap) {
+    size_t cap = b->cap ? b->cap : 256;
+    while (cap < b->len + (size_t)n + 1)
+      cap *= 2;
+    char *s = realloc(b->s, cap);
+    if (!s) {
+      b->oom = 1;
+      return;
+    }
+    b->s = s;
+    b->cap = cap;
+  }
+  va_start(ap, fmt);
+  vsnprintf(b->s + b->len, b->cap - b->len, fmt, ap);
+  va_end(ap);
+  b->len += (size_t)n;
+}
+
+static const char *sb_str(const struct sb *b) {
+  return b->s ? b->s : "";
+}
+
+/* A file of the data directory: its text, its '#' lines and, for a .dat,
+   the parsed table. A word column (robust.dat's parameter) is read as the
+   index into words. */
+struct file {
+  char *name, *path;
+  char *text, *lines; /* the file, and a copy cut into lines */
+  size_t len;
+  char **hdr; /* the '#' lines (into lines) */
+  int nhdr;
+  jam_table *t; /* NULL until the table is needed */
+  char **words;
+  int nwords;
+};
+
+#define MAX_FILES 48
+#define MAX_USED 64
+struct ctx {
+  const char *dir;
+  struct file files[MAX_FILES];
+  int nfiles;
+  const struct claim *cl;     /* the row being made; NULL: reads are not checked */
+  const char *used[MAX_USED]; /* the tokens of cl's reads looked up so far */
+  int nused;
+  int status; /* the first failure, JAM_OK if none */
+  char *err;
+  size_t errsize;
+};
+
+/* The columns that hold words instead of numbers. */
+static const struct { const char *table, *column; } word_columns[] = {{"robust.dat", "parameter"}};
+
+static void fail(struct ctx *c, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void fail(struct ctx *c, int status, const char *fmt, ...) {
+  if (c->status != JAM_OK)
+    return;
+  c->status = status;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(c->err, c->errsize, fmt, ap);
+  va_end(ap);
+}
+
+/* The token name in a space-separated list, or NULL. */
+static const char *find_token(const char *list, const char *name) {
+  size_t n = strlen(name);
+  for (const char *p = list; p && *p;) {
+    p += strspn(p, " ");
+    size_t k = strcspn(p, " ");
+    if (k == n && k > 0 && memcmp(p, name, n) == 0)
+      return p;
+    p += k;
+  }
+  return NULL;
+}
+
+static void row_label(const struct ctx *c, char *buf, size_t n) {
+  if (c->cl->num)
+    snprintf(buf, n, "row %d", c->cl->num);
+  else
+    snprintf(buf, n, "%s", c->cl->claim);
+}
+
+/* Check that the row being made lists token (a column, or a header line
+   when header) of table in its reads, and note that it was read. */
+static int declared(struct ctx *c, const char *table, int header, const char *token) {
+  if (!c->cl)
+    return 1;
+  for (int i = 0; i < NREADS && c->cl->reads[i].table; i++) {
+    const struct read *r = &c->cl->reads[i];
+    const char *p =
+        strcmp(r->table, table) ? NULL : find_token(header ? r->header : r->columns, token);
+    if (!p)
+      continue;
+    int k = 0;
+    while (k < c->nused && c->used[k] != p)
+      k++;
+    if (k == c->nused && c->nused < MAX_USED)
+      c->used[c->nused++] = p;
+    return 1;
+  }
+  char who[128];
+  row_label(c, who, sizeof who);
+  fail(c, JAM_EINVARIANT,
+       "internal error: %s reads %s '%s' of %s, which the claims table does not list", who,
+       header ? "the header line" : "the column", token, table);
+  return 0;
+}
+
+/* After a row: every token its reads list was looked up. */
+static void check_all_read(struct ctx *c) {
+  for (int i = 0; c->status == JAM_OK && i < NREADS && c->cl->reads[i].table; i++) {
+    const struct read *r = &c->cl->reads[i];
+    const char *lists[2] = {r->columns, r->header};
+    for (int h = 0; h < 2; h++)
+      for (const char *p = lists[h]; p && *p;) {
+        p += strspn(p, " ");
+        size_t n = strcspn(p, " ");
+        int k = 0;
+        while (n && k < c->nused && c->used[k] != p)
+          k++;
+        if (n && k == c->nused) {
+          char who[128];
+          row_label(c, who, sizeof who);
+          fail(c, JAM_EINVARIANT,
+               "internal error: the claims table says %s reads '%.*s' of %s, "
+               "but it does not",
+               who, (int)n, p, r->table);
+          return;
+        }
+        p += n;
+      }
+  }
+}
+
+/* Read the file called name in the data directory (once). NULL on failure. */
+static struct file *load(struct ctx *c, const char *name) {
+  if (c->status != JAM_OK)
+    return NULL;
+  for (int i = 0; i < c->nfiles; i++)
+    if (strcmp(c->files[i].name, name) == 0)
+      return &c->files[i];
+  if (c->nfiles == MAX_FILES) {
+    fail(c, JAM_EINVARIANT, "internal error: more than %d files", MAX_FILES);
+    return NULL;
+  }
+  struct file *f = &c->files[c->nfiles];
+  memset(f, 0, sizeof *f);
+  size_t n = strlen(c->dir) + strlen(name) + 2;
+  f->name = strdup(name);
+  f->path = malloc(n);
+  if (!f->name || !f->path) {
+    free(f->name);
+    free(f->path);
+    fail(c, JAM_ENOMEM, "out of memory");
+    return NULL;
+  }
+  snprintf(f->path, n, "%s/%s", c->dir, name);
+  c->nfiles++;
+  FILE *in = fopen(f->path, "r");
+  if (!in) {
+    int e = errno;
+    const char *what = strstr(name, ".dat") ? "table" : "file";
+    if (e == ENOENT)
+      fail(c, JAM_EINVAL, "%s: no such %s", f->path, what);
+    else
+      fail(c, JAM_EIO, "%s: cannot read: %s", f->path, strerror(e));
+    errno = e;
+    return NULL;
+  }
+  size_t cap = 0;
+  int bad = 0;
+  for (;;) {
+    if (f->len + 4096 + 1 > cap) {
+      cap = cap ? 2 * cap : 65536;
+      char *t = realloc(f->text, cap);
+      if (!t) {
+        bad = ENOMEM;
+        break;
+      }
+      f->text = t;
+    }
+    size_t k = fread(f->text + f->len, 1, cap - f->len - 1, in);
+    f->len += k;
+    if (k == 0)
+      break;
+  }
+  if (!bad && ferror(in))
+    bad = errno ? errno : EIO;
+  fclose(in);
+  if (bad) {
+    fail(c, bad == ENOMEM ? JAM_ENOMEM : JAM_EIO, "%s: cannot read: %s", f->path, strerror(bad));
+    return NULL;
+  }
+  f->text[f->len] = '\0';
+  /* the '#' lines, for the parameters and the other header lines */
+  f->lines = malloc(f->len + 1);
+  f->hdr = malloc((f->len / 2 + 2) * sizeof *f->hdr);
+  if (!f->lines || !f->hdr) {
+    fail(c, JAM_ENOMEM, "out of memory");
+    return NULL;
+  }
+  memcpy(f->lines, f->text, f->len + 1);
+  for (char *p = f->lines; *p;) {
+    char *e = strchr(p, '\n');
+    if (e)
+      *e = '\0';
+    size_t k = strlen(p);
+    if (k && p[k - 1] == '\r')
+      p[k - 1] = '\0';
+    char *s = p + strspn(p, " \t");
+    if (*s == '#')
+      f->hdr[f->nhdr++] = s;
+    if (!e)
+      break;
+    p = e + 1;
+  }
+  return f;
+}
+
+/* The table's text with the words of column col replaced by their index in
+   f->words, so that jam_table_read reads it. */
+static char *number_words(struct ctx *c, struct file *f, const char *column) {
+  int k = -1;
+  for (int i = 0; i < f->nhdr && k < 0; i++)
+    if (strncmp(f->hdr[i], "# columns:", 10) == 0) {
+      int j = 0;
+      for (const char *p = f->hdr[i] + 10; *p; j++) {
+        p += strspn(p, " \t");
+        size_t n = strcspn(p, " \t");
+        if (!n)
+          break;
+        if (n == strlen(column) && memcmp(p, column, n) == 0)
+          k = j;
+        p += n;
+      }
+      break;
+    }
+  if (k < 0) {
+    fail(c, JAM_EINVAL, "%s: no column '%s'", f->path, column);
+    return NULL;
+  }
+  struct sb out = {0};
+  for (const char *p = f->text; *p;) {
+    size_t n = strcspn(p, "\n");
+    const char *s = p + strspn(p, " \t");
+    if (*s == '#' || s >= p + n) {
+      sb_printf(&out, "%.*s\n", (int)n, p);
+    } else {
+      const char *q = p;
+      for (int j = 0; q < p + n; j++) {
+        q += strspn(q, " \t\r");
+        size_t w = strcspn(q, " \t\r\n");
+        if (!w)
+          break;
+        if (j == k) {
+          int i = 0;
+          while (i < f->nwords && (strlen(f->words[i]) != w || memcmp(f->words[i], q, w)))
+            i++;
+          if (i == f->nwords) {
+            char **nw = realloc(f->words, (size_t)(f->nwords + 1) * sizeof *nw);
+            char *word = nw ? strndup(q, w) : NULL;
+            if (nw)
+              f->words = nw;
+            if (!word) {
+              out.oom = 1;
+              break;
+            }
+            f->words[f->nwords++] = word;
+          }
+          sb_printf(&out, "%s%d", j ? " " : "", i);
+        } else {
+          sb_printf(&out, "%s%.*s", j ? " " : "", (int)w, q);
+        }
+        q += w;
+      }
+      sb_printf(&out, "\n");
+    }
+    p += n + (p[n] == '\n');
+  }
+  if (out.oom) {
+    free(out.s);
+    fail(c, JAM_ENOMEM, "out of memory");
+    return NULL;
+  }
+  return out.s;
+}
+
+/* The .dat file name as a table with rows: declared by the row, read and
+   parsed (once). NULL on failure. */
+static struct file *tab(struct ctx *c, const char *name) {
+  if (c->status != JAM_OK)
+    return NULL;
+  if (c->cl) {
+    int i = 0;
+    while (i < NREADS && c->cl->reads[i].table && strcmp(c->cl->reads[i].table, name))
+      i++;
+    if (i == NREADS || !c->cl->reads[i].table) {
+      char who[128];
+      row_label(c, who, sizeof who);
+      fail(c, JAM_EINVARIANT, "internal error: %s reads %s, which the claims table does not list",
+           who, name);
+      return NULL;
+    }
+  }
+  struct file *f = load(c, name);
+  if (!f || f->t)
+    return f;
+  char *text = f->text;
+  for (size_t i = 0; i < sizeof word_columns / sizeof word_columns[0]; i++)
+    if (strcmp(word_columns[i].table, name) == 0 &&
+        !(text = number_words(c, f, word_columns[i].column)))
+      return NULL;
+  FILE *in = *text ? fmemopen(text, strlen(text), "r") : NULL;
+  long line = 0;
+  int st = in ? jam_table_read(in, &f->t, &line) : *text ? JAM_ENOMEM : JAM_EINVAL;
+  if (in)
+    fclose(in);
+  if (text != f->text)
+    free(text);
+  if (st == JAM_EINVAL)
+    fail(c, st, "%s line %ld: not a jamlab table (a '# columns:' line, then rows)", f->path, line);
+  else if (st != JAM_OK)
+    fail(c, st, "%s: %s", f->path, jam_status_string(st));
+  else if (f->t->nrows == 0)
+    fail(c, JAM_EINVAL, "%s: no rows", f->path);
+  return c->status == JAM_OK ? f : NULL;
+}
+
+/* The index of the column called name in f (declared by the row), or -1. */
+static int col(struct ctx *c, struct file *f, const char *name) {
+  if (!f || !declared(c, f->name, 0, name))
+    return -1;
+  int j = jam_table_column(f->t, name);
+  if (j < 0)
+    fail(c, JAM_EINVAL, "%s: no column '%s'", f->path, name);
+  return j;
+}
+
+static long nrows(const struct file *f) {
+  return f && f->t ? f->t->nrows : 0;
+}
+
+static double get(const struct file *f, long r, int j) {
+  return f && f->t && j >= 0 && r >= 0 && r < f->t->nrows ? jam_table_get(f->t, r, j) : NAN;
+}
+
+/* The word of a word column's value. */
+static const char *word(const struct file *f, double x) {
+  return f && x >= 0 && x < f->nwords ? f->words[(int)x] : "?";
+}
+
+/* The rest of the first header line of f that starts with prefix, or NULL. */
+static const char *header_line(const struct file *f, const char *prefix) {
+  size_t n = strlen(prefix);
+  for (int i = 0; f && i < f->nhdr; i++)
+    if (strncmp(f->hdr[i], prefix, n) == 0)
+      return f->hdr[i] + n;
+  return NULL;
+}
+
+/* The value of "# param name = VALUE" in f ("" on failure). */
+static const char *param(struct ctx *c, struct file *f, const char *name) {
+  char tok[64], prefix[80];
+  snprintf(tok, sizeof tok, "param:%s", name);
+  snprintf(prefix, sizeof prefix, "# param %s = ", name);
+  if (!f || !declared(c, f->name, 1, tok))
+    return "";
+  const char *v = header_line(f, prefix);
+  if (!v)
+    fail(c, JAM_EINVAL, "%s: no parameter '%s'", f->path, name);
+  return v ? v : "";
+}
+
+static double param_num(struct ctx *c, struct file *f, const char *name) {
+  const char *v = param(c, f, name);
+  char *end;
+  double x = strtod(v, &end);
+  if (c->status == JAM_OK && (end == v || *end))
+    fail(c, JAM_EINVAL, "%s: parameter '%s' is not a number ('%s')", f->path, name, v);
+  return x;
+}
+
+/* A "# fit NAME V1 [V2] (text)" line: the values, as numbers and as written. */
+struct fitline {
+  double v[2];
+  char tok[2][32];
+  const char *text;
+};
+
+static void fit(struct ctx *c, struct file *f, const char *name, struct fitline *out) {
+  char tok[64], prefix[80];
+  *out = (struct fitline){{NAN, NAN}, {"", ""}, ""};
+  snprintf(tok, sizeof tok, "fit:%s", name);
+  snprintf(prefix, sizeof prefix, "# fit %s ", name);
+  if (!f || !declared(c, f->name, 1, tok))
+    return;
+  const char *p = header_line(f, prefix);
+  if (!p) {
+    fail(c, JAM_EINVAL, "%s: no '# fit %s' line", f->path, name);
+    return;
+  }
+  for (int k = 0; k < 2; k++) {
+    p += strspn(p, " ");
+    size_t n = strcspn(p, " ");
+    char *end;
+    double x = n && n < sizeof out->tok[k] ? strtod(p, &end) : NAN;
+    if (!n || n >= sizeof out->tok[k] || end != p + n) {
+      if (k == 0)
+        fail(c, JAM_EINVAL, "%s: the '# fit %s' line has no value", f->path, name);
+      break;
+    }
+    out->v[k] = x;
+    memcpy(out->tok[k], p, n);
+    out->tok[k][n] = '\0';
+    p += n;
+  }
+  out->text = p;
+}
+
+/* The word after key in text, up to a space or a comma ("" on failure). */
+static void fit_word(struct ctx *c, struct file *f, const char *name, const char *text,
+                     const char *key, char *buf, size_t size) {
+  const char *p = strstr(text, key);
+  size_t n = p ? strcspn(p + strlen(key), " ,)") : 0;
+  buf[0] = '\0';
+  if (!n || n >= size) {
+    fail(c, JAM_EINVAL, "%s: the '# fit %s' line gives no '%s'", f ? f->path : "?", name, key);
+    return;
+  }
+  memcpy(buf, p + strlen(key), n);
+  buf[n] = '\0';
+}
+
+/* The names of the open-road rules: "# inject K = NAME" (kind inject or forced). */
+static const char *rule_name(struct ctx *c, struct file *f, const char *kind, double code) {
+  char prefix[64];
+  snprintf(prefix, sizeof prefix, "# %s %.0f = ", kind, code);
+  if (!f || !declared(c, f->name, 1, "rules"))
+    return "";
+  const char *v = header_line(f, prefix);
+  if (!v)
+    fail(c, JAM_EINVAL, "%s: no '# %s %.0f = NAME' line", f->path, kind, code);
+  return v ? v : "";
+}
+
+static double rule_code(struct ctx *c, struct file *f, const char *kind, const char *name) {
+  if (!f || !declared(c, f->name, 1, "rules"))
+    return NAN;
+  char prefix[64];
+  snprintf(prefix, sizeof prefix, "# %s ", kind);
+  size_t n = strlen(prefix);
+  for (int i = 0; i < f->nhdr; i++) {
+    char *end;
+    const char *s = f->hdr[i];
+    if (strncmp(s, prefix, n) != 0)
+      continue;
+    double k = strtod(s + n, &end);
+    if (end != s + n && strncmp(end, " = ", 3) == 0 && strcmp(end + 3, name) == 0)
+      return k;
+  }
+  fail(c, JAM_EINVAL, "%s: no '# %s K = %s' line", f->path, kind, name);
+  return NAN;
+}
+
+/* Format helpers. awk's %d truncates; trunc() keeps NaN visible. */
+static double whole(double x) {
+  return trunc(x) + 0.0;
+}
+
+static const char *agrees(int ok) {
+  return ok ? "agrees" : "differs";
+}
+
+static int exponent_agrees(double b, double e, double p) {
+  double d = fabs(b - p);
+  return d <= EXP_NSE * e || d <= EXP_ABS;
+}
+
+/* "L = 200", or "L = 100–400" when the column L varies. */
+static void ring_sizes(struct sb *m, const struct file *f, int cl) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (long r = 0; r < nrows(f); r++) {
+    lo = fmin(lo, get(f, r, cl));
+    hi = fmax(hi, get(f, r, cl));
+  }
+  if (lo == hi)
+    sb_printf(m, "L = %.10g", lo);
+  else
+    sb_printf(m, "L = %.10g–%.10g", lo, hi);
+}
+
+/* "LAB G: b ± e" for every row of a fit table, joined by "; ". */
+static void fit_rows(struct ctx *c, struct file *f, const char *lab, struct sb *m) {
+  int cg = col(c, f, "group"), cb = col(c, f, "exponent"), ce = col(c, f, "exponent_err");
+  for (long r = 0; r < nrows(f); r++)
+    sb_printf(m, "%s%s %.10g: %.3f ± %.3f", r ? "; " : "", lab, get(f, r, cg), get(f, r, cb),
+              get(f, r, ce));
+}
+
+/* Whether some row of the fit table agrees with p. */
+static int any_fit_agrees(struct ctx *c, struct file *f, double p) {
+  int cb = col(c, f, "exponent"), ce = col(c, f, "exponent_err"), y = 0;
+  for (long r = 0; r < nrows(f); r++)
+    y |= exponent_agrees(get(f, r, cb), get(f, r, ce), p);
+  return y;
+}
+
+/* ---- the rows ---- */
+
+static void m_flow_pi(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "flow_pi.dat");
+  int cl = col(c, f, "L"), cd = col(c, f, "density"), cf = col(c, f, "flow"),
+      cc = col(c, f, "censored");
+  double mx = 0, cens = 0;
+  for (long r = 0; r < nrows(f); r++) {
+    double x = fabs(get(f, r, cf) - (1 - get(f, r, cd)));
+    if (x > mx)
+      mx = x;
+    cens += get(f, r, cc);
+  }
+  sb_printf(m, "%ld densities, ", nrows(f));
+  ring_sizes(m, f, cl);
+  sb_printf(m, ": largest deviation of rho<v> from 1 - rho: %.2g; %.0f censored runs", mx,
+            whole(cens));
+  sb_printf(v, "%s", agrees(mx < EXACT_TOL && cens == 0));
+}
+
+/* How the magnitude of the fitted exponents changes over the rows (the groups, by L). */
+static const char *trend(struct ctx *c, struct file *f) {
+  int cb = col(c, f, "exponent"), up = 0, down = 0;
+  double last = 0;
+  for (long r = 0; r < nrows(f); r++) {
+    double a = fabs(get(f, r, cb));
+    if (r > 0 && a <= last)
+      up = 1;
+    if (r > 0 && a >= last)
+      down = 1;
+    last = a;
+  }
+  if (nrows(f) < 2)
+    return "one group only";
+  if (!up)
+    return "its magnitude grows with L";
+  if (!down)
+    return "its magnitude falls with L";
+  return "it does not change steadily with L";
+}
+
+static void m_tau_t_inf(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *ft = tab(c, "fig03_fit_t.dat"), *fl = tab(c, "fig03L.dat");
+  int cb = col(c, ft, "exponent"), ce = col(c, ft, "exponent_err");
+  int cd = col(c, fl, "density"), ct = col(c, fl, "tau_t"), cl = col(c, fl, "L");
+  long last = nrows(ft) - 1;
+  int ok = exponent_agrees(get(ft, last, cb), get(ft, last, ce), -1);
+  sb_printf(m, "fitted exponent (rho ≤ 0.2): ");
+  fit_rows(c, ft, "L", m);
+  sb_printf(v, "%s: %s%s; at rho = 0.01, tau_t = ", agrees(ok), trend(c, ft),
+            ok ? "" : ", and the fit at the largest L is not -1");
+  int n = 0;
+  for (long r = 0; r < nrows(fl); r++)
+    if (get(fl, r, cd) == 0.01)
+      sb_printf(v, "%s%.1f (L = %.0f)", n++ ? ", " : "", get(fl, r, ct), whole(get(fl, r, cl)));
+  if (!n)
+    sb_printf(v, "no row");
+}
+
+static void m_tau_d_inf(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *fd = tab(c, "fig03_fit_d.dat"), *fdh = tab(c, "fig03_fit_dh.dat"),
+              *fth = tab(c, "fig03_fit_th.dat");
+  int cb = col(c, fd, "exponent"), ce = col(c, fd, "exponent_err");
+  long last = nrows(fd) - 1;
+  int ok = exponent_agrees(get(fd, last, cb), get(fd, last, ce), -1);
+  sb_printf(m, "fitted exponent (rho ≤ 0.2): ");
+  fit_rows(c, fd, "L", m);
+  sb_printf(m, ". Fitted over 0.2 ≤ rho ≤ 0.9 instead: ");
+  fit_rows(c, fdh, "L", m);
+  sb_printf(m, " (tau_t there: ");
+  fit_rows(c, fth, "L", m);
+  sb_printf(m, ")");
+  int any = any_fit_agrees(c, fd, -1) | any_fit_agrees(c, fdh, -1);
+  sb_printf(v, "%s: %s", agrees(ok),
+            !any ? "no range of densities or sizes measured gives -1"
+            : ok ? "the fit at the largest L is -1 within its error"
+                 : "the fit at the largest L is not -1, though another fit of the two does");
+}
+
+static void m_cluster_li(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "flow_li.dat");
+  int cl = col(c, f, "L"), cn = col(c, f, "cars"), cf = col(c, f, "flow"),
+      cc = col(c, f, "censored"), cy = col(c, f, "cycles");
+  double mx = 0, bad = 0;
+  for (long r = 0; r < nrows(f); r++) {
+    double L = get(f, r, cl), N = get(f, r, cn);
+    double x = fabs(get(f, r, cf) - N * (L - N) / L);
+    if (x > mx)
+      mx = x;
+    bad += get(f, r, cc) + get(f, r, cy);
+  }
+  sb_printf(m, "%ld densities, ", nrows(f));
+  ring_sizes(m, f, cl);
+  sb_printf(m,
+            ": largest deviation of j from N(L-N)/L: %.2g (every car at speed L-N); %.0f runs "
+            "not settled (the tests also check the single cluster on 500 random rings)",
+            mx, whole(bad));
+  sb_printf(v, "%s", agrees(mx < EXACT_TOL && bad == 0));
+}
+
+static void m_tau_t_li(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "fig04.dat");
+  int cl = col(c, f, "L"), cn = col(c, f, "cars"), ct = col(c, f, "tau_t");
+  long n = nrows(f);
+  double *Ls = malloc((size_t)(n + 1) * sizeof *Ls), *lo = malloc((size_t)(n + 1) * sizeof *lo),
+         *hi = malloc((size_t)(n + 1) * sizeof *hi);
+  if (!Ls || !lo || !hi) {
+    m->oom = 1;
+    free(Ls);
+    free(lo);
+    free(hi);
+    return;
+  }
+  int k = 0; /* the sizes, in the order they first appear */
+  for (long r = 0; r < n; r++) {
+    double L = get(f, r, cl), N = get(f, r, cn);
+    double q = get(f, r, ct) / ((L - N) - L / (N + 1));
+    int i = 0;
+    while (i < k && Ls[i] != L)
+      i++;
+    if (i == k) {
+      Ls[k++] = L;
+      lo[i] = hi[i] = q;
+    }
+    if (q < lo[i])
+      lo[i] = q;
+    if (q > hi[i])
+      hi[i] = q;
+  }
+  int noconv = 0;
+  double last = 0;
+  sb_printf(m, "ratio tau_t / ((L-N) - L/(N+1)) over all densities, ");
+  for (int i = 0; i < k; i++) {
+    sb_printf(m, "%sL = %.0f: %.3f–%.3f", i ? "; " : "", whole(Ls[i]), lo[i], hi[i]);
+    double mid = fabs((lo[i] + hi[i]) / 2 - 1);
+    if (i > 0 && mid > last)
+      noconv = 1;
+    last = mid;
+  }
+  int prop = k > 0 && hi[k - 1] - lo[k - 1] <= RATIO_PCT / 100.0 * lo[k - 1];
+  if (!prop)
+    sb_printf(v, "differs: the ratio varies by more than %g%% at the largest L", (double)RATIO_PCT);
+  else
+    sb_printf(v, "agrees: proportional at the largest L (within %g%%)%s", (double)RATIO_PCT,
+              noconv ? "" : ", with a constant that tends to 1 as L grows");
+  free(Ls);
+  free(lo);
+  free(hi);
+}
+
+static void m_tau_d_li(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "fig04.dat");
+  int cn = col(c, f, "cars"), cd = col(c, f, "tau_d"), ce = col(c, f, "tau_d_err");
+  double mz = 0, m0 = 0;
+  long n = 0, n0 = 0;
+  for (long r = 0; r < nrows(f); r++) {
+    double dev = fabs(get(f, r, cd) - (3 - 1 / get(f, r, cn))), e = get(f, r, ce);
+    if (e > 0) {
+      n++;
+      if (dev / e > mz)
+        mz = dev / e;
+    } else if (e == 0) {
+      n0++;
+      if (dev > m0)
+        m0 = dev;
+    }
+  }
+  sb_printf(m,
+            "%ld grid points: largest deviation %.2f standard errors (%ld points without "
+            "spread, largest deviation %.3g). Per run, tau_d is 2 when the leading car (car 0) "
+            "is hit and 3 otherwise (tests/check_steady.c, 500 rings), which is what gives "
+            "3 - 1/N; the paper's '1 for the leading car' would give 3 - 2/N",
+            n + n0, mz, n0, m0);
+  sb_printf(v, "%s; the text's value 1 differs",
+            mz <= TAUD_NSE ? "agrees with the formula" : "differs");
+}
+
+static void m_peak(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "fig06.dat");
+  int cl = col(c, f, "L"), ct = col(c, f, "tau_t"), cd = col(c, f, "density");
+  long n = nrows(f);
+  double *Ls = malloc((size_t)(n + 1) * sizeof *Ls), *mx = malloc((size_t)(n + 1) * sizeof *mx),
+         *at = malloc((size_t)(n + 1) * sizeof *at);
+  if (!Ls || !mx || !at) {
+    m->oom = 1;
+    free(Ls);
+    free(mx);
+    free(at);
+    return;
+  }
+  int k = 0, ok = 1;
+  for (long r = 0; r < n; r++) {
+    double L = get(f, r, cl), t = get(f, r, ct);
+    int i = 0;
+    while (i < k && Ls[i] != L)
+      i++;
+    if (i == k || t > mx[i]) {
+      mx[i] = t;
+      at[i] = get(f, r, cd);
+    }
+    if (i == k)
+      Ls[k++] = L;
+  }
+  sb_printf(m, "density of the largest tau_t: ");
+  for (int i = 0; i < k; i++) {
+    sb_printf(m, "%sL = %.0f: %.4f", i ? "; " : "", whole(Ls[i]), at[i]);
+    if (!(fabs(at[i] - 1.0 / 6) <= PEAK_TOL))
+      ok = 0;
+  }
+  sb_printf(v, "%s", agrees(ok));
+  free(Ls);
+  free(mx);
+  free(at);
+}
+
+static void m_fss_t(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *ff = tab(c, "fss_fit_t.dat"), *f = tab(c, "fss.dat");
+  int cb = col(c, ff, "exponent"), ce = col(c, ff, "exponent_err"), cx = col(c, ff, "xmin");
+  int cl = col(c, f, "L"), ct = col(c, f, "tau_t"), cte = col(c, f, "tau_t_err");
+  double b = get(ff, 0, cb), e = get(ff, 0, ce);
+  long last = nrows(f) - 1;
+  double L = get(f, last, cl), t = get(f, last, ct);
+  sb_printf(m, "exponent %.4f ± %.4f (fit for L ≥ %.10g); tau_t(L = %.0f) = %.1f ± %.1f = %.4f L",
+            b, e, get(ff, 0, cx), whole(L), t, get(f, last, cte), t / L);
+  sb_printf(v, "%s", agrees(exponent_agrees(b, e, 1)));
+}
+
+static void m_fss_d(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *ff = tab(c, "fss_fit_d.dat"), *f = tab(c, "fss.dat");
+  int cb = col(c, ff, "exponent"), ce = col(c, ff, "exponent_err");
+  int cd = col(c, f, "tau_d"), cn = col(c, f, "cars"), cs = col(c, f, "tau_d_sd");
+  double b = get(ff, 0, cb), e = get(ff, 0, ce);
+  long k = 0;
+  for (long r = 0; r < nrows(f); r++)
+    k += get(f, r, cd) == get(f, r, cn) && get(f, r, cs) == 0;
+  sb_printf(m, "exponent %.4f ± %.4f; tau_d = N = L/6 exactly in every sample for %ld of %ld sizes",
+            b, e, k, nrows(f));
+  sb_printf(v, "%s", agrees(exponent_agrees(b, e, 1)));
+}
+
+static void m_flow_p5(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "flow_p5.dat");
+  int cl = col(c, f, "L"), cf = col(c, f, "flow"), cp = col(c, f, "flow_paper"),
+      cd = col(c, f, "density");
+  double mx = 0, jm = 0, at = NAN;
+  for (long r = 0; r < nrows(f); r++) {
+    double j = get(f, r, cf), x = fabs(j - get(f, r, cp));
+    if (x > mx)
+      mx = x;
+    if (j > jm) {
+      jm = j;
+      at = get(f, r, cd);
+    }
+  }
+  sb_printf(m, "%ld densities, ", nrows(f));
+  ring_sizes(m, f, cl);
+  sb_printf(m,
+            ": largest deviation of j from min(5 rho, 1 - rho): %.2g; largest flow %.4f at "
+            "rho = %.4f",
+            mx, jm, at);
+  sb_printf(v, "%s", agrees(mx < EXACT_TOL));
+}
+
+static void m_left5(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "left5_fit.dat");
+  int cg = col(c, f, "group"), cb = col(c, f, "exponent"), ce = col(c, f, "exponent_err"),
+      cx = col(c, f, "xmin"), cX = col(c, f, "xmax");
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (long r = 0; r < nrows(f); r++) {
+    lo = fmin(lo, get(f, r, cx));
+    hi = fmax(hi, get(f, r, cX));
+  }
+  sb_printf(m, "exponent of tau_t against L (L = %.10g–%.10g): ", lo, hi);
+  int bad = 0;
+  for (long r = 0; r < nrows(f); r++) {
+    double b = get(f, r, cb), e = get(f, r, ce);
+    sb_printf(m, "%srho = %.10g: %.3f ± %.3f", r ? "; " : "", get(f, r, cg), b, e);
+    bad |= !exponent_agrees(b, e, 0);
+  }
+  sb_printf(v, "%s", agrees(!bad));
+}
+
+static void m_right(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *fp = tab(c, "flow_p5.dat"), *fr = tab(c, "flow_r5.dat");
+  int pd = col(c, fp, "density"), pf = col(c, fp, "flow");
+  int rl = col(c, fr, "L"), rd = col(c, fr, "density"), rf = col(c, fr, "flow"),
+      rs = col(c, fr, "samples"), rc = col(c, fr, "censored"), ry = col(c, fr, "cycles");
+  double mx = 0, cyc = 0, cens = 0, runs = 0;
+  for (long r = 0; r < nrows(fr); r++) {
+    double d = get(fr, r, rd);
+    long p = 0;
+    while (p < nrows(fp) && get(fp, p, pd) != d)
+      p++;
+    if (fp && p == nrows(fp)) {
+      fail(c, JAM_EINVAL, "%s: no row with density %.10g (a density of %s)", fp->path, d, fr->path);
+      return;
+    }
+    double x = fabs(get(fr, r, rf) - get(fp, p, pf));
+    if (x > mx)
+      mx = x;
+    cyc += get(fr, r, ry);
+    cens += get(fr, r, rc);
+    runs += get(fr, r, rs);
+  }
+  sb_printf(m,
+            "largest difference of the flows (right minus parallel) %.3g over %ld densities "
+            "(L = %.0f); of %.0f right-circular runs %.0f end in a cycle, %.0f in a steady "
+            "state (free flow at low density), %.0f censored",
+            mx, nrows(fr), whole(get(fr, nrows(fr) - 1, rl)), whole(runs), whole(cyc),
+            whole(runs - cyc - cens), whole(cens));
+  if (mx <= FLOW_TOL)
+    sb_printf(v, "agrees for the flow (within %g)", FLOW_TOL);
+  else
+    sb_printf(v, "differs: the flows differ by more than %g", FLOW_TOL);
+  if (cyc > 0)
+    sb_printf(v, "; but the right circular runs that end in a cycle never reach a steady state "
+                 "(as seen from the update demon; period N-1 for v_max = inf, "
+                 "tests/check_steady.c)");
+}
+
+static void m_outflow(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "fig07_m.dat");
+  int cm = col(c, f, "headway_mean"), cn = col(c, f, "headway_min"), cx = col(c, f, "headway_max"),
+      cp = col(c, f, "point_flow");
+  const char *point = param(c, f, "point");
+  double lo = get(f, 0, cn), hi = get(f, 0, cx);
+  sb_printf(m,
+            "headway of the cars leaving the jam, at cell %s: mean %.4g, min %.0f, max %.0f "
+            "(cells); flow there %.3g per step over the window (every car at v = 5 in the "
+            "diagram)",
+            point, get(f, 0, cm), whole(lo), whole(hi), get(f, 0, cp));
+  sb_printf(v, "%s", agrees(lo == HEADWAY && hi == HEADWAY));
+}
+
+static void m_plain(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "open_variants.dat");
+  int ci = col(c, f, "inject"), cf = col(c, f, "forced"), cj = col(c, f, "exit_flow"),
+      cd = col(c, f, "bulk_density");
+  double none = rule_code(c, f, "forced", "none");
+  int n = 0, hi = 0;
+  sb_printf(
+      m, "without forced acceleration, from %s random dense starts each: ", param(c, f, "samples"));
+  for (long r = 0; r < nrows(f); r++) {
+    if (get(f, r, cf) != none)
+      continue;
+    double j = get(f, r, cj);
+    sb_printf(m, "%s%s: j = %.3f, rho = %.3f", n++ ? "; " : "",
+              rule_name(c, f, "inject", get(f, r, ci)), j, get(f, r, cd));
+    hi |= j > PLAIN_MAX;
+  }
+  if (!n && f)
+    fail(c, JAM_EINVAL, "%s: no row with forced = none", f->path);
+  sb_printf(v, "%s", agrees(!hi));
+}
+
+static void m_forced(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "open_variants.dat");
+  int ci = col(c, f, "inject"), cf = col(c, f, "forced"), cj = col(c, f, "exit_flow"),
+      cd = col(c, f, "bulk_density"), cc = col(c, f, "critical");
+  double after = rule_code(c, f, "inject", "after"), cell0 = rule_code(c, f, "forced", "cell0");
+  int n = 0;
+  long obvious = -1;
+  sb_printf(m, "rule pairs that give exit flow 5/6, density 1/6 and headway 6 from every random "
+               "start: ");
+  for (long r = 0; r < nrows(f); r++) {
+    if (get(f, r, ci) == after && get(f, r, cf) == cell0)
+      obvious = r;
+    if (get(f, r, cc) != 1)
+      continue;
+    sb_printf(m, "%s%s + %s (j = %.4f, rho = %.4f)", n++ ? "; " : "",
+              rule_name(c, f, "inject", get(f, r, ci)), rule_name(c, f, "forced", get(f, r, cf)),
+              get(f, r, cj), get(f, r, cd));
+  }
+  if (obvious < 0 && f)
+    fail(c, JAM_EINVAL, "%s: no row with inject = after and forced = cell0", f->path);
+  sb_printf(m,
+            "%s. With the obvious rules (inject at cell 0 after the motion with v = 5, forced "
+            "acceleration of the car in cell 0) the flow is %.4f",
+            n ? "" : "none", get(f, obvious, cj));
+  sb_printf(v, "%s",
+            n ? "agrees under one reading of the rules only (see the variant table)"
+              : "differs: none of the rules tried restores it");
+}
+
+static void m_waves(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "fig09_m.dat");
+  int cw = col(c, f, "wave_speed"), cg = col(c, f, "gap_speed");
+  double w = get(f, 0, cw), g = get(f, 0, cg);
+  sb_printf(m,
+            "slow-down wave %.3g cells/step, gap %.3g cells/step (least-squares slopes of their "
+            "positions)",
+            w, g);
+  sb_printf(v, "%s", agrees(w < 0 && g > 0));
+}
+
+/* Rows 17, 18: the fits of one platoon table. */
+static void platoon_fits(struct ctx *c, struct sb *m, struct sb *v, const char *name,
+                         const char *note) {
+  struct file *f = tab(c, name);
+  struct fitline mle, ls;
+  char xmin[32], p[32];
+  fit(c, f, "mle", &mle);
+  fit(c, f, "ls_n_tau", &ls);
+  fit_word(c, f, "mle", mle.text, "xmin ", xmin, sizeof xmin);
+  fit_word(c, f, "mle", mle.text, "p-value ", p, sizeof p);
+  const char *R = param(c, f, "replicas"), *T0 = param(c, f, "transient"),
+             *T = param(c, f, "steps");
+  sb_printf(m,
+            "maximum likelihood alpha = %.3f ± %.3f (xmin %s, KS p-value %s); least squares of "
+            "n(tau) over 3..3000: %.2f ± %.2f; %s replicas × (%s + %s) steps",
+            mle.v[0], mle.v[1], xmin, p, ls.v[0], ls.v[1], R, T0, T);
+  sb_printf(v, "%s%s", agrees(fabs(mle.v[0] - MLE_PAPER) <= MLE_TOL + MLE_NSE * mle.v[1]), note);
+}
+
+static void m_fig12_190(struct ctx *c, struct sb *m, struct sb *v) {
+  platoon_fits(c, m, v, "fig12_190.dat",
+               " (the KS p-value is the power-law test: below 0.1 the law is rejected at these "
+               "statistics)");
+}
+
+static void m_fig12_1900(struct ctx *c, struct sb *m, struct sb *v) {
+  platoon_fits(c, m, v, "fig12_1900.dat", "");
+}
+
+static void m_axis(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "fig12_1900.dat");
+  struct fitline cnt, mle;
+  fit(c, f, "ls_count", &cnt);
+  fit(c, f, "mle", &mle);
+  double s = -cnt.v[0], e = cnt.v[1];
+  int as_n = fabs(s - (1 - MLE_PAPER)) <= READ_NSE * e + MLE_TOL; /* 2.2 is the exponent of n */
+  int as_tn = fabs(s + MLE_PAPER) <= READ_NSE * e + MLE_TOL;      /* 2.2 is the slope of tau n */
+  int far = fabs(mle.v[0] - (1 + MLE_PAPER)) > NEAR_32;
+  sb_printf(m, "the count per logarithmic bin has slope %.2f ± %.2f (N = 1900), i.e. 1 - alpha", s,
+            e);
+  if (as_n)
+    sb_printf(m,
+              ": the paper's 2.2 matches the slope of n(tau) itself, not of the plotted "
+              "tau n(tau) (which would mean n(tau) ∝ tau^-3.2%s)",
+              far ? ", far from every fit here" : "");
+  if (as_n)
+    sb_printf(v, "the 2.2 is the exponent of n(tau)%s",
+              far ? "" : " (but the MLE is also near 3.2)");
+  else if (as_tn)
+    sb_printf(v, "the 2.2 is the slope of the plotted tau n(tau)");
+  else
+    sb_printf(v, "neither reading of the 2.2 fits");
+}
+
+static void m_chaos(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "chaos.dat");
+  struct fitline op, mp, gp, ol, ml, gl;
+  fit(c, f, "onset_precision", &op);
+  fit(c, f, "macro_precision", &mp);
+  fit(c, f, "growth_precision", &gp);
+  fit(c, f, "onset_length", &ol);
+  fit(c, f, "macro_length", &ml);
+  fit(c, f, "growth_length", &gl);
+  double L = param_num(c, f, "length"), dL = param_num(c, f, "delta_length");
+  double tp = mp.v[0] - op.v[0], tl = ml.v[0] - ol.v[0];
+  sb_printf(m,
+            "float vs double: first differ at step %.0f, exceed 0.1 at step %.0f (%.0f steps "
+            "later), log growth %.3f per step; L = %g vs %g: first differ at step %.0f (the "
+            "first wrap), exceed 0.1 at step %.0f (%.0f steps later), log growth %.3f per step",
+            whole(op.v[0]), whole(mp.v[0]), whole(tp), gp.v[0], L, L + dL, whole(ol.v[0]),
+            whole(ml.v[0]), whole(tl), gl.v[0]);
+  double rt = tp > tl ? tp / tl : tl / tp,
+         rg = gp.v[0] > gl.v[0] ? gp.v[0] / gl.v[0] : gl.v[0] / gp.v[0];
+  if (rt <= FACTOR)
+    sb_printf(v,
+              "agrees in the time from the first difference to a macroscopic one (within a "
+              "factor %g)",
+              FACTOR);
+  else
+    sb_printf(v,
+              "differs: the times from the first difference to a macroscopic one differ by "
+              "more than a factor %g",
+              FACTOR);
+  sb_printf(v, "%s",
+            rg <= FACTOR ? ", and in the exponential rates"
+                         : "; the exponential rates differ (float round-off enters at "
+                           "every step, the L difference once)");
+}
+
+static void m_robust(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "robust.dat");
+  int cp = col(c, f, "parameter"), cv = col(c, f, "value"), ca = col(c, f, "mle_alpha"),
+      ce = col(c, f, "mle_err");
+  const char *N = param(c, f, "cars");
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  int off = 0, nslow = 0;
+  struct sb slow = {0};
+  for (long r = 0; r < nrows(f); r++) {
+    double x = get(f, r, cv), a = get(f, r, ca);
+    if (strcmp(word(f, get(f, r, cp)), "v-lead") == 0 && x < SLOW_LEAD) {
+      sb_printf(&slow, "%sv_lead = %.10g: %.2f ± %.2f", nslow++ ? "; " : "", x, a, get(f, r, ce));
+      off |= a > EXP_HI || a < EXP_LO;
+    } else {
+      lo = fmin(lo, a);
+      hi = fmax(hi, a);
+    }
+  }
+  int abg = lo >= EXP_LO && hi <= EXP_HI;
+  sb_printf(m,
+            "maximum-likelihood exponent %.2f–%.2f over the alpha, beta and gamma ranges "
+            "(N = %s, one parameter changed at a time)",
+            lo, hi, N);
+  if (nslow)
+    sb_printf(m, "; but %s", sb_str(&slow));
+  m->oom |= slow.oom;
+  free(slow.s);
+  double elo = EXP_LO, ehi = EXP_HI;
+  if (!abg)
+    sb_printf(v, "differs: over the alpha, beta and gamma ranges the exponent leaves %g–%g", elo,
+              ehi);
+  else if (off)
+    sb_printf(v,
+              "agrees for alpha, beta, gamma (a power law with exponent in %g–%g); differs for "
+              "the slower leaders listed (an exponent outside %g–%g, or at the fit's bound 8: "
+              "no power law)",
+              elo, ehi, elo, ehi);
+  else
+    sb_printf(v, "agrees (every exponent in %g–%g)", elo, ehi);
+}
+
+/* "10^5" for a power of ten from 1000 on, else the number as written. */
+static void steps_text(struct sb *m, const char *s) {
+  double x = atof(s);
+  double k = round(log10(x));
+  if (x >= 1000 && fabs(pow(10, k) - x) < 0.5)
+    sb_printf(m, "10^%.0f", k);
+  else
+    sb_printf(m, "%s", s);
+}
+
+/* One closed ring: whether it settled. Returns 1 if it did not. */
+static int closed_ring(struct ctx *c, struct sb *m, const char *name, const char *sep) {
+  struct file *f = tab(c, name);
+  struct fitline s;
+  fit(c, f, "settled_at", &s);
+  int cs = col(c, f, "spread");
+  const char *L = param(c, f, "length");
+  if (s.v[0] >= 0)
+    sb_printf(m, "%sL = %s: every speed within 1e-9 of the others from step %s on", sep, L,
+              s.tok[0]);
+  else
+    sb_printf(m, "%sL = %s: not settled, speed spread %.3g at the end", sep, L,
+              get(f, nrows(f) - 1, cs));
+  return !(s.v[0] >= 0);
+}
+
+static void m_closed(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "closed_1024.dat");
+  const char *N = param(c, f, "cars"), *steps = param(c, f, "steps");
+  double eps = param_num(c, f, "perturb");
+  sb_printf(m, "closed ring of %s cars, evenly spaced at rest and shifted by up to ±%g, ", N,
+            eps / 2);
+  steps_text(m, steps);
+  sb_printf(m, " steps: ");
+  int n = closed_ring(c, m, "closed_1024.dat", "");
+  n += closed_ring(c, m, "closed_400.dat", "; ");
+  sb_printf(v, "%s",
+            n == 0   ? "agrees"
+            : n == 2 ? "differs: neither ring settles"
+                     : "agrees only for one of the two rings");
+}
+
+/* clang-format off */
+/* The 22 claims, in the report's order. */
+#define EXPONENT_RULE "within " STR(EXP_NSE) " standard errors or " STR(EXP_ABS) " of "
+static const struct claim claims[] = {
+    {1, "parallel, v_max = inf: steady mean speed <v> = (L-N)/N",
+     "agrees when at every density flow is within " STR(EXACT_TOL)
+     " of 1 - density and no run is censored",
+     "flow", "flow_pi.dat", {{"flow_pi.dat", "L density flow censored", NULL}}, m_flow_pi},
+    {2, "parallel, v_max = inf: tau_t ~ rho^-1 for L → ∞",
+     "agrees when the exponent of the last fit (the largest L) is " EXPONENT_RULE
+     "-1; the comment says how the exponent changes over the fits, in the table's order",
+     "fig03", "fig03L.dat",
+     {{"fig03_fit_t.dat", "group exponent exponent_err", NULL},
+      {"fig03L.dat", "L density tau_t", NULL}},
+     m_tau_t_inf},
+    {3, "parallel, v_max = inf: tau_d ~ rho^-1",
+     "agrees when the exponent of the last fit of fig03_fit_d.dat is " EXPONENT_RULE
+     "-1; the comment says whether any fit of fig03_fit_d.dat or fig03_fit_dh.dat is",
+     "fig03", "fig03L.dat, fig03.dat",
+     {{"fig03_fit_d.dat", "group exponent exponent_err", NULL},
+      {"fig03_fit_dh.dat", "group exponent exponent_err", NULL},
+      {"fig03_fit_th.dat", "group exponent exponent_err", NULL}},
+     m_tau_d_inf},
+    {4, "left circular, v_max = inf: one cluster of all cars moving at L-N",
+     "agrees when at every density flow is within " STR(EXACT_TOL)
+     " of N(L-N)/L (N = cars) and no run is censored or ends in a cycle",
+     "fig02, flow", "flow_li.dat", {{"flow_li.dat", "L cars flow censored cycles", NULL}},
+     m_cluster_li},
+    {5, "left circular, v_max = inf: tau_t ∝ (L-N) - L/(N+1)",
+     "agrees when, at the largest L, the largest ratio tau_t / ((L-N) - L/(N+1)) exceeds the "
+     "smallest by at most " STR(RATIO_PCT) "% of it; the comment says whether the ratio's "
+     "mid-range nears 1 as L grows",
+     "fig04", "fig04.dat", {{"fig04.dat", "L cars tau_t", NULL}}, m_tau_t_li},
+    {6, "left circular, v_max = inf: <tau_d> = 3 - 1/N (tau_d = 1 if the leading car is hit, "
+        "else 3)",
+     "agrees with the formula when every grid point with tau_d_err > 0 is within " STR(TAUD_NSE)
+     " standard errors of 3 - 1/N; points without spread are shown, not judged",
+     "fig04", "fig04.dat", {{"fig04.dat", "cars tau_d tau_d_err", NULL}}, m_tau_d_li},
+    {7, "parallel, v_max = 5: tau_t peaks at rho_c = 1/6",
+     "agrees when, for every L, the density of the largest tau_t is within " STR(PEAK_TOL)
+     " of 1/6",
+     "fig06", "fig06.dat", {{"fig06.dat", "L density tau_t", NULL}}, m_peak},
+    {8, "parallel, v_max = 5: tau_t(rho_c) ∝ L",
+     "agrees when the fitted exponent is " EXPONENT_RULE "1", "fss", "fss.dat",
+     {{"fss_fit_t.dat", "exponent exponent_err xmin", NULL},
+      {"fss.dat", "L tau_t tau_t_err", NULL}},
+     m_fss_t},
+    {9, "parallel, v_max = 5: tau_d(rho_c) ∝ L",
+     "agrees when the fitted exponent is " EXPONENT_RULE
+     "1; the count of sizes with tau_d = N in every sample is shown, not judged",
+     "fss", "fss.dat",
+     {{"fss_fit_d.dat", "exponent exponent_err", NULL}, {"fss.dat", "cars tau_d tau_d_sd", NULL}},
+     m_fss_d},
+    {10, "parallel, v_max = 5: j = min(5 rho, 1 - rho), maximum at rho_c",
+     "agrees when at every density flow is within " STR(EXACT_TOL)
+     " of flow_paper (= min(5 rho, 1 - rho)); the largest flow is shown",
+     "flow", "flow_p5.dat", {{"flow_p5.dat", "L density flow flow_paper", NULL}}, m_flow_p5},
+    {11, "left circular, v_max = 5: tau_t independent of L (L → ∞)",
+     "agrees when the exponent at every density is " EXPONENT_RULE "0", "left5", "left5.dat",
+     {{"left5_fit.dat", "group exponent exponent_err xmin xmax", NULL}}, m_left5},
+    {12, "right circular ≈ parallel for large systems",
+     "agrees for the flow when at every density of flow_r5.dat its flow is within " STR(FLOW_TOL)
+     " of flow_p5.dat's (rows matched by density); the runs ending in a cycle are a comment",
+     "flow", "flow_r5.dat",
+     {{"flow_p5.dat", "density flow", NULL},
+      {"flow_r5.dat", "L density flow samples censored cycles", NULL}},
+     m_right},
+    {13, "outflow from a dense jam: v = 5 at spacing 6 (flow 5/6, the critical state)",
+     "agrees when headway_min = headway_max = " STR(HEADWAY) " cells", "fig07", "fig07_m.dat",
+     {{"fig07_m.dat", "headway_mean headway_min headway_max point_flow", "param:point"}},
+     m_outflow},
+    {14, "the plain open boundary gives lower density and flow than the jam outflow",
+     "agrees when every rule pair without forced acceleration (forced = none) has exit_flow ≤ "
+     STR(PLAIN_MAX) " (the jam outflow is 5/6)",
+     "fig08", "open_variants.dat",
+     {{"open_variants.dat", "inject forced exit_flow bulk_density", "rules param:samples"}},
+     m_plain},
+    {15, "forced acceleration of the first car restores the critical state (Fig. 9)",
+     "agrees (under one reading) when some rule pair has critical = 1, the table's own test "
+     "(every sample at exit flow 5/6 and density 1/6 to 1e-3, headway mode 6); otherwise differs",
+     "fig09", "open_variants.dat",
+     {{"open_variants.dat", "inject forced exit_flow bulk_density critical", "rules"}},
+     m_forced},
+    {16, "in the critical state a disturbance travels at constant speed to the left boundary, the "
+         "gap it leaves at constant speed to the right",
+     "agrees when wave_speed < 0 and gap_speed > 0 (the signs only)", "fig09", "fig09_m.dat",
+     {{"fig09_m.dat", "wave_speed gap_speed", NULL}}, m_waves},
+    {17, "continuous platoon, N = 190: n(tau) ∝ tau^-alpha, alpha = 2.2 ± 0.1 (the paper writes "
+         "-2.2)",
+     "agrees when the maximum-likelihood alpha is within " STR(MLE_TOL) " + " STR(MLE_NSE)
+     " standard errors of " STR(MLE_PAPER) "; the KS p-value and the least-squares fit are "
+     "shown, not judged",
+     "fig12", "fig12_190.dat",
+     {{"fig12_190.dat", NULL, "fit:mle fit:ls_n_tau param:replicas param:transient param:steps"}},
+     m_fig12_190},
+    {18, "continuous platoon, N = 1900: the same law",
+     "as row 17: the maximum-likelihood alpha within " STR(MLE_TOL) " + " STR(MLE_NSE)
+     " standard errors of " STR(MLE_PAPER),
+     "fig12", "fig12_1900.dat",
+     {{"fig12_1900.dat", NULL, "fit:mle fit:ls_n_tau param:replicas param:transient param:steps"}},
+     m_fig12_1900},
+    {19, "Fig. 12's y axis is ∝ tau n(tau) (logarithmic bins)",
+     "the slope s of the count per logarithmic bin decides: within " STR(READ_NSE)
+     " standard errors + " STR(MLE_TOL) " of 1 - " STR(MLE_PAPER) ", the 2.2 is the exponent "
+     "of n(tau); else within as much of -" STR(MLE_PAPER) ", the slope of tau n(tau); else "
+     "neither. The MLE is near 3.2 within " STR(NEAR_32),
+     "fig12", "fig12_1900.dat", {{"fig12_1900.dat", NULL, "fit:ls_count fit:mle"}}, m_axis},
+    {20, "float and double runs (and runs of slightly different L) diverge at the same speed: "
+         "chaos, not round-off",
+     "agrees when the steps from the first difference to one above 0.1 of the two comparisons "
+     "are within a factor " STR(FACTOR) " of each other; the growth rates are compared with the "
+     "same factor",
+     "chaos", "chaos.dat",
+     {{"chaos.dat", NULL,
+       "fit:onset_precision fit:macro_precision fit:growth_precision fit:onset_length "
+       "fit:macro_length fit:growth_length param:length param:delta_length"}},
+     m_chaos},
+    {21, "the behaviour is the same for 0.1 ≤ alpha ≤ 0.6, 2 ≤ beta ≤ 5, 0.08 ≤ gamma ≤ 0.12, "
+         "4.5 ≤ v_lead ≤ 4.99999",
+     "agrees when every maximum-likelihood exponent except those of leaders slower than "
+     STR(SLOW_LEAD) " lies in " STR(EXP_LO) "–" STR(EXP_HI) "; the slower leaders are judged "
+     "apart (outside " STR(EXP_LO) "–" STR(EXP_HI) ": differs for them)",
+     "robust", "robust.dat",
+     {{"robust.dat", "parameter value mle_alpha mle_err", "param:cars"}}, m_robust},
+    {22, "closed systems without a slow car settle to an 'imitate your leader' state",
+     "agrees when both rings settle (settled_at ≥ 0: every speed within 1e-9 of the others "
+     "from then on), agrees only for one when one does, differs when neither does",
+     "-", "closed_1024.dat, closed_400.dat",
+     {{"closed_1024.dat", "spread", "fit:settled_at param:length param:cars param:steps "
+                                    "param:perturb"},
+      {"closed_400.dat", "spread", "fit:settled_at param:length"}},
+     m_closed},
+};
+#define NCLAIMS (sizeof claims / sizeof claims[0])
+
+/* The sections without a verdict, with what they read. */
+static const struct claim sec_header = {
+    0, "the header", "the version of the tables and the scale", "", "",
+    {{"fig03.dat", NULL, "version"}, {"fig03.gp", NULL, "scale"}}, NULL};
+static const struct claim sec_variants = {
+    0, "the open-road variant table", "every rule pair of open --variants", "", "",
+    {{"open_variants.dat", "inject forced exit_flow exit_flow_sd bulk_density headway_mode critical",
+      "rules param:samples param:length param:steps param:measure_from"}},
+    NULL};
+static const struct claim sec_fig01 = {
+    0, "Fig. 1", "the text diagram", "", "", {{"fig01.txt", NULL, "text"}}, NULL};
+
+/* The tables whose command lines the report lists. */
+static const char *const command_tables[] = {
+    "fig03", "fig03L", "fig04", "fig06", "fss", "left5", "flow_p5", "flow_r5", "flow_l5",
+    "flow_pi", "flow_li", "fig07", "fig08", "fig09", "open_variants", "fig12_190", "fig12_1900",
+    "chaos", "robust", "closed_1024", "closed_400"};
+
+/* The verdict thresholds, for the header: every one the rows use. */
+static const char *const thresholds[] = {
+    "an exponent (rows 2, 3, 8, 9, 11) *agrees* when it is within " STR(EXP_NSE)
+    " standard errors or " STR(EXP_ABS) " of the paper's value",
+    "an exact law (rows 1, 4, 10) *agrees* when every measured point matches it to "
+    STR(EXACT_TOL) " (rows 1 and 4: and no run is censored or unsettled)",
+    "row 5: the ratio varies by at most " STR(RATIO_PCT) "% at the largest L",
+    "row 6: every point with a spread within " STR(TAUD_NSE)
+    " standard errors (not 3) of 3 - 1/N; points without spread are not judged",
+    "row 7: the peak within " STR(PEAK_TOL) " of 1/6 at every L",
+    "row 12: the flows within " STR(FLOW_TOL) " of each other at every density",
+    "row 13: every headway exactly " STR(HEADWAY) " cells",
+    "row 14: every exit flow without forced acceleration at most " STR(PLAIN_MAX),
+    "row 15: the table's own critical test (exit flow 5/6 and density 1/6 to 1e-3, headway 6)",
+    "row 16: the signs of the two speeds",
+    "rows 17, 18: the maximum-likelihood exponent within " STR(MLE_TOL) " + " STR(MLE_NSE)
+    " standard errors of " STR(MLE_PAPER) " (the KS p-value is not judged)",
+    "row 19: the slope within " STR(READ_NSE) " standard errors + " STR(MLE_TOL)
+    " of a reading's value; the MLE is near 3.2 within " STR(NEAR_32),
+    "row 20: times, and rates, within a factor " STR(FACTOR) " of each other",
+    "row 21: every exponent in " STR(EXP_LO) "–" STR(EXP_HI) ", leaders slower than v_lead = "
+    STR(SLOW_LEAD) " judged apart",
+    "row 22: a ring settles when its speeds stay within 1e-9 of each other (the table's "
+    "settled_at)"};
+
+/* clang-format on */
+
+/* The last component of a path (basename without changing it). */
+static void base_name(struct sb *m, const char *path) {
+  size_t n = strlen(path);
+  while (n > 1 && path[n - 1] == '/')
+    n--;
+  size_t b = n;
+  while (b > 0 && path[b - 1] != '/')
+    b--;
+  if (b == n && n > 0) /* "/" */
+    b = n - 1;
+  sb_printf(m, "%.*s", (int)(n - b), path + b);
+}
+
+static void write_header(struct ctx *c, FILE *out) {
+  c->cl = &sec_header;
+  c->nused = 0;
+  struct file *d = load(c, "fig03.dat"), *g = load(c, "fig03.gp");
+  const char *version = NULL, *scale = NULL;
+  if (d && declared(c, "fig03.dat", 1, "version"))
+    for (int i = 0; i < d->nhdr && !version; i++) {
+      const char *s = d->hdr[i];
+      if (strncmp(s, "# jamlab ", 9) == 0 && s[9] && strspn(s + 9, "0123456789.") == strlen(s + 9))
+        version = s + 2;
+    }
+  if (d && !version)
+    fail(c, JAM_EINVAL, "%s: no '# jamlab VERSION' line", d->path);
+  if (g && declared(c, "fig03.gp", 1, "scale") && !(scale = header_line(g, "# scale: ")))
+    fail(c, JAM_EINVAL, "%s: no '# scale:' line", g->path);
+  check_all_read(c);
+  if (c->status != JAM_OK)
+    return;
+  struct sb dir = {0};
+  base_name(&dir, c->dir);
+  fprintf(out,
+          "# jamlab reproduction report\n\n"
+          "Generated by `jamlab report` from the tables in `%s/`, made by %s at the\n"
+          "**%s scale**; every measured value here is read from them, columns by name.\n"
+          "`jamlab figure NAME --scale %s` remakes the tables of one figure. Each row names\n"
+          "the table it comes from; the full command that made a table is in its header and\n"
+          "repeated under the table. The claims table after the verdicts gives the rule of\n"
+          "every verdict and the tables, columns and header lines it reads.\n\n"
+          "Verdict thresholds, all of them:\n\n",
+          sb_str(&dir), version, scale, scale);
+  for (size_t i = 0; i < sizeof thresholds / sizeof thresholds[0]; i++)
+    fprintf(out, "- %s;\n", thresholds[i]);
+  fprintf(out, "\nOtherwise the row says how it differs.\n\n"
+               "| # | claim (paper) | jamlab measured | verdict | figure | table |\n"
+               "|---|---|---|---|---|---|\n");
+  if (dir.oom)
+    fail(c, JAM_ENOMEM, "out of memory");
+  free(dir.s);
+}
+
+/* The reads of a row, for the claims table. */
+static void write_reads(FILE *out, const struct claim *cl) {
+  for (int i = 0; i < NREADS && cl->reads[i].table; i++) {
+    const struct read *r = &cl->reads[i];
+    fprintf(out, "%s`%s`", i ? "; " : "", r->table);
+    const char *sep = ": ";
+    for (int h = 0; h < 2; h++)
+      for (const char *p = h ? r->header : r->columns; p && *p;) {
+        p += strspn(p, " ");
+        int n = (int)strcspn(p, " ");
+        if (!n)
+          break;
+        if (!h)
+          fprintf(out, "%s`%.*s`", sep, n, p);
+        else if (strncmp(p, "param:", 6) == 0)
+          fprintf(out, "%s`# param %.*s`", sep, n - 6, p + 6);
+        else if (strncmp(p, "fit:", 4) == 0)
+          fprintf(out, "%s`# fit %.*s`", sep, n - 4, p + 4);
+        else if (strncmp(p, "rules", 5) == 0)
+          fprintf(out, "%s`# inject K = NAME`, `# forced K = NAME`", sep);
+        else if (strncmp(p, "version", 7) == 0)
+          fprintf(out, "%s`# jamlab VERSION`", sep);
+        else if (strncmp(p, "scale", 5) == 0)
+          fprintf(out, "%s`# scale:`", sep);
+        else
+          fprintf(out, "%sthe whole text", sep);
+        sep = ", ";
+        p += n;
+      }
+  }
+}
+
+static void write_claims_table(FILE *out) {
+  fprintf(out, "\n## How each verdict is made\n\n"
+               "Every column is found by its name in the table's `# columns:` line, every\n"
+               "parameter in its `# param NAME = VALUE` line.\n\n"
+               "| # | rule for the verdict | tables and the columns read |\n"
+               "|---|---|---|\n");
+  for (size_t i = 0; i < NCLAIMS; i++) {
+    fprintf(out, "| %d | %s | ", claims[i].num, claims[i].rule);
+    write_reads(out, &claims[i]);
+    fprintf(out, " |\n");
+  }
+  const struct claim *secs[] = {&sec_header, &sec_variants, &sec_fig01};
+  for (size_t i = 0; i < sizeof secs / sizeof secs[0]; i++) {
+    fprintf(out, "| - | no verdict: %s (%s) | ", secs[i]->claim, secs[i]->rule);
+    write_reads(out, secs[i]);
+    fprintf(out, " |\n");
+  }
+  fprintf(out, "| - | no verdict: the commands | the `# command:` line of every table listed "
+               "there |\n");
+}
+
+static void write_variants(struct ctx *c, FILE *out) {
+  c->cl = &sec_variants;
+  c->nused = 0;
+  struct file *f = tab(c, "open_variants.dat");
+  int ci = col(c, f, "inject"), cf = col(c, f, "forced"), cj = col(c, f, "exit_flow"),
+      cs = col(c, f, "exit_flow_sd"), cd = col(c, f, "bulk_density"),
+      ch = col(c, f, "headway_mode"), cc = col(c, f, "critical");
+  const char *samples = param(c, f, "samples"), *length = param(c, f, "length"),
+             *steps = param(c, f, "steps");
+  double from = param_num(c, f, "measure_from"), nsteps = atof(steps);
+  struct sb rows = {0}, when = {0};
+  if (2 * from == nsteps)
+    sb_printf(&when, "the second half measured");
+  else
+    sb_printf(&when, "measured from step %.10g", from);
+  for (long r = 0; r < nrows(f); r++)
+    sb_printf(&rows, "| %s | %s | %.4f | %.4f | %.4f | %.0f | %s |\n",
+              rule_name(c, f, "inject", get(f, r, ci)), rule_name(c, f, "forced", get(f, r, cf)),
+              get(f, r, cj), get(f, r, cs), get(f, r, cd), whole(get(f, r, ch)),
+              get(f, r, cc) != 0 ? "yes" : "no");
+  check_all_read(c);
+  if (rows.oom || when.oom)
+    fail(c, JAM_ENOMEM, "out of memory");
+  if (c->status == JAM_OK)
+    fprintf(out,
+            "\n## Open-road boundary rules\n\n"
+            "The paper does not define its boundary rules; `jamlab open --variants` runs\n"
+            "every pair of an injection rule and a forced-acceleration rule from %s random\n"
+            "dense starts on %s cells (%s steps, %s).\n"
+            "Injection: *after*: after the motion a car with v = vmax into cell 0 if it is\n"
+            "empty; *before*: the same before the speed update; *gap*: after the motion,\n"
+            "into cell 0 with v = min(vmax, gap); *outside*: a car always waits at cell -1\n"
+            "with v = vmax and enters by the ordinary rule; *reservoir*: the same at rest.\n"
+            "Forced acceleration (v = min(vmax, gap) at once): *cell0*: the car in cell 0;\n"
+            "*leftmost*: the leftmost car on the road; *entry*: the waiting car.\n\n"
+            "| inject | forced | exit flow | sd | density (middle half) | headway mode | "
+            "critical |\n"
+            "|---|---|---|---|---|---|---|\n%s",
+            samples, length, steps, sb_str(&when), sb_str(&rows));
+  free(rows.s);
+  free(when.s);
+}
+
+static void write_commands(struct ctx *c, FILE *out) {
+  c->cl = NULL;
+  fprintf(out, "\n## Commands\n\nEach table was made by the command in its header:\n\n");
+  for (size_t i = 0; i < sizeof command_tables / sizeof command_tables[0]; i++) {
+    char name[64];
+    snprintf(name, sizeof name, "%s.dat", command_tables[i]);
+    struct file *f = load(c, name);
+    const char *cmd = header_line(f, "# command: ");
+    if (f && !cmd)
+      fail(c, JAM_EINVAL, "%s: no '# command:' line", f->path);
+    if (c->status != JAM_OK)
+      return;
+    fprintf(out, "- `%s`: `%s`\n", name, cmd);
+  }
+}
+
+static void write_fig01(struct ctx *c, FILE *out) {
+  c->cl = &sec_fig01;
+  c->nused = 0;
+  struct file *f = load(c, "fig01.txt");
+  if (!f || !declared(c, "fig01.txt", 1, "text"))
+    return;
+  check_all_read(c);
+  struct sb dir = {0};
+  base_name(&dir, c->dir);
+  size_t n = f->len;
+  while (n > 0 && f->text[n - 1] == '\n') /* as the shell's $(cat FILE) */
+    n--;
+  fprintf(out,
+          "\n## Fig. 1 as jamlab draws it\n\n"
+          "`%s/fig01.txt` (parallel update, rho = 0.27, v_max = L = 70; `#` lines mark\n"
+          "the steady state and the disturbance):\n\n```\n%.*s\n```\n",
+          sb_str(&dir), (int)n, f->text);
+  if (dir.oom)
+    fail(c, JAM_ENOMEM, "out of memory");
+  free(dir.s);
+}
+
+int jam_report_write(FILE *out, const char *datadir, char *err, size_t errsize) {
+  struct ctx *c = calloc(1, sizeof *c);
+  err[0] = '\0';
+  if (!c) {
+    snprintf(err, errsize, "out of memory");
+    return JAM_ENOMEM;
+  }
+  c->dir = datadir;
+  c->err = err;
+  c->errsize = errsize;
+  struct stat st;
+  if (stat(datadir, &st) != 0)
+    fail(c, errno == ENOENT ? JAM_EINVAL : JAM_EIO, "%s: %s", datadir,
+         errno == ENOENT ? "no such directory" : strerror(errno));
+  else if (!S_ISDIR(st.st_mode))
+    fail(c, JAM_EINVAL, "%s: not a directory", datadir);
+  write_header(c, out);
+  for (size_t i = 0; i < NCLAIMS && c->status == JAM_OK; i++) {
+    struct sb m = {0}, v = {0};
+    c->cl = &claims[i];
+    c->nused = 0;
+    claims[i].measure(c, &m, &v);
+    check_all_read(c);
+    if (m.oom || v.oom)
+      fail(c, JAM_ENOMEM, "out of memory");
+    if (c->status == JAM_OK)
+      fprintf(out, "| %d | %s | %s | %s | %s | %s |\n", claims[i].num, claims[i].claim, sb_str(&m),
+              sb_str(&v), claims[i].figure, claims[i].tables);
+    free(m.s);
+    free(v.s);
+  }
+  if (c->status == JAM_OK)
+    write_claims_table(out);
+  if (c->status == JAM_OK)
+    write_variants(c, out);
+  if (c->status == JAM_OK)
+    write_commands(c, out);
+  if (c->status == JAM_OK)
+    write_fig01(c, out);
+  if (c->status == JAM_OK && (fflush(out) != 0 || ferror(out)))
+    fail(c, JAM_EIO, "write error: %s", strerror(errno));
+  int status = c->status;
+  for (int i = 0; i < c->nfiles; i++) {
+    struct file *f = &c->files[i];
+    free(f->name);
+    free(f->path);
+    free(f->text);
+    free(f->lines);
+    free(f->hdr);
+    jam_table_free(f->t);
+    for (int k = 0; k < f->nwords; k++)
+      free(f->words[k]);
+    free(f->words);
+  }
+  free(c);
+  return status;
+}

@@ -1,0 +1,26 @@
+/* jam_report.h -- the reproduction report: the paper's claims checked against a data directory. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_REPORT_H
+#define JAM_REPORT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* jam_report_write: write the reproduction report (Markdown) of the tables
+   that `jamlab figure all` wrote into the directory datadir to out: the
+   claims with what was measured and a verdict, the claims table (the rule of
+   each verdict and the tables, columns and header lines it reads, columns
+   always by name), the open-road variant table, the command behind each
+   table and Fig. 1 as text. Prints nothing else anywhere.
+
+   Returns JAM_OK, or on the first problem: JAM_EINVAL (a table missing or
+   not a jamlab table, a column, parameter or header line missing or
+   malformed), JAM_EIO (a file cannot be read, or writing to out failed;
+   errno kept), JAM_ENOMEM, or JAM_EINVARIANT (the claims table does not
+   list something a row reads: a bug). On failure err holds a one-line
+   message "<file>: no column 'NAME'" and the like (NUL-terminated,
+   truncated to errsize bytes; errsize >= 1), and out may hold part of the
+   report: the caller discards it. The caller owns out. */
+int jam_report_write(FILE *out, const char *datadir, char *err, size_t errsize);
+
+#endif
