@@ -41,8 +41,10 @@ installcheck-local:
 	  (cd installcheck-fig && $(GNUPLOT) fig01.gp && test -s fig01.png && test -s fig01.pdf); fi; \
 	"$$bin" figure all --scale smoke --outdir installcheck-fig/smoke; \
 	test `ls installcheck-fig/smoke/*.gp | wc -l` -eq $(words $(ALL_FIGS)); \
+	"$$bin" report installcheck-fig/smoke -o installcheck-fig/REPORT.md; \
+	grep -q '^| 22 | ' installcheck-fig/REPORT.md; \
 	rm -rf installcheck-fig; \
-	echo "installcheck: the installed jamlab made fig01 and every smoke figure"
+	echo "installcheck: the installed jamlab made fig01, every smoke figure and their report"
 
 # The gnuplot scripts: installed, and embedded in the program (src/local.mk).
 PLOT_GP_FILES = plots/common.gp plots/render.gp plots/spacetime.gp \

@@ -38,12 +38,12 @@ for c in $("$j" --help | sed -n '/^Commands:/,/^$/p' | sed 1d | awk 'NF { print 
 done
 cat <<EOF2
 .SH FILES
-The gnuplot scripts of the figures, and the generators of the report and
-the gallery, are installed in the package data directory (for example
+The gnuplot scripts of the figures, and the generator of the gallery, are
+installed in the package data directory (for example
 /usr/local/share/jamlab). The program carries the same scripts: \fBjamlab
 figure\fR writes a standalone script beside each figure's data and needs no
 installed file.
 .SH "SEE ALSO"
 The README and the reproduction report (figures/REPORT.md, made by
-\fBmake figures\fR in the source tree).
+\fBmake figures\fR with \fBjamlab report\fR in the build tree).
 EOF2

@@ -16,7 +16,7 @@ FIG_GP_OUT = $(ALL_FIGS:%=$(FIG_D)/%.gp)
 FIG_DATA_STAMPS = $(ALL_FIGS:%=$(FIG_D)/%.stamp)
 FIG_DATA_DEPS = src/libjam.a $(filter-out src/jamlab-jam_gpscript.$(OBJEXT),$(jamlab_OBJECTS))
 FIG_IMAGE_FILES = $(ALL_FIGS:%=$(FIG_F)/%.png) $(ALL_FIGS:%=$(FIG_F)/%.pdf)
-dist_pkgdata_DATA = $(PLOT_GP_FILES) plots/report.sh plots/gallery.sh
+dist_pkgdata_DATA = $(PLOT_GP_FILES) plots/gallery.sh
 
 .PHONY: figures figures-data jam-force
 figures-data: $(FIG_DATA_STAMPS)
@@ -50,10 +50,11 @@ $(FIG_F)/%.png: $(FIG_D)/%.gp
 	@$(GNUPLOT_CHECK)
 	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && cd $(FIG_D) && $(GNUPLOT) -e "outbase='../figures/$*'" $*.gp
 
-# The reproduction report, generated from the tables and fits.
-$(FIG_F)/REPORT.md: $(srcdir)/plots/report.sh $(FIG_DATA_STAMPS) $(FIG_GP_OUT)
-	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && \
-	  $(SHELL) $(srcdir)/plots/report.sh $(FIG_D) > $@-t && mv -f $@-t $@
+# The reproduction report: `jamlab report` reads the tables and fits (columns
+# by name) and the scale from the figure scripts; on any missing table, column
+# or parameter it fails and writes no REPORT.md.
+$(FIG_F)/REPORT.md: $(FIG_DATA_STAMPS) $(FIG_GP_OUT) jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && $(JAMLAB_RUN) report $(FIG_D) -o $@
 
 # The gallery: every image with its caption and the commands behind it.
 $(FIG_F)/index.html: $(srcdir)/plots/gallery.sh $(FIG_IMAGE_FILES)
