@@ -40,8 +40,10 @@ installcheck-local:
 	  (cd installcheck-fig && $(GNUPLOT) fig01.gp && test -s fig01.png && test -s fig01.pdf); fi; \
 	"$$bin" figure all --scale smoke --outdir installcheck-fig/smoke; \
 	test `ls installcheck-fig/smoke/*.gp | wc -l` -eq $(words $(ALL_FIGS)); \
+	"$$bin" report installcheck-fig/smoke -o installcheck-fig/REPORT.md; \
+	grep -q '^| 22 | ' installcheck-fig/REPORT.md; \
 	rm -rf installcheck-fig; \
-	echo "installcheck: the installed jamlab made fig01 and every smoke figure"; \
+	echo "installcheck: the installed jamlab made fig01, every smoke figure and their report"; \
 	pcdir="$(DESTDIR)$(libdir)/pkgconfig"; \
 	flags=`PKG_CONFIG_PATH="$$pcdir" $(PKG_CONFIG) --define-variable=prefix="$(DESTDIR)$(prefix)" \
 	  --cflags --libs jamlab`; \

@@ -14,6 +14,7 @@ const struct jam_cmd *const jam_cmd_table[] = {
     &jam_cmd_platoon,
     &jam_cmd_fit,
     &jam_cmd_figure,
+    &jam_cmd_report,
     &jam_cmd_bench,
     NULL,
 };

@@ -20,6 +20,7 @@ extern const struct jam_cmd jam_cmd_platoon;
 extern const struct jam_cmd jam_cmd_bench;
 extern const struct jam_cmd jam_cmd_fit;
 extern const struct jam_cmd jam_cmd_figure;
+extern const struct jam_cmd jam_cmd_report;
 
 /* jam_cmd_table: every command of the program, in --help order, ending
    with NULL (jam_cmd.c). */
