@@ -26,7 +26,7 @@ static mode_t umask_value(void) {
   return m;
 }
 
-int jam_dat_open(jam_dat **out, const char *path) {
+jam_status jam_dat_open(jam_dat **out, const char *path) {
   *out = NULL;
   jam_dat *d = calloc(1, sizeof *d);
   if (!d)
@@ -73,7 +73,7 @@ int jam_dat_open(jam_dat **out, const char *path) {
   return JAM_OK;
 }
 
-int jam_dat_use_stream(jam_dat **out, FILE *f) {
+jam_status jam_dat_use_stream(jam_dat **out, FILE *f) {
   *out = NULL;
   jam_dat *d = calloc(1, sizeof *d);
   if (!d)
@@ -119,7 +119,7 @@ void jam_dat_columns(jam_dat *d, const char *names) {
   jam_dat_printf(d, "# columns: %s\n", names);
 }
 
-int jam_dat_finish(jam_dat *d) {
+jam_status jam_dat_finish(jam_dat *d) {
   if (!d->f)
     return d->err ? JAM_EIO : JAM_OK;
   if (fflush(d->f) != 0 || ferror(d->f))
@@ -131,7 +131,7 @@ int jam_dat_finish(jam_dat *d) {
   return d->err ? JAM_EIO : JAM_OK;
 }
 
-int jam_dat_close(jam_dat *d) {
+jam_status jam_dat_close(jam_dat *d) {
   jam_dat_finish(d);
   if (!d->err && d->tmp && rename(d->tmp, d->path) != 0)
     note_error(d);

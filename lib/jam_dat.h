@@ -23,12 +23,12 @@ typedef struct jam_dat jam_dat;
 /* jam_dat_open: start writing `path`. Stores the writer in *out. Returns
    JAM_OK, JAM_EIO (errno set: directory missing, not writable, ...) or
    JAM_ENOMEM. */
-int jam_dat_open(jam_dat **out, const char *path);
+jam_status jam_dat_open(jam_dat **out, const char *path);
 
 /* jam_dat_use_stream: write to an already open stream f (e.g. stdout)
    instead of a file; jam_dat_close then flushes f but does not close it.
    Returns JAM_OK or JAM_ENOMEM. */
-int jam_dat_use_stream(jam_dat **out, FILE *f);
+jam_status jam_dat_use_stream(jam_dat **out, FILE *f);
 
 /* jam_dat_stream: the stdio stream to write rows to (owned by d). */
 FILE *jam_dat_stream(jam_dat *d);
@@ -56,13 +56,13 @@ void jam_dat_columns(jam_dat *d, const char *names);
    it, so that a caller with several outputs can rename all of them or
    none. No writes may follow. Returns JAM_OK, or JAM_EIO (errno set) for
    any write, flush or close error; d stays to be closed or discarded. */
-int jam_dat_finish(jam_dat *d);
+jam_status jam_dat_finish(jam_dat *d);
 
 /* jam_dat_close: flush and close (jam_dat_finish, if not done yet); for a regular file, rename the temporary
    file into place. On any write, flush or close error the temporary file is
    removed, the destination is left as it was, errno tells why and JAM_EIO is
    returned. Frees d in every case. */
-int jam_dat_close(jam_dat *d);
+jam_status jam_dat_close(jam_dat *d);
 
 /* jam_dat_discard: abandon the file (remove the temporary file) and free d;
    NULL is a no-op. Used when a run fails after the file was opened. */

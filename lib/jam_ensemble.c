@@ -21,14 +21,14 @@ int jam_ensemble_threads(int requested) {
 #endif
 }
 
-int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+jam_status jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
                      void *results, size_t result_size,
                      jam_ensemble_progress progress, void *progress_arg) {
   return jam_ensemble_run_stoppable(n, threads, fn, ctx, results, result_size, progress,
                                     progress_arg, NULL);
 }
 
-int jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
                                void *results, size_t result_size,
                                jam_ensemble_progress progress, void *progress_arg,
                                const volatile sig_atomic_t *stop) {

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -31,14 +32,14 @@ int jam_ensemble_threads(int requested);
    Samples are handed out dynamically, one parallel region for the whole
    run, never one per time step. progress may be NULL. Returns JAM_OK, or the
    status of the lowest-numbered sample that failed (the others still run). */
-int jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+jam_status jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
                      void *results, size_t result_size,
                      jam_ensemble_progress progress, void *progress_arg);
 
 /* jam_ensemble_run_stoppable: jam_ensemble_run that starts no further
    sample once *stop is non-zero (set from a signal handler); returns
    JAM_ECANCELED then. stop may be NULL. */
-int jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
+jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
                                void *results, size_t result_size,
                                jam_ensemble_progress progress, void *progress_arg,
                                const volatile sig_atomic_t *stop);

@@ -10,7 +10,7 @@ uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i) {
   return jam_rng_mix(((uint64_t)(uint32_t)L << 32) | (uint32_t)N) + (uint64_t)i;
 }
 
-int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
+jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
   jam_ring *r = NULL;
   jam_transient *det = NULL;
   *res = (jam_measure_result){JAM_STEADY_CENSORED, JAM_MEASURE_DAMAGE_SKIPPED, -1, 0, -1, NAN, 0};

@@ -10,6 +10,7 @@
 #include "jam_rule.h"
 #include "jam_steady.h"
 #include "jam_transient.h"
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -57,7 +58,7 @@ uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i);
    rule's disturbance (jam_rule_step_disturbed) and the damage run. Returns
    JAM_OK, JAM_EINVAL, JAM_ERULE (a stochastic rule, or damage asked of a
    rule without a perturbation), JAM_ECANCELED or JAM_ENOMEM. */
-int jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res);
+jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res);
 
 /* The reduction of one grid point's samples, in sample order. Means and
    errors are over the samples that reached the state in question only;

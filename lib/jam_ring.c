@@ -12,7 +12,7 @@ static int32_t *alloc_cells(int32_t n) {
   return aligned_alloc(64, bytes);
 }
 
-int jam_ring_alloc(jam_ring **out, int32_t L, int32_t N, int32_t vmax) {
+jam_status jam_ring_alloc(jam_ring **out, int32_t L, int32_t N, int32_t vmax) {
   *out = NULL;
   if (L < 1 || N < 1 || N > L || vmax < 1)
     return JAM_EINVAL;
@@ -44,7 +44,7 @@ void jam_ring_free(jam_ring *r) {
   free(r);
 }
 
-int jam_ring_copy(jam_ring *dst, const jam_ring *src) {
+jam_status jam_ring_copy(jam_ring *dst, const jam_ring *src) {
   if (dst->L != src->L || dst->N != src->N || dst->vmax != src->vmax)
     return JAM_EINVAL;
   memcpy(dst->x, src->x, (size_t)src->N * sizeof *src->x);
@@ -106,7 +106,7 @@ static int cells_in_order(int32_t L, int32_t N, const int32_t *x) {
   return lap == L;
 }
 
-int jam_ring_set(jam_ring *r, const int32_t *x, const int32_t *v) {
+jam_status jam_ring_set(jam_ring *r, const int32_t *x, const int32_t *v) {
   if (!cells_in_order(r->L, r->N, x))
     return JAM_EINVAL;
   for (int32_t i = 0; i < r->N; i++)
@@ -117,7 +117,7 @@ int jam_ring_set(jam_ring *r, const int32_t *x, const int32_t *v) {
   return JAM_OK;
 }
 
-int jam_ring_check(const jam_ring *r) {
+jam_status jam_ring_check(const jam_ring *r) {
   if (!cells_in_order(r->L, r->N, r->x))
     return JAM_EINVARIANT;
   int32_t cap = jam_ring_vcap(r);
@@ -136,7 +136,7 @@ int32_t jam_ring_clusters(const jam_ring *r) {
   return ends;
 }
 
-int jam_ring_disturb(jam_ring *r, jam_rng *rng, int32_t dv, int32_t vmin,
+jam_status jam_ring_disturb(jam_ring *r, jam_rng *rng, int32_t dv, int32_t vmin,
                      int32_t *car) {
   if (dv < 1 || dv > vmin)
     return JAM_EINVAL;

@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "jam_rng.h"
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -36,14 +37,14 @@ enum jam_ring_vinit {
    limit vmax >= 1 (or JAM_RING_VMAX_INF). The cars are placed in cells 0..N-1 at
    rest. Stores the new ring in *out (the caller frees it with jam_ring_free).
    Returns JAM_OK, JAM_EINVAL for bad sizes, or JAM_ENOMEM. */
-int jam_ring_alloc(jam_ring **out, int32_t L, int32_t N, int32_t vmax);
+jam_status jam_ring_alloc(jam_ring **out, int32_t L, int32_t N, int32_t vmax);
 
 /* jam_ring_free: release r and its arrays; NULL is a no-op. */
 void jam_ring_free(jam_ring *r);
 
 /* jam_ring_copy: copy the cars of src into dst, which must have the same L,
    N and vmax. Returns JAM_OK or JAM_EINVAL. */
-int jam_ring_copy(jam_ring *dst, const jam_ring *src);
+jam_status jam_ring_copy(jam_ring *dst, const jam_ring *src);
 
 /* jam_ring_vcap: the effective limit min(vmax, L-1): no car can see more than
    L-1 empty cells, so an unlimited ring behaves as vmax = L-1. */
@@ -58,7 +59,7 @@ void jam_ring_random(jam_ring *r, jam_rng *rng, enum jam_ring_vinit vinit);
    cells must be distinct and in ring order from car 0 (cyclically
    increasing: at most one wrap). Speeds must be >= 0. Returns JAM_OK or
    JAM_EINVAL (the ring is then unchanged). */
-int jam_ring_set(jam_ring *r, const int32_t *x, const int32_t *v);
+jam_status jam_ring_set(jam_ring *r, const int32_t *x, const int32_t *v);
 
 /* jam_ring_gap: empty cells between car i and the car ahead (N = 1: L-1). */
 int32_t jam_ring_gap(const jam_ring *r, int32_t i);
@@ -73,7 +74,7 @@ int64_t jam_ring_speed_sum(const jam_ring *r);
    and in ring order (the gaps add up to L-N), speeds in 0..vcap (true
    after any step; the paper's random start may hold faster cars).
    JAM_EINVARIANT otherwise. Costs O(N). */
-int jam_ring_check(const jam_ring *r);
+jam_status jam_ring_check(const jam_ring *r);
 
 /* jam_ring_clusters: number of clusters, i.e. maximal runs of cars with gap
    0 to the car ahead (a lone car is a cluster of one). */
@@ -83,7 +84,7 @@ int32_t jam_ring_clusters(const jam_ring *r);
    among those with v >= vmin (drawing from rng) and lowers its speed by dv
    (1 <= dv <= vmin). Stores its label in *car. Returns JAM_OK, or JAM_ENONE
    when no car is fast enough (nothing changes), or JAM_EINVAL. */
-int jam_ring_disturb(jam_ring *r, jam_rng *rng, int32_t dv, int32_t vmin,
+jam_status jam_ring_disturb(jam_ring *r, jam_rng *rng, int32_t dv, int32_t vmin,
                      int32_t *car);
 
 #ifdef __cplusplus

@@ -50,7 +50,7 @@ const jam_rule *jam_rule_find(const char *name) {
   return NULL;
 }
 
-int jam_rule_check(const jam_rule *rule) {
+jam_status jam_rule_check(const jam_rule *rule) {
   if (!rule || !rule->name || !rule->name[0] || !rule->step)
     return JAM_EINVAL;
   switch (rule->damage) {
@@ -71,7 +71,7 @@ int jam_rule_is_deterministic(const jam_rule *rule) {
 
 int jam_rule_is_pinned(const jam_rule *rule) { return (rule->flags & JAM_RULE_PINNED) != 0; }
 
-int jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car) {
+jam_status jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car) {
   if (rule->step_disturbed)
     return rule->step_disturbed(r, rng, car);
   switch (rule->damage) {

@@ -7,6 +7,7 @@
 
 #include "jam_ring.h"
 #include "jam_rng.h"
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -70,7 +71,7 @@ const jam_rule *jam_rule_find(const char *name);
 
 /* jam_rule_check: JAM_OK if rule is usable (a name, a step function, a
    consistent damage description), else JAM_EINVAL. */
-int jam_rule_check(const jam_rule *rule);
+jam_status jam_rule_check(const jam_rule *rule);
 
 /* jam_rule_is_deterministic: 1 unless the rule has JAM_RULE_STOCHASTIC. */
 int jam_rule_is_deterministic(const jam_rule *rule);
@@ -89,7 +90,7 @@ static inline void jam_rule_step(const jam_rule *rule, jam_ring *r, jam_rng *rng
    label goes to *car. Returns JAM_OK, JAM_ENONE when no car was fast enough
    (the step is then a plain step), or JAM_ERULE when the rule defines no
    perturbation (nothing changes). */
-int jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car);
+jam_status jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car);
 
 #ifdef __cplusplus
 }

@@ -36,7 +36,7 @@ static uint64_t fingerprint(const uint64_t *restrict key, int32_t N, int pinned)
   return h;
 }
 
-int jam_steady_alloc(jam_steady **out, int32_t N, const jam_rule *rule) {
+jam_status jam_steady_alloc(jam_steady **out, int32_t N, const jam_rule *rule) {
   *out = NULL;
   if (N < 1 || jam_rule_check(rule) != JAM_OK)
     return JAM_EINVAL;
@@ -74,7 +74,7 @@ void jam_steady_free(jam_steady *s) {
   free(s);
 }
 
-int jam_steady_start(jam_steady *s, const jam_ring *r) {
+jam_status jam_steady_start(jam_steady *s, const jam_ring *r) {
   if (r->N != s->N)
     return JAM_EINVAL;
   keys_of(r, s->prev);
@@ -122,7 +122,7 @@ int64_t jam_steady_period(const jam_steady *s) { return s->period; }
 
 int64_t jam_steady_time(const jam_steady *s) { return s->t; }
 
-int jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned, int *equal) {
+jam_status jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned, int *equal) {
   *equal = 0;
   if (a->N != b->N || a->L != b->L)
     return JAM_OK;
@@ -143,7 +143,7 @@ int jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned, int 
   return status;
 }
 
-int jam_steady_onset(jam_steady *s, const jam_ring *shape, int64_t p, int64_t *onset) {
+jam_status jam_steady_onset(jam_steady *s, const jam_ring *shape, int64_t p, int64_t *onset) {
   if (p < 1 || shape->N != s->N)
     return JAM_EINVAL;
   jam_ring *a = NULL, *b = NULL;

@@ -7,6 +7,7 @@
 
 #include "jam_ring.h"
 #include "jam_rule.h"
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -48,14 +49,14 @@ typedef struct jam_steady jam_steady;
    the rule says). Stores it in *out (free with jam_steady_free). Returns
    JAM_OK, JAM_EINVAL (N < 1, or a rule that fails jam_rule_check),
    JAM_ERULE (a stochastic rule) or JAM_ENOMEM. */
-int jam_steady_alloc(jam_steady **out, int32_t N, const jam_rule *rule);
+jam_status jam_steady_alloc(jam_steady **out, int32_t N, const jam_rule *rule);
 
 /* jam_steady_free: release s; NULL is a no-op. */
 void jam_steady_free(jam_steady *s);
 
 /* jam_steady_start: forget the past and record r as C(0). Returns JAM_OK,
    or JAM_EINVAL if r has another N than s. */
-int jam_steady_start(jam_steady *s, const jam_ring *r);
+jam_status jam_steady_start(jam_steady *s, const jam_ring *r);
 
 /* jam_steady_observe: record r as the next configuration C(t) and compare
    it with C(t-1) and with the Brent snapshot (Brent's cycle detection finds
@@ -76,7 +77,7 @@ int64_t jam_steady_time(const jam_steady *s);
    translations of each other in the sense above (pinned or not), else 0.
    Exact; O(N) time (a KMP search for the rotation when not pinned).
    Returns JAM_OK, or JAM_ENOMEM for its O(N) scratch (*equal is then 0). */
-int jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned, int *equal);
+jam_status jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned, int *equal);
 
 /* jam_steady_onset: after jam_steady_observe reported a cycle of period p,
    the onset: the first t with C(t+p) ~ C(t), found by replaying the rule
@@ -86,7 +87,7 @@ int jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned, int 
    observation that found the cycle. Returns JAM_OK, JAM_EINVAL (p < 1, or
    another N), JAM_ENOMEM, or JAM_EINVARIANT (no onset before that step:
    a rule that is not deterministic after all). */
-int jam_steady_onset(jam_steady *s, const jam_ring *shape, int64_t p, int64_t *onset);
+jam_status jam_steady_onset(jam_steady *s, const jam_ring *shape, int64_t p, int64_t *onset);
 
 #ifdef __cplusplus
 }

@@ -36,7 +36,7 @@ static int parse_row(const jam_table *t, char *s, double *row) {
   return *p ? JAM_EINVAL : JAM_OK;
 }
 
-int jam_table_read(FILE *f, jam_table **out, long *line) {
+jam_status jam_table_read(FILE *f, jam_table **out, long *line) {
   jam_table *t = calloc(1, sizeof *t);
   char *buf = NULL;
   size_t cap = 0, rows_cap = 0;

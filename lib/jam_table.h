@@ -4,6 +4,7 @@
 #define JAM_TABLE_H
 
 #include <stdio.h>
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -23,7 +24,7 @@ typedef struct jam_table {
    *out (free with jam_table_free). Returns JAM_OK, JAM_EINVAL (no columns
    line, a malformed row; *line gets its line number), JAM_EIO or
    JAM_ENOMEM. */
-int jam_table_read(FILE *f, jam_table **out, long *line);
+jam_status jam_table_read(FILE *f, jam_table **out, long *line);
 
 /* jam_table_column: the index of the column called name, or -1. */
 int jam_table_column(const jam_table *t, const char *name);

@@ -78,7 +78,7 @@ static void quick_fp(const jam_transient *s, const jam_ring *r, int both, uint32
   }
 }
 
-int jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *rule) {
+jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *rule) {
   *out = NULL;
   if (N < 1 || jam_rule_check(rule) != JAM_OK)
     return JAM_EINVAL;
@@ -278,7 +278,7 @@ static int finish(const jam_ring *r, jam_steady_result *res, jam_steady_result v
   return JAM_OK;
 }
 
-int jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps, jam_steady_result *res) {
+jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps, jam_steady_result *res) {
   if (s->N != r->N)
     return JAM_EINVAL;
   const size_t bytes = (size_t)s->N * sizeof *r->x;

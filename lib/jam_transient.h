@@ -9,6 +9,7 @@
 #include "jam_ring.h"
 #include "jam_rule.h"
 #include "jam_steady.h"
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -26,7 +27,7 @@ typedef struct jam_transient jam_transient;
    it in *out (free with jam_transient_free). Returns JAM_OK, JAM_EINVAL
    (N < 1, or a rule that fails jam_rule_check), JAM_ERULE (a stochastic
    rule: no steady state to detect) or JAM_ENOMEM. */
-int jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *rule);
+jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *rule);
 
 /* jam_transient_free: release s; NULL is a no-op. */
 void jam_transient_free(jam_transient *s);
@@ -51,7 +52,7 @@ void jam_transient_set_stop(jam_transient *s, const volatile sig_atomic_t *stop)
    (the cars ended out of ring order: the rule broke the contract) or
    JAM_EINVARIANT (a replay did not find what the run saw: a rule that is
    not deterministic after all). */
-int jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps, jam_steady_result *res);
+jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps, jam_steady_result *res);
 
 #ifdef __cplusplus
 }

@@ -1,11 +1,10 @@
-/* cmd_report.c -- `jamlab report`: the reproduction report (Markdown) from a directory of tables.
- */
+/* cmd_report.c -- `jamlab report`: the reproduction report (Markdown) from a directory of tables. */
 /* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
 #include <errno.h>
-#include <getopt.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +12,8 @@
 #include "jam_cli.h"
 #include "jam_cmd.h"
 #include "jam_dat.h"
+#include "jam_opt.h"
+#include "jam_out.h"
 #include "jam_report.h"
 #include "jam_status.h"
 
@@ -30,36 +31,27 @@ static void usage(void) {
          "(always by name), the open-road variant table, the command behind each table\n"
          "and Fig. 1 as text. A missing table, column or parameter is an error (exit\n"
          "status 1, nothing written), never a verdict.\n\n"
-         "  -o, --output=FILE      write the report to FILE (default: standard output)\n"
+         "  -o, --output=FILE      write the report to FILE (default: standard output;\n"
+         "                         '-' is standard output too)\n"
          "  -h, --help             show this help and exit\n"
          "  -V, --version          show the version and exit\n");
 }
 
+static const struct jam_opt options[] = {
+    {.name = "output", .short_name = 'o', .type = JAM_OPT_STRING,
+     .field = offsetof(struct opts, output), .nonempty = 1},
+    JAM_OPT_END};
+
 static int parse(int argc, char **argv, struct opts *o) {
-  static const struct option longopts[] = {{"output", required_argument, NULL, 'o'},
-                                           {"help", no_argument, NULL, 'h'},
-                                           {"version", no_argument, NULL, 'V'},
-                                           {NULL, 0, NULL, 0}};
   *o = (struct opts){0};
-  int c;
-  jam_cli_getopt_reset();
-  while ((c = getopt_long(argc, argv, ":o:hV", longopts, NULL)) != -1) {
-    switch (c) {
-    case 'o':
-      if (!*optarg) {
-        jam_cli_error(CMD, "--output: empty file name");
-        return JAM_EXIT_USAGE;
-      }
-      o->output = optarg;
-      break;
-    default: return jam_cli_other_option(CMD, c, argv, usage);
-    }
-  }
-  if (argc - optind != 1) {
-    jam_cli_error(CMD, "give exactly one data directory (got %d)", argc - optind);
+  int first, code = jam_opt_parse(CMD, argc, argv, options, o, usage, &first);
+  if (code >= 0)
+    return code;
+  if (argc - first != 1) {
+    jam_cli_error(CMD, "give exactly one data directory (got %d)", argc - first);
     return JAM_EXIT_USAGE;
   }
-  o->datadir = argv[optind];
+  o->datadir = argv[first];
   return -1;
 }
 
@@ -88,23 +80,17 @@ static int exec_report(int argc, char **argv) {
     return JAM_EXIT_FAILURE;
   }
   jam_dat *d;
-  st = o.output ? jam_dat_open(&d, o.output) : jam_dat_use_stream(&d, stdout);
-  if (st != JAM_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", o.output ? o.output : "standard output",
-                  st == JAM_ENOMEM ? "out of memory" : strerror(errno));
+  jam_out *out = jam_out_new(CMD);
+  code = out ? jam_out_open(out, o.output, &d) : JAM_EXIT_FAILURE;
+  if (code >= 0) {
     free(text);
-    return JAM_EXIT_FAILURE;
+    jam_out_abort(out);
+    return code;
   }
-  fwrite(text, 1, len, jam_dat_stream(d));
+  /* a short write sets the stream's error flag, which the commit reports */
+  (void)fwrite(text, 1, len, jam_dat_stream(d));
   free(text);
-  if (jam_dat_close(d) != JAM_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", o.output ? o.output : "standard output",
-                  strerror(errno));
-    return JAM_EXIT_FAILURE;
-  }
-  if (!o.output && jam_cli_close_stdout(CMD))
-    return JAM_EXIT_FAILURE;
-  return JAM_EXIT_OK;
+  return jam_out_commit(out);
 }
 
 const struct jam_cmd jam_cmd_report = {
