@@ -15,6 +15,14 @@ examples_ensemble_CPPFLAGS = -I$(top_builddir)/api/jamlab
 examples_cautious_LDADD = lib/libjamlab.la $(LIBS)
 examples_ensemble_LDADD = lib/libjamlab.la $(LIBS)
 
+# A Check suite that sees the staged public headers only (not lib/).
+check_PROGRAMS += tests/check_api
+TESTS += tests/check_api
+tests_check_api_SOURCES = tests/check_api.c tests/check_main.h
+tests_check_api_CPPFLAGS = -I$(top_builddir)/api/jamlab -I$(top_srcdir)/tests
+tests_check_api_CFLAGS = $(AM_CFLAGS)
+tests_check_api_LDADD = lib/libjamlab.la $(CHECK_LIBS) $(LIBS)
+
 # The public headers as `make install` lays them out (build tree only), so
 # that what includes them alone proves it needs nothing else.
 api/jamlab/jamlab.h: $(JAM_PUBLIC_H:%=$(top_srcdir)/%)
