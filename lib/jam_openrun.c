@@ -7,22 +7,40 @@
 #include "jam_stats.h"
 #include "jam_status.h"
 
-/* Least-squares slope of y against t (NaN with fewer than 3 points). */
-struct slope {
-  double n, st, sy, stt, sty;
+/* The track of a front, (t, cell) per step, for its least-squares speed. */
+struct track {
+  double *t, *x;
+  int64_t n, cap;
 };
 
-static void slope_add(struct slope *s, double t, double y) {
-  s->n++;
-  s->st += t;
-  s->sy += y;
-  s->stt += t * t;
-  s->sty += t * y;
+static int track_add(struct track *k, double t, double x) {
+  if (k->n == k->cap) {
+    int64_t cap = k->cap ? 2 * k->cap : 256;
+    double *a = realloc(k->t, (size_t)cap * sizeof *a);
+    if (!a)
+      return JAM_ENOMEM;
+    k->t = a;
+    double *b = realloc(k->x, (size_t)cap * sizeof *b);
+    if (!b)
+      return JAM_ENOMEM;
+    k->x = b;
+    k->cap = cap;
+  }
+  k->t[k->n] = t;
+  k->x[k->n++] = x;
+  return JAM_OK;
 }
 
-static double slope_value(const struct slope *s) {
-  double d = s->n * s->stt - s->st * s->st;
-  return s->n >= 3 && d > 0 ? (s->n * s->sty - s->st * s->sy) / d : NAN;
+/* The front's speed in cells/step: the least-squares slope of the cell
+   against t, NaN with fewer than 3 points. */
+static double track_speed(const struct track *k) {
+  jam_stats_linfit_result f;
+  return k->n >= 3 && jam_stats_linfit(k->t, k->x, NULL, k->n, &f) == JAM_OK ? f.slope : NAN;
+}
+
+static void track_free(struct track *k) {
+  free(k->t);
+  free(k->x);
 }
 
 int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observer observer,
@@ -50,7 +68,7 @@ int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observ
   int64_t exits = 0, passes = 0, measured = 0;
   double occupancy = 0;
   jam_stats_moments head = JAM_STATS_MOMENTS_ZERO;
-  struct slope wave = {0}, gap = {0};
+  struct track wave = {0}, gap = {0};
   const int32_t lo = sp->L / 4, hi = 3 * sp->L / 4;
   for (int64_t t = 0; t < sp->steps && st == JAM_OK; t++) {
     if ((t & 1023) == 0 && sp->stop && *sp->stop) {
@@ -90,10 +108,10 @@ int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observ
         if (i + 1 < o->n_old && o->x_old[i + 1] - o->x_old[i] - 1 > sp->vmax)
           wide = o->x_old[i];
       }
-      if (slow >= 0 && slow < sp->point)
-        slope_add(&wave, (double)t, slow);
-      if (wide >= sp->point)
-        slope_add(&gap, (double)t, wide);
+      if (slow >= 0 && slow < sp->point && st == JAM_OK)
+        st = track_add(&wave, (double)t, slow);
+      if (wide >= sp->point && st == JAM_OK)
+        st = track_add(&gap, (double)t, wide);
     }
   }
   if (st == JAM_OK) {
@@ -112,8 +130,8 @@ int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observ
           res->headway_mode = d;
       }
     if (sp->disturb_at >= 0) {
-      res->wave_speed = slope_value(&wave);
-      res->gap_speed = slope_value(&gap);
+      res->wave_speed = track_speed(&wave);
+      res->gap_speed = track_speed(&gap);
     }
     res->entered = o->entered;
     res->exited = o->exited;
@@ -124,6 +142,9 @@ int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observ
     hist = NULL;
   }
   free(hist);
+  track_free(&wave);
+  track_free(&gap);
   jam_open_free(o);
   return st;
 }
+

@@ -1,12 +1,12 @@
-/* jam_stats.c -- Welford moments with a pairwise merge; log-log least squares. */
+/* jam_stats.c -- Welford moments with a pairwise merge; least squares; power-law fits; log bins. */
 /* SPDX-License-Identifier: MIT */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "jam_rng.h"
-
 #include "jam_stats.h"
+#include "jam_status.h"
 
 void jam_stats_moments_add(jam_stats_moments *m, double x) {
   m->n++;
@@ -40,7 +40,39 @@ double jam_stats_moments_sem(const jam_stats_moments *m) {
   return m->n > 1 ? jam_stats_moments_sd(m) / sqrt((double)m->n) : NAN;
 }
 
-/* Point i of a fit: 1 with its logs and weight, 0 if it must be skipped. */
+int jam_stats_linfit(const double *x, const double *y, const double *w, int64_t n,
+                     jam_stats_linfit_result *fit) {
+  double sw = 0, mx = 0, my = 0, sxx = 0, sxy = 0, chi2 = 0;
+  *fit = (jam_stats_linfit_result){0, NAN, NAN, NAN, NAN};
+  if (n < 2)
+    return JAM_EINVAL;
+  for (int64_t i = 0; i < n; i++) {
+    double wi = w ? w[i] : 1.0;
+    sw += wi;
+    mx += wi * x[i];
+    my += wi * y[i];
+  }
+  mx /= sw;
+  my /= sw;
+  for (int64_t i = 0; i < n; i++) {
+    double wi = w ? w[i] : 1.0;
+    sxx += wi * (x[i] - mx) * (x[i] - mx);
+    sxy += wi * (x[i] - mx) * (y[i] - my);
+  }
+  if (!(sxx > 0))
+    return JAM_EINVAL;
+  double b = sxy / sxx, a = my - b * mx;
+  for (int64_t i = 0; i < n; i++) {
+    double wi = w ? w[i] : 1.0;
+    chi2 += wi * (y[i] - a - b * x[i]) * (y[i] - a - b * x[i]);
+  }
+  /* with weights: 1/sqrt(Sxx); without: scaled by the residual scatter */
+  double scale = w ? 1.0 : (n > 2 ? sqrt(chi2 / (n - 2)) : NAN);
+  *fit = (jam_stats_linfit_result){n, a, b, scale / sqrt(sxx), chi2};
+  return JAM_OK;
+}
+
+/* Point i of a power fit: 1 with its logs and weight, 0 if it must be skipped. */
 static int fit_point(const double *x, const double *y, const double *yerr, int i,
                      double *lx, double *ly, double *w) {
   if (!(x[i] > 0 && y[i] > 0 && isfinite(x[i]) && isfinite(y[i])))
@@ -61,39 +93,23 @@ static int fit_point(const double *x, const double *y, const double *yerr, int i
 
 int jam_stats_powerfit(const double *x, const double *y, const double *yerr, int n,
                        jam_stats_powerfit_result *fit) {
-  double sw = 0, mx = 0, my = 0, sxx = 0, sxy = 0, chi2 = 0, lx, ly, w;
-  int used = 0;
   *fit = (jam_stats_powerfit_result){0, NAN, NAN, NAN, NAN};
-  for (int i = 0; i < n; i++)
-    if (fit_point(x, y, yerr, i, &lx, &ly, &w)) {
-      sw += w;
-      mx += w * lx;
-      my += w * ly;
-      used++;
-    }
-  if (used < 2)
-    return -1;
-  mx /= sw;
-  my /= sw;
-  for (int i = 0; i < n; i++)
-    if (fit_point(x, y, yerr, i, &lx, &ly, &w)) {
-      sxx += w * (lx - mx) * (lx - mx);
-      sxy += w * (lx - mx) * (ly - my);
-    }
-  if (!(sxx > 0))
-    return -1;
-  double b = sxy / sxx, a = my - b * mx;
-  for (int i = 0; i < n; i++)
-    if (fit_point(x, y, yerr, i, &lx, &ly, &w))
-      chi2 += w * (ly - a - b * lx) * (ly - a - b * lx);
-  fit->n = used;
-  fit->exponent = b;
-  fit->prefactor = exp(a);
-  fit->chi2_dof = used > 2 ? chi2 / (used - 2) : NAN;
-  /* with errors: 1/sqrt(Sxx); without: scaled by the residual scatter */
-  double scale = yerr ? 1.0 : (used > 2 ? sqrt(chi2 / (used - 2)) : NAN);
-  fit->exponent_err = scale / sqrt(sxx);
-  return 0;
+  size_t size = (size_t)(n > 0 ? n : 1) * sizeof(double);
+  double *lx = malloc(size), *ly = malloc(size), *w = malloc(size);
+  int used = 0, st = JAM_ENOMEM;
+  if (lx && ly && w) {
+    for (int i = 0; i < n; i++)
+      used += fit_point(x, y, yerr, i, &lx[used], &ly[used], &w[used]);
+    jam_stats_linfit_result line;
+    st = jam_stats_linfit(lx, ly, yerr ? w : NULL, used, &line);
+    if (st == JAM_OK)
+      *fit = (jam_stats_powerfit_result){used, line.slope, line.slope_err, exp(line.intercept),
+                                         used > 2 ? line.chi2 / (used - 2) : NAN};
+  }
+  free(lx);
+  free(ly);
+  free(w);
+  return st;
 }
 
 double jam_stats_hurwitz_zeta(double s, double q) {
@@ -184,14 +200,14 @@ int jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_
     i = j;
   }
   if (fit->ntail == 0)
-    return -1;
+    return JAM_EINVAL;
   if (boot <= 0)
-    return 0;
+    return JAM_OK;
   const int64_t m = fit->ntail;
   const int64_t *tail = x + (n - m);
   int64_t *y = malloc((size_t)m * sizeof *y);
   if (!y)
-    return -1;
+    return JAM_ENOMEM;
   jam_stats_moments a = JAM_STATS_MOMENTS_ZERO;
   int64_t worse = 0;
   for (int b = 0; b < boot; b++) {
@@ -216,18 +232,20 @@ int jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_
   free(y);
   fit->alpha_err = jam_stats_moments_sd(&a);
   fit->p_value = (double)worse / boot;
-  return 0;
+  return JAM_OK;
 }
 
 int jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade) {
   memset(h, 0, sizeof *h);
+  if (per_decade < 1)
+    return JAM_EINVAL;
   int cap = (int)(per_decade * (log10((double)(max > 1 ? max : 1)) + 1)) + 2;
   h->lo = malloc((size_t)cap * sizeof *h->lo);
   h->hi = malloc((size_t)cap * sizeof *h->hi);
   h->count = calloc((size_t)cap, sizeof *h->count);
   if (!h->lo || !h->hi || !h->count) {
     jam_stats_loghist_free(h);
-    return -1;
+    return JAM_ENOMEM;
   }
   int64_t next = 1;
   for (int k = 0; next <= max && h->nbins < cap; k++) {
@@ -255,7 +273,7 @@ int jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, in
     h->count[lo]++;
     h->total++;
   }
-  return 0;
+  return JAM_OK;
 }
 
 void jam_stats_loghist_free(jam_stats_loghist *h) {

@@ -1,4 +1,4 @@
-/* jam_stats.h -- mergeable moments and weighted power-law fits. */
+/* jam_stats.h -- mergeable moments, least-squares lines and power laws, log-binned histograms. */
 /* SPDX-License-Identifier: MIT */
 #ifndef JAM_STATS_H
 #define JAM_STATS_H
@@ -34,9 +34,32 @@ double jam_stats_moments_sd(const jam_stats_moments *m);
 /* jam_stats_moments_sem: the standard error of the mean sd/sqrt(n), NaN when n < 2. */
 double jam_stats_moments_sem(const jam_stats_moments *m);
 
+/* A straight line y = intercept + slope x fitted by least squares, each
+   point weighing w[i] (a weight is 1/sigma^2 for an error sigma of y). */
+typedef struct jam_stats_linfit_result {
+  int64_t n;        /* points fitted */
+  double intercept; /* a */
+  double slope;     /* b */
+  double slope_err; /* standard error of b: 1/sqrt(Sxx) with weights; without,
+                       the residual scatter sqrt(chi2/(n-2)) / sqrt(Sxx), NaN
+                       when n <= 2 */
+  double chi2;      /* sum of w (y - a - b x)^2 */
+} jam_stats_linfit_result;
+
+/* jam_stats_linfit: fit the n points (x[i], y[i]) with weights w (NULL:
+   every weight 1), in two passes about the weighted means of x and y (so
+   large x, such as step numbers, lose no digits to cancelling sums). Every
+   value must be finite and every weight positive; the caller chooses the
+   points (x, y, w are read only and stay the caller's). Returns JAM_OK, or
+   JAM_EINVAL when n < 2 or the x values do not differ (then *fit holds
+   n = 0 and NaNs). */
+int jam_stats_linfit(const double *x, const double *y, const double *w, int64_t n,
+                     jam_stats_linfit_result *fit);
+
 /* A fit y = prefactor * x^exponent by weighted least squares of ln y on
-   ln x; each point weighs 1/s^2 with s = yerr/y, the error of ln y, taken
-   as at least 1e-12 (all weights 1 when no errors are given). */
+   ln x (jam_stats_linfit); each point weighs 1/s^2 with s = yerr/y, the
+   error of ln y, taken as at least 1e-12 (all weights 1 when no errors are
+   given). */
 typedef struct jam_stats_powerfit_result {
   int n;              /* points used (x > 0, y > 0, finite) */
   double exponent;    /* slope b */
@@ -47,8 +70,10 @@ typedef struct jam_stats_powerfit_result {
 
 /* jam_stats_powerfit: fit the n points (x[i], y[i]) with optional errors
    yerr (NULL: unweighted). Points with x <= 0, y <= 0, a non-finite value
-   or a negative or non-finite error are skipped. Returns 0, or -1 when fewer than 2 points remain or
-   the x values do not differ (fit then holds NaNs). */
+   or a negative or non-finite error are skipped. Returns JAM_OK;
+   JAM_EINVAL when fewer than 2 points remain or their x values do not
+   differ, JAM_ENOMEM (working arrays of n points): *fit then holds n = 0
+   and NaNs. */
 int jam_stats_powerfit(const double *x, const double *y, const double *yerr, int n,
                        jam_stats_powerfit_result *fit);
 
@@ -80,8 +105,10 @@ struct jam_rng;
    above them, up to xmin_max) the MLE alpha and its KS distance; keep the
    smallest distance. Then `boot` bootstrap resamples (with xmin fixed) for
    alpha_err and `boot` synthetic tails for p_value, drawing from rng. x is
-   not modified. Returns 0, or -1 if no candidate has enough points or
-   memory runs out. */
+   not modified (it stays the caller's). Returns JAM_OK; JAM_EINVAL if no
+   candidate has enough points (*fit: xmin = ntail = 0, NaNs); JAM_ENOMEM
+   (the bootstrap's m values) with the fit found but alpha_err and p_value
+   NaN. */
 int jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_max, int boot,
                     struct jam_rng *rng, jam_stats_plfit_result *fit);
 
@@ -95,12 +122,15 @@ typedef struct jam_stats_loghist {
   int64_t total;
 } jam_stats_loghist;
 
-/* jam_stats_loghist_make: bins with per_decade bins per decade covering 1..max,
-   filled with the n values x[] (values < 1 are ignored). Returns 0 or -1
-   (out of memory). Free with jam_stats_loghist_free. */
+/* jam_stats_loghist_make: bins with per_decade >= 1 bins per decade
+   covering 1..max, filled with the n values x[] (values < 1 and above the
+   last bin are ignored; total counts the others). The arrays are owned by
+   *h: free them with jam_stats_loghist_free, also after a failure (h then
+   holds none). Returns JAM_OK, JAM_EINVAL (per_decade < 1) or JAM_ENOMEM. */
 int jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade);
 
-/* jam_stats_loghist_free: release the arrays of h. */
+/* jam_stats_loghist_free: release the arrays of h and zero it (a zeroed or
+   freed h may be freed again). */
 void jam_stats_loghist_free(jam_stats_loghist *h);
 
 #ifdef __cplusplus

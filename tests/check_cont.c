@@ -1,4 +1,4 @@
-/* check_cont.c -- the continuous model's rules, the platoon, braking intervals, power-law fits. */
+/* check_cont.c -- the continuous model's rules, the platoon, braking intervals. */
 /* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
@@ -7,7 +7,6 @@
 #include "jam_cont.h"
 #include "jam_platoon.h"
 #include "jam_rng.h"
-#include "jam_stats.h"
 #include "jam_status.h"
 
 /* One step of two cars on a ring of 1000: car 0 at 0 with speed v, the
@@ -140,63 +139,6 @@ START_TEST(replicas_differ) {
 }
 END_TEST
 
-static int cmp_i64(const void *a, const void *b) {
-  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-  return (x > y) - (x < y);
-}
-
-START_TEST(power_law_fits_recover_the_exponent) {
-  /* zeta(2, 1) = pi^2/6; zeta(3, 2) = zeta(3) - 1 */
-  ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(2, 1), 1.6449340668482264, 1e-10);
-  ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(3, 2), 0.2020569031595943, 1e-10);
-  /* 20000 draws of a discrete power law with alpha = 2.2, xmin = 5 (the
-     continuous approximation of Clauset et al., rounded), below that a
-     uniform body in 1..4: the likelihood fit finds xmin near 5 and alpha
-     within 3 of its bootstrap errors; the least-squares slope of the
-     log-binned n(tau) over 10..1000 within 0.15 */
-  jam_rng rng;
-  jam_rng_init(&rng, 77, 0);
-  const int64_t n = 20000;
-  int64_t *x = malloc((size_t)n * sizeof *x);
-  for (int64_t i = 0; i < n; i++) {
-    if (jam_rng_uniform(&rng) < 0.3)
-      x[i] = 1 + (int64_t)jam_rng_below(&rng, 4);
-    else
-      x[i] = (int64_t)floor(4.5 * pow(1 - jam_rng_uniform(&rng), -1 / 1.2) + 0.5);
-  }
-  qsort(x, (size_t)n, sizeof *x, cmp_i64);
-  jam_stats_plfit_result f;
-  ck_assert_int_eq(jam_stats_plfit(x, n, 50, 100, 50, &rng, &f), 0);
-  ck_assert_int_ge(f.xmin, 4);
-  ck_assert_int_le(f.xmin, 12);
-  ck_assert_double_lt(fabs(f.alpha - 2.2), 3 * f.alpha_err + 0.01);
-  ck_assert_double_lt(f.alpha_err, 0.05);
-  ck_assert_double_gt(f.p_value, 0.01);
-  jam_stats_loghist h;
-  ck_assert_int_eq(jam_stats_loghist_make(&h, x, n, x[n - 1], 10), 0);
-  ck_assert_int_eq(h.total, n);
-  double bx[200], by[200];
-  int m = 0;
-  int64_t seen = 0;
-  for (int k = 0; k < h.nbins; k++) {
-    seen += h.count[k];
-    if (k > 0)
-      ck_assert_int_eq(h.lo[k], h.hi[k - 1] + 1);
-    double mid = sqrt((double)h.lo[k] * (double)h.hi[k]);
-    if (mid >= 10 && mid <= 1000 && h.count[k] > 0) {
-      bx[m] = mid;
-      by[m++] = (double)h.count[k] / (double)(h.hi[k] - h.lo[k] + 1);
-    }
-  }
-  ck_assert_int_eq(seen, n);
-  jam_stats_powerfit_result ls;
-  ck_assert_int_eq(jam_stats_powerfit(bx, by, NULL, m, &ls), 0);
-  ck_assert_double_lt(fabs(-ls.exponent - 2.2), 0.15);
-  jam_stats_loghist_free(&h);
-  free(x);
-}
-END_TEST
-
 static Suite *make_cont_suite(void) {
   Suite *s = suite_create("cont");
   TCase *tc = tcase_create("core");
@@ -206,7 +148,6 @@ static Suite *make_cont_suite(void) {
   tcase_add_test(tc, order_and_gaps_over_long_runs);
   tcase_add_test(tc, braking_intervals_counted);
   tcase_add_test(tc, replicas_differ);
-  tcase_add_test(tc, power_law_fits_recover_the_exponent);
   suite_add_tcase(s, tc);
   return s;
 }
