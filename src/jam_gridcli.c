@@ -1,4 +1,4 @@
-/* jam_gridcli.c -- grid options, progress display and output framing for the ensemble commands. */
+/* jam_gridcli.c -- grid options, the ensemble run and output framing for the grid commands. */
 /* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
@@ -9,12 +9,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#include <unistd.h>
 
 #include "jam_cli.h"
 #include "jam_ensemble.h"
 #include "jam_gridcli.h"
+#include "jam_progress.h"
 #include "jam_status.h"
 
 void jam_gridcli_usage(int default_samples) {
@@ -128,31 +127,6 @@ void jam_gridcli_free(struct jam_gridcli_opts *o) {
   free(o->cars);
 }
 
-static double now_seconds(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* Progress on a terminal: samples done, rate and time left, five times a second. */
-struct progress {
-  const char *cmd;
-  double start, last;
-};
-
-static void show_progress(void *arg, int64_t done, int64_t total) {
-  struct progress *p = arg;
-  double t = now_seconds();
-  if (t - p->last < 0.2 && done < total)
-    return;
-  p->last = t;
-  double rate = done / (t - p->start + 1e-9);
-  fprintf(stderr, "\rjamlab %s: %lld/%lld samples, %.3g/s, %.0f s left   ", p->cmd,
-          (long long)done, (long long)total, rate, (double)(total - done) / rate);
-  if (done == total)
-    fputc('\n', stderr);
-}
-
 /* The ensemble: task k is sample k % samples of grid point k / samples. */
 struct grid_ctx {
   const jam_measure_spec *specs;
@@ -189,10 +163,11 @@ int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damag
   for (k = 0; k < np; k++)
     specs[k].stop = stop;
   struct grid_ctx ctx = {specs, o->samples};
-  struct progress prog = {cmd, now_seconds(), 0};
+  jam_progress prog;
+  jam_ensemble_progress show = jam_progress_start(&prog, cmd, "samples", 0);
   int status = jam_ensemble_run_stoppable((int64_t)np * o->samples, o->threads, grid_task, &ctx,
-                                          res, sizeof *res,
-                                          isatty(STDERR_FILENO) ? show_progress : NULL, &prog, stop);
+                                          res, sizeof *res, show, &prog, stop);
+  jam_progress_finish(&prog);
   if (status == JAM_OK)
     for (k = 0; k < np; k++)
       jam_measure_summarize(&specs[k], res + (size_t)k * (size_t)o->samples, o->samples, &sum[k]);

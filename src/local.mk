@@ -5,6 +5,7 @@ jamlab_SOURCES = \
 	src/jamlab.c src/jam_cmd.c src/jam_cmd.h \
 	src/jam_cli.c src/jam_cli.h \
 	src/jam_gridcli.c src/jam_gridcli.h \
+	src/jam_progress.c src/jam_progress.h \
 	src/jam_gpscript.c src/jam_gpscript.h \
 	src/jam_figure.c src/jam_figure.h \
 	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
