@@ -1,6 +1,8 @@
-/* jam_platoon.c -- replicas of the platoon behind a slow leader, braking intervals (paper, sec. 6). */
+/* jam_platoon.c -- the platoon behind a slow leader: braking intervals, their histogram, the closed ring (paper, sec. 6). */
 /* SPDX-License-Identifier: MIT */
+#include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "jam_platoon.h"
 #include "jam_rng.h"
@@ -21,7 +23,7 @@ int64_t jam_platoon_brakes_observe(jam_platoon_brakes *k, int64_t t, int b) {
   return tau;
 }
 
-int jam_platoon_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result *res) {
+int jam_platoon_run_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result *res) {
   *res = (jam_platoon_result){.status = JAM_OK};
   jam_cont *c;
   int st = jam_cont_alloc(&c, s->N, s->L + (double)r * s->dL, s->prec, &s->p);
@@ -70,4 +72,173 @@ int jam_platoon_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result
   if (st == JAM_OK && !ok)
     st = JAM_EINVAL;
   return res->status = st;
+}
+
+static int replica_task(void *ctx, int64_t r, void *result) {
+  return jam_platoon_run_replica(ctx, r, result);
+}
+
+static int cmp_i64(const void *a, const void *b) {
+  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+  return (x > y) - (x < y);
+}
+
+/* Least-squares power law of the bins of h whose midpoint lies in [lo, hi]:
+   per unit tau (n_tau) when per_unit, else the count per bin. JAM_OK also
+   when too few bins are left (then *f holds NaNs). */
+static int bins_fit(const jam_stats_loghist *h, double lo, double hi, int per_unit,
+                    jam_stats_powerfit_result *f) {
+  double *x = malloc((size_t)h->nbins * sizeof *x), *y = malloc((size_t)h->nbins * sizeof *y);
+  int n = 0, st = JAM_ENOMEM;
+  *f = (jam_stats_powerfit_result){0, NAN, NAN, NAN, NAN};
+  if (x && y) {
+    for (int k = 0; k < h->nbins; k++) {
+      double mid = sqrt((double)h->lo[k] * (double)h->hi[k]);
+      if (mid < lo || mid > hi || h->count[k] == 0)
+        continue;
+      x[n] = mid;
+      y[n++] = per_unit ? (double)h->count[k] / (double)(h->hi[k] - h->lo[k] + 1)
+                        : (double)h->count[k];
+    }
+    st = jam_stats_powerfit(x, y, NULL, n, f);
+    st = st == JAM_EINVAL ? JAM_OK : st;
+  }
+  free(x);
+  free(y);
+  return st;
+}
+
+/* The fits of Fig. 12 on the n intervals of out (sorted ascending in all). */
+static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
+                         const int64_t *all, int64_t n, jam_platoon_histogram *out) {
+  int st = jam_stats_loghist_make(&out->h, all, n, n ? all[n - 1] : 1, hs->per_decade);
+  if (st == JAM_OK)
+    st = bins_fit(&out->h, hs->fit_min, hs->fit_max, 1, &out->ls);
+  if (st == JAM_OK)
+    st = bins_fit(&out->h, hs->fit_min, hs->fit_max, 0, &out->ls_count);
+  if (st == JAM_OK && n > 0) {
+    jam_rng rng;
+    jam_rng_init(&rng, spec->seed, UINT64_C(0xB007));
+    st = jam_stats_plfit(all, n, hs->min_tail, hs->xmin_max, hs->boot, &rng, &out->ml);
+    st = st == JAM_EINVAL ? JAM_OK : st; /* no tail long enough: ml holds NaNs */
+  }
+  return st;
+}
+
+int jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
+                              int threads, const volatile sig_atomic_t *stop,
+                              jam_ensemble_progress progress, void *progress_arg,
+                              jam_platoon_histogram *out) {
+  *out = (jam_platoon_histogram){.ls = {0, NAN, NAN, NAN, NAN},
+                                 .ls_count = {0, NAN, NAN, NAN, NAN},
+                                 .ml = {0, 0, NAN, NAN, NAN, NAN}};
+  if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0)
+    return JAM_EINVAL;
+  jam_platoon_result *res = calloc((size_t)hs->replicas, sizeof *res);
+  if (!res)
+    return JAM_ENOMEM;
+  jam_platoon_spec s = *spec;
+  s.stop = stop;
+  int st = jam_ensemble_run_stoppable(hs->replicas, threads, replica_task, &s, res, sizeof *res,
+                                      progress, progress_arg, stop);
+  int64_t n = 0;
+  for (int64_t k = 0; k < hs->replicas && st == JAM_OK; k++) { /* merged in replica order */
+    n += res[k].n;
+    out->brakings += res[k].brakings;
+    out->episodes += res[k].episodes;
+  }
+  if (st == JAM_OK && !(out->tau = malloc((size_t)(n + 1) * sizeof *out->tau)))
+    st = JAM_ENOMEM;
+  if (st == JAM_OK) {
+    for (int64_t k = 0; k < hs->replicas; k++) {
+      memcpy(out->tau + out->n, res[k].tau, (size_t)res[k].n * sizeof *out->tau);
+      out->n += res[k].n;
+    }
+  }
+  for (int64_t k = 0; k < hs->replicas; k++)
+    free(res[k].tau);
+  free(res);
+  if (st != JAM_OK)
+    return st;
+  int64_t *all = malloc((size_t)(n + 1) * sizeof *all);
+  if (!all)
+    return JAM_ENOMEM;
+  memcpy(all, out->tau, (size_t)n * sizeof *all);
+  qsort(all, (size_t)n, sizeof *all, cmp_i64);
+  st = histogram_fit(spec, hs, all, n, out);
+  free(all);
+  return st;
+}
+
+void jam_platoon_histogram_free(jam_platoon_histogram *h) {
+  free(h->tau);
+  jam_stats_loghist_free(&h->h);
+  memset(h, 0, sizeof *h);
+}
+
+int jam_platoon_closed_run(const jam_platoon_spec *s, int64_t every,
+                           const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
+  *out = (jam_platoon_closed){.every = every, .settled_at = -1};
+  if (every < 1 || s->steps < 0)
+    return JAM_EINVAL;
+  jam_cont *c = NULL;
+  int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
+  if (st != JAM_OK)
+    return st;
+  int64_t rows = s->steps / every + 1, k = 0, settled = -1;
+  double *v = malloc((size_t)s->N * sizeof *v), *w = calloc((size_t)s->N, sizeof *w);
+  out->spread = malloc((size_t)rows * sizeof *out->spread);
+  out->mean_speed = malloc((size_t)rows * sizeof *out->mean_speed);
+  if (!v || !w || !out->spread || !out->mean_speed) {
+    st = JAM_ENOMEM;
+    goto done;
+  }
+  jam_cont_release_leader(c);
+  for (int32_t i = 0; i < s->N; i++) /* evenly spaced, at rest */
+    v[i] = (double)i * s->L / s->N;
+  jam_cont_set(c, v, w);
+  if (s->eps > 0) {
+    jam_rng rng;
+    jam_rng_init(&rng, s->seed, 0);
+    jam_cont_perturb(c, &rng, s->eps);
+  }
+  for (int64_t t = 0; t <= s->steps; t++) {
+    if ((t & 1023) == 0 && stop && *stop) {
+      st = JAM_ECANCELED;
+      break;
+    }
+    int ok;
+    if (t > 0)
+      jam_cont_step(c, &ok); /* on a closed ring the leader meets the tail by design */
+    jam_cont_get(c, NULL, v);
+    double lo = v[0], hi = v[0], sum = 0;
+    for (int32_t i = 0; i < s->N; i++) {
+      lo = fmin(lo, v[i]);
+      hi = fmax(hi, v[i]);
+      sum += v[i];
+    }
+    if (hi - lo >= 1e-9)
+      settled = -1;
+    else if (settled < 0)
+      settled = t;
+    if (t % every == 0) {
+      out->spread[k] = hi - lo;
+      out->mean_speed[k++] = sum / s->N;
+    }
+  }
+  if (st == JAM_OK) {
+    out->rows = k;
+    out->settled_at = settled;
+  }
+done:
+  jam_cont_free(c);
+  free(v);
+  free(w);
+  return st;
+}
+
+void jam_platoon_closed_free(jam_platoon_closed *c) {
+  free(c->spread);
+  free(c->mean_speed);
+  memset(c, 0, sizeof *c);
 }

@@ -7,6 +7,8 @@
 #include <stdint.h>
 
 #include "jam_cont.h"
+#include "jam_ensemble.h"
+#include "jam_stats.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -55,9 +57,9 @@ typedef struct jam_platoon_brakes {
    without braking, with an earlier braking seen): tau >= 1; else 0. */
 int64_t jam_platoon_brakes_observe(jam_platoon_brakes *k, int64_t t, int b);
 
-/* jam_platoon_replica: run replica r of spec into *res (res->tau to be freed
-   by the caller, also on failure). Returns res->status. */
-int jam_platoon_replica(const jam_platoon_spec *spec, int64_t r, jam_platoon_result *res);
+/* jam_platoon_run_replica: run replica r of spec into *res (res->tau to be
+   freed by the caller, also on failure). Returns res->status. */
+int jam_platoon_run_replica(const jam_platoon_spec *spec, int64_t r, jam_platoon_result *res);
 
 /* jam_platoon_min_length: a ring shorter than this cannot hold the platoon
    at cruising speed (every car at v_lead, at least v_lead + alpha behind
@@ -65,6 +67,81 @@ int jam_platoon_replica(const jam_platoon_spec *spec, int64_t r, jam_platoon_res
    still watched step by step and fail with JAM_EINVAL if the leader comes
    within reach of the tail. */
 double jam_platoon_min_length(const jam_platoon_spec *spec);
+
+/* How the intervals of all replicas are binned and fitted (Fig. 12). */
+typedef struct jam_platoon_histspec {
+  int64_t replicas;        /* replicas 0..replicas-1 of the spec, >= 1 */
+  int per_decade;          /* logarithmic bins per decade (jam_stats_loghist), >= 1 */
+  double fit_min, fit_max; /* least-squares window: bins whose midpoint
+                              sqrt(lo hi) lies in [fit_min, fit_max], steps */
+  int64_t min_tail;        /* the likelihood fit's smallest tail (jam_stats_plfit) */
+  int64_t xmin_max;        /* its largest xmin, steps */
+  int boot;                /* its bootstrap resamples and synthetic tails, >= 0 */
+} jam_platoon_histspec;
+
+/* The histogram run: the merged intervals, their log bins and three fits. */
+typedef struct jam_platoon_histogram {
+  int64_t n;                   /* intervals of all replicas */
+  int64_t brakings, episodes;  /* summed over the replicas */
+  int64_t *tau;                /* the n intervals merged in replica order (replica 0's
+                                  in time order, then replica 1's, ...); owned */
+  jam_stats_loghist h;         /* the intervals in bins 1..max tau; owned */
+  jam_stats_powerfit_result ls;       /* n_tau = count / bin width against the
+                                         midpoint: n(tau) ~ tau^exponent */
+  jam_stats_powerfit_result ls_count; /* the count per bin (~ tau n(tau)) */
+  jam_stats_plfit_result ml;          /* the discrete power law, by likelihood */
+} jam_platoon_histogram;
+
+/* jam_platoon_histogram_run: Fig. 12's pipeline. Runs the replicas of spec
+   (jam_platoon_run_replica) over `threads` threads (jam_ensemble_threads),
+   stop (may be NULL; spec->stop is ignored) checked by every replica, and
+   progress (may be NULL, with progress_arg) told of the replicas done.
+   Then, on one thread: the intervals merged in replica order, sorted for
+   the log bins and the fits (so *out does not depend on the thread count):
+   least squares of the bins in the window (ls, ls_count: their status is
+   not an error, a fit without 2 usable bins holds NaNs), and, if there are
+   intervals, the discrete likelihood fit with its bootstrap drawing from
+   stream 0xB007 of spec->seed (too few intervals for a tail is no error
+   either: ml then has ntail 0 and NaNs). Fills *out, which the caller
+   releases with jam_platoon_histogram_free (also after a failure).
+   Returns JAM_OK, JAM_EINVAL (a bad argument, or a replica's platoon
+   wrapped onto itself: the ring is too short), JAM_ENOMEM or
+   JAM_ECANCELED. */
+int jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
+                              int threads, const volatile sig_atomic_t *stop,
+                              jam_ensemble_progress progress, void *progress_arg,
+                              jam_platoon_histogram *out);
+
+/* jam_platoon_histogram_free: release the arrays of h and zero it. */
+void jam_platoon_histogram_free(jam_platoon_histogram *h);
+
+/* The closed ring: the speeds' spread against time. */
+typedef struct jam_platoon_closed {
+  int64_t rows;       /* steps / every + 1 */
+  int64_t every;      /* steps between rows */
+  double *spread;     /* rows values: largest minus smallest speed after step
+                         r * every (row 0: the start); owned */
+  double *mean_speed; /* rows values: the mean speed then; owned */
+  int64_t settled_at; /* first step from which the spread stays below 1e-9
+                         to the end of the run, -1 if it does not */
+} jam_platoon_closed;
+
+/* jam_platoon_closed_run: the control experiment of the platoon: the same
+   N cars on a ring of length spec->L but with the leader released
+   (jam_cont_release_leader: no car is held), started evenly spaced (car i
+   at i L / N) at rest, the positions shifted by spec->eps (u - 1/2) from
+   stream 0 of spec->seed when eps > 0, run for spec->steps steps in
+   spec->prec. On a closed ring the leader is behind the tail by design, so
+   the wrap check of jam_cont_step does not apply. stop (may be NULL;
+   spec->stop is ignored) is checked every 1024 steps. Fills *out (release
+   with jam_platoon_closed_free, also after a failure). Returns JAM_OK,
+   JAM_EINVAL (every < 1, N < 2, L <= N or bad parameters), JAM_ENOMEM or
+   JAM_ECANCELED. */
+int jam_platoon_closed_run(const jam_platoon_spec *spec, int64_t every,
+                           const volatile sig_atomic_t *stop, jam_platoon_closed *out);
+
+/* jam_platoon_closed_free: release the arrays of c and zero it. */
+void jam_platoon_closed_free(jam_platoon_closed *c);
 
 #ifdef __cplusplus
 }

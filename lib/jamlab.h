@@ -20,5 +20,6 @@
 #include "jam_openrun.h"
 #include "jam_cont.h"
 #include "jam_platoon.h"
+#include "jam_chaos.h"
 
 #endif

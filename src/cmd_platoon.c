@@ -9,13 +9,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "jam_chaos.h"
 #include "jam_cli.h"
 #include "jam_cmd.h"
 #include "jam_dat.h"
-#include "jam_ensemble.h"
-#include "jam_gridcli.h"
 #include "jam_platoon.h"
-#include "jam_rng.h"
+#include "jam_progress.h"
 #include "jam_stats.h"
 #include "jam_status.h"
 
@@ -278,113 +277,40 @@ static int close_out(const char *path, jam_dat *d) {
   return JAM_EXIT_OK;
 }
 
-static int replica_task(void *ctx, int64_t r, void *result) {
-  return jam_platoon_replica(ctx, r, result);
+/* The binning and fits of a histogram run, from the options. */
+static jam_platoon_histspec hist_spec(const struct opts *o) {
+  return (jam_platoon_histspec){.replicas = o->replicas, .per_decade = (int)o->per_decade,
+                                .fit_min = o->fit_min, .fit_max = o->fit_max, .min_tail = 50,
+                                .xmin_max = o->xmin_max, .boot = (int)o->boot};
 }
 
-static int cmp_i64(const void *a, const void *b) {
-  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-  return (x > y) - (x < y);
-}
-
-/* Least-squares power law of the histogram over [lo, hi]: per unit tau
-   (n_tau) when per_unit, else per logarithmic bin (count). */
-static jam_stats_powerfit_result hist_fit(const jam_stats_loghist *h, double lo, double hi, int per_unit) {
-  double *x = malloc((size_t)h->nbins * sizeof *x), *y = malloc((size_t)h->nbins * sizeof *y);
-  int n = 0;
-  jam_stats_powerfit_result f = {0, NAN, NAN, NAN, NAN};
-  if (x && y) {
-    for (int k = 0; k < h->nbins; k++) {
-      double mid = sqrt((double)h->lo[k] * (double)h->hi[k]);
-      if (mid < lo || mid > hi || h->count[k] == 0)
-        continue;
-      x[n] = mid;
-      y[n++] = per_unit ? (double)h->count[k] / (double)(h->hi[k] - h->lo[k] + 1)
-                        : (double)h->count[k];
-    }
-    jam_stats_powerfit(x, y, NULL, n, &f);
-  }
-  free(x);
-  free(y);
-  return f;
-}
-
-/* One histogram run: the merged intervals, their log bins and the fits. */
-struct hist {
-  int64_t n, brakings, episodes;
-  jam_stats_loghist h;
-  jam_stats_powerfit_result ls, lsb;
-  jam_stats_plfit_result ml;
-};
-
-static void hist_free(struct hist *r) { jam_stats_loghist_free(&r->h); }
-
-/* Run the replicas of spec and fill *r; returns the exit status (0 on
-   success; the messages are printed here). */
-static int hist_compute(const struct opts *o, const jam_platoon_spec *base, struct hist *r) {
-  *r = (struct hist){.ml = {0, 0, NAN, NAN, NAN, NAN}};
-  jam_platoon_result *res = calloc((size_t)o->replicas, sizeof *res);
-  if (!res) {
-    jam_cli_error(CMD, "out of memory");
-    return JAM_EXIT_FAILURE;
-  }
-  int code = JAM_EXIT_FAILURE;
-  int64_t *all = NULL, n = 0;
-  jam_platoon_spec spec = *base;
-  spec.stop = jam_cli_catch_stop();
-  int st = jam_ensemble_run_stoppable(o->replicas, o->threads, replica_task, &spec, res,
-                                      sizeof *res, NULL, NULL, spec.stop);
-  if (st == JAM_ECANCELED || (spec.stop && *spec.stop)) {
-    code = jam_cli_stopped(CMD);
-    goto out;
-  }
-  if (st == JAM_EINVAL) {
+/* The message and exit status of a failed run of spec (status st). */
+static int run_failed(int st, const jam_platoon_spec *spec) {
+  if (st == JAM_ECANCELED)
+    return jam_cli_stopped(CMD);
+  if (st == JAM_EINVAL)
     jam_cli_error(CMD, "the platoon wrapped onto itself (the leader reached the last car): "
-                       "use a longer --length than %g", spec.L);
-    goto out;
-  }
-  if (st != JAM_OK) {
+                       "use a longer --length than %g", spec->L);
+  else
     jam_cli_error(CMD, "%s", jam_status_string(st));
-    goto out;
-  }
-  for (int64_t k = 0; k < o->replicas; k++) { /* merged in replica order */
-    n += res[k].n;
-    r->brakings += res[k].brakings;
-    r->episodes += res[k].episodes;
-  }
-  all = malloc((size_t)(n + 1) * sizeof *all);
-  if (!all) {
-    jam_cli_error(CMD, "out of memory");
-    goto out;
-  }
-  n = 0;
-  for (int64_t k = 0; k < o->replicas; k++)
-    for (int64_t j = 0; j < res[k].n; j++)
-      all[n++] = res[k].tau[j];
-  r->n = n;
-  qsort(all, (size_t)n, sizeof *all, cmp_i64);
-  if (jam_stats_loghist_make(&r->h, all, n, n ? all[n - 1] : 1, (int)o->per_decade)) {
-    jam_cli_error(CMD, "out of memory");
-    goto out;
-  }
-  r->ls = hist_fit(&r->h, o->fit_min, o->fit_max, 1);
-  r->lsb = hist_fit(&r->h, o->fit_min, o->fit_max, 0);
-  jam_rng rng;
-  jam_rng_init(&rng, spec.seed, UINT64_C(0xB007));
-  if (n > 0)
-    jam_stats_plfit(all, n, 50, o->xmin_max, (int)o->boot, &rng, &r->ml);
-  code = JAM_EXIT_OK;
-out:
-  for (int64_t k = 0; k < o->replicas; k++)
-    free(res[k].tau);
-  free(res);
-  free(all);
-  return code;
+  return JAM_EXIT_FAILURE;
+}
+
+/* One histogram run of spec into *r, with progress through prog; returns
+   the exit status (0 on success; the messages are printed here). */
+static int hist_compute(const struct opts *o, const jam_platoon_spec *spec, jam_progress *prog,
+                        jam_ensemble_progress show, jam_platoon_histogram *r) {
+  jam_platoon_histspec hs = hist_spec(o);
+  int st = jam_platoon_histogram_run(spec, &hs, o->threads, jam_cli_catch_stop(), show, prog, r);
+  jam_progress_finish(prog);
+  return st == JAM_OK ? JAM_EXIT_OK : run_failed(st, spec);
 }
 
 static int run_histogram(const struct opts *o, const char *cmdline) {
-  struct hist r;
-  int code = hist_compute(o, &o->spec, &r);
+  jam_platoon_histogram r;
+  jam_progress prog;
+  jam_ensemble_progress show = jam_progress_start(&prog, CMD, "replicas", 0);
+  int code = hist_compute(o, &o->spec, &prog, show, &r);
   jam_dat *d;
   if (code != JAM_EXIT_OK || (code = open_out(o->output, &d)) != JAM_EXIT_OK)
     goto out;
@@ -398,7 +324,7 @@ static int run_histogram(const struct opts *o, const char *cmdline) {
                  -r.ls.exponent, r.ls.exponent_err, o->fit_min, o->fit_max, r.ls.n);
   jam_dat_printf(d, "# fit ls_count %.6g %.6g (the same for the count per logarithmic bin, "
                     "which is ~ tau n(tau): its slope is 1 - a)\n",
-                 -r.lsb.exponent, r.lsb.exponent_err);
+                 -r.ls_count.exponent, r.ls_count.exponent_err);
   jam_dat_printf(d, "# fit mle %.6g %.6g (discrete power law, xmin %lld, %lld intervals >= xmin, "
                     "KS distance %.4g, p-value %.3g from %lld synthetic tails)\n",
                  r.ml.alpha, r.ml.alpha_err, (long long)r.ml.xmin, (long long)r.ml.ntail,
@@ -413,23 +339,35 @@ static int run_histogram(const struct opts *o, const char *cmdline) {
   }
   code = close_out(o->output, d);
 out:
-  hist_free(&r);
+  jam_platoon_histogram_free(&r);
   return code;
 }
 
-/* --scan: one histogram run per value, the other parameters as given. */
+/* --scan: one histogram run per value, the other parameters as given; a
+   row keeps the fits, not the intervals. */
+struct scan_row {
+  int64_t n;
+  jam_stats_powerfit_result ls;
+  jam_stats_plfit_result ml;
+};
+
 static int run_scan(const struct opts *o, const char *cmdline) {
   jam_dat *d;
   int code = JAM_EXIT_OK;
-  struct hist *rows = calloc((size_t)o->nscan, sizeof *rows);
+  struct scan_row *rows = calloc((size_t)o->nscan, sizeof *rows);
   if (!rows) {
     jam_cli_error(CMD, "out of memory");
     return JAM_EXIT_FAILURE;
   }
-  int done = 0;
-  for (; done < o->nscan && code == JAM_EXIT_OK; done++) {
-    jam_platoon_spec spec = scan_spec(o, done);
-    code = hist_compute(o, &spec, &rows[done]);
+  jam_progress prog;
+  jam_ensemble_progress show = jam_progress_start(&prog, CMD, "replicas", o->nscan * o->replicas);
+  for (int k = 0; k < o->nscan && code == JAM_EXIT_OK; k++) {
+    jam_platoon_spec spec = scan_spec(o, k);
+    jam_platoon_histogram r;
+    prog.base = k * o->replicas;
+    code = hist_compute(o, &spec, &prog, show, &r);
+    rows[k] = (struct scan_row){r.n, r.ls, r.ml};
+    jam_platoon_histogram_free(&r);
   }
   if (code == JAM_EXIT_OK && (code = open_out(o->output, &d)) == JAM_EXIT_OK) {
     params_header(d, o, cmdline);
@@ -437,7 +375,7 @@ static int run_scan(const struct opts *o, const char *cmdline) {
                       "value and the others as in the params above\n");
     jam_dat_columns(d, "parameter value mle_alpha mle_err xmin ls_a ls_err intervals");
     for (int k = 0; k < o->nscan; k++) {
-      const struct hist *r = &rows[k];
+      const struct scan_row *r = &rows[k];
       jam_dat_printf(d, "%s %.15g %.6g %.6g %lld %.6g %.6g %lld\n",
                      scan_names[o->scan[k].param], o->scan[k].value, r->ml.alpha,
                      r->ml.alpha_err, (long long)r->ml.xmin, -r->ls.exponent,
@@ -445,8 +383,6 @@ static int run_scan(const struct opts *o, const char *cmdline) {
     }
     code = close_out(o->output, d);
   }
-  for (int k = 0; k < done; k++)
-    hist_free(&rows[k]);
   free(rows);
   return code;
 }
@@ -498,203 +434,73 @@ static int run_trace(const struct opts *o, const char *cmdline) {
   return close_out(o->trace, d);
 }
 
-/* RMS difference of the distances behind the leader of two platoons. */
-static double distance(const jam_cont *a, const jam_cont *b, double *xa, double *xb) {
-  int32_t N = jam_cont_n(a);
-  jam_cont_get(a, xa, NULL);
-  jam_cont_get(b, xb, NULL);
-  double s = 0, La = jam_cont_length(a), Lb = jam_cont_length(b);
-  for (int32_t i = 0; i < N; i++) {
-    double da = xa[N - 1] - xa[i], db = xb[N - 1] - xb[i];
-    da += da < 0 ? La : 0;
-    db += db < 0 ? Lb : 0;
-    s += (da - db) * (da - db);
-  }
-  return sqrt(s / N);
-}
-
-/* Growth rate: the slope of ln d against t over 1e-9 < d < 1e-1 (per step). */
-struct growth {
-  double n, st, sy, stt, sty;
-};
-
-static void growth_add(struct growth *g, double t, double d) {
-  if (!(d > 1e-9 && d < 1e-1))
-    return;
-  double y = log(d);
-  g->n++;
-  g->st += t;
-  g->sy += y;
-  g->stt += t * t;
-  g->sty += t * y;
-}
-
-static double growth_rate(const struct growth *g) {
-  double den = g->n * g->stt - g->st * g->st;
-  return g->n >= 3 && den > 0 ? (g->n * g->sty - g->st * g->sy) / den : NAN;
-}
-
+/* --chaos: float against double and L against L + dL (jam_chaos_run). */
 static int run_chaos(const struct opts *o, const char *cmdline) {
   const jam_platoon_spec *s = &o->spec;
-  jam_cont *dbl = NULL, *flt = NULL, *lng = NULL;
-  double *xa = malloc((size_t)s->N * sizeof *xa), *xb = malloc((size_t)s->N * sizeof *xb);
-  int st = jam_cont_alloc(&dbl, s->N, s->L, JAM_CONT_DOUBLE, &s->p);
-  if (st == JAM_OK)
-    st = jam_cont_alloc(&flt, s->N, s->L, JAM_CONT_FLOAT, &s->p);
-  if (st == JAM_OK)
-    st = jam_cont_alloc(&lng, s->N, s->L + s->dL, JAM_CONT_DOUBLE, &s->p);
+  jam_chaos_spec cs = {.N = s->N, .L = s->L, .dL = s->dL, .p = s->p, .steps = s->steps,
+                       .every = o->trace_every};
+  jam_chaos_result r;
   jam_dat *d = NULL;
-  int code = JAM_EXIT_FAILURE;
-  if (st != JAM_OK || !xa || !xb) {
-    jam_cli_error(CMD, "%s", jam_status_string(st != JAM_OK ? st : JAM_ENOMEM));
-    goto out;
-  }
   if (jam_dat_open(&d, o->chaos) != JAM_OK) {
     jam_cli_error(CMD, "cannot write '%s': %s", o->chaos, strerror(errno));
-    goto out;
+    return JAM_EXIT_FAILURE;
+  }
+  int st = jam_chaos_run(&cs, jam_cli_catch_stop(), &r);
+  if (st != JAM_OK) {
+    jam_dat_discard(d);
+    jam_chaos_result_free(&r);
+    if (st == JAM_EINVAL) {
+      jam_cli_error(CMD, "the platoon wrapped onto itself: use a longer --length");
+      return JAM_EXIT_FAILURE;
+    }
+    return run_failed(st, s);
   }
   params_header(d, o, cmdline);
-  struct growth gp = {0}, gl = {0};
-  int64_t every = o->trace_every;
-  /* the rows are written after the run, so the growth rates can head them */
-  int64_t rows = s->steps / every + 1, k = 0;
-  double *dp = malloc((size_t)rows * sizeof *dp), *dl = malloc((size_t)rows * sizeof *dl);
-  int ok1 = 1, ok2 = 1, ok3 = 1;
-  if (!dp || !dl) {
-    free(dp);
-    free(dl);
-    jam_dat_discard(d);
-    jam_cli_error(CMD, "out of memory");
-    goto out;
-  }
-  for (int64_t t = 0; t <= s->steps && ok1 && ok2 && ok3; t++) {
-    if (t > 0) {
-      jam_cont_step(dbl, &ok1);
-      jam_cont_step(flt, &ok2);
-      jam_cont_step(lng, &ok3);
-    }
-    if (t % every)
-      continue;
-    dp[k] = distance(dbl, flt, xa, xb);
-    dl[k] = distance(dbl, lng, xa, xb);
-    growth_add(&gp, (double)t, dp[k]);
-    growth_add(&gl, (double)t, dl[k]);
-    k++;
-  }
-  if (!(ok1 && ok2 && ok3)) {
-    free(dp);
-    free(dl);
-    jam_dat_discard(d);
-    jam_cli_error(CMD, "the platoon wrapped onto itself: use a longer --length");
-    goto out;
-  }
   jam_dat_printf(d, "# d_precision: RMS difference of the distances behind the leader between "
                     "the double and the float run on L; d_length: between double runs on L and "
                     "L + delta_length\n");
-  /* when the runs first differ, and when the difference is macroscopic */
-  int64_t on_p = -1, on_l = -1, mac_p = -1, mac_l = -1;
-  for (int64_t r = 0; r < k; r++) {
-    if (on_p < 0 && dp[r] > 0)
-      on_p = r * every;
-    if (on_l < 0 && dl[r] > 0)
-      on_l = r * every;
-    if (mac_p < 0 && dp[r] > 0.1)
-      mac_p = r * every;
-    if (mac_l < 0 && dl[r] > 0.1)
-      mac_l = r * every;
-  }
   jam_dat_printf(d, "# fit growth_precision %.6g (slope of ln d per step while 1e-9 < d < 0.1)\n",
-                 growth_rate(&gp));
-  jam_dat_printf(d, "# fit growth_length %.6g\n", growth_rate(&gl));
+                 r.growth_precision);
+  jam_dat_printf(d, "# fit growth_length %.6g\n", r.growth_length);
   jam_dat_printf(d, "# fit onset_precision %lld (first step with d > 0)\n# fit onset_length %lld\n"
                     "# fit macro_precision %lld (first step with d > 0.1)\n# fit macro_length %lld\n",
-                 (long long)on_p, (long long)on_l, (long long)mac_p, (long long)mac_l);
+                 (long long)r.onset_precision, (long long)r.onset_length,
+                 (long long)r.macro_precision, (long long)r.macro_length);
   jam_dat_columns(d, "t d_precision d_length");
-  for (int64_t r = 0; r < k; r++)
-    jam_dat_printf(d, "%lld %.6g %.6g\n", (long long)(r * every), dp[r], dl[r]);
-  free(dp);
-  free(dl);
-  code = close_out(o->chaos, d);
-out:
-  jam_cont_free(dbl);
-  jam_cont_free(flt);
-  jam_cont_free(lng);
-  free(xa);
-  free(xb);
-  return code;
+  for (int64_t k = 0; k < r.rows; k++)
+    jam_dat_printf(d, "%lld %.6g %.6g\n", (long long)(k * r.every), r.d_precision[k],
+                   r.d_length[k]);
+  jam_chaos_result_free(&r);
+  return close_out(o->chaos, d);
 }
 
 /* --closed: no held leader; the spread of the speeds every K steps. */
 static int run_closed(const struct opts *o, const char *cmdline) {
-  const jam_platoon_spec *s = &o->spec;
-  jam_cont *c;
-  int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
-  double *v = malloc((size_t)s->N * sizeof *v);
-  int64_t rows = s->steps / o->trace_every + 1, k = 0, settled = -1;
-  double *spread = malloc((size_t)rows * sizeof *spread), *mean = malloc((size_t)rows * sizeof *mean);
-  int code = JAM_EXIT_FAILURE;
+  jam_platoon_closed r;
   jam_dat *d = NULL;
-  if (st != JAM_OK || !v || !spread || !mean) {
-    jam_cli_error(CMD, "%s", jam_status_string(st != JAM_OK ? st : JAM_ENOMEM));
-    goto out;
-  }
-  jam_cont_release_leader(c);
-  for (int32_t i = 0; i < s->N; i++) { /* evenly spaced, at rest */
-    v[i] = (double)i * s->L / s->N;
-    spread[0] = 0;
-  }
-  {
-    double *w = calloc((size_t)s->N, sizeof *w);
-    if (!w) {
-      jam_cli_error(CMD, "out of memory");
-      goto out;
-    }
-    jam_cont_set(c, v, w);
-    free(w);
-  }
-  if (s->eps > 0) {
-    jam_rng rng;
-    jam_rng_init(&rng, s->seed, 0);
-    jam_cont_perturb(c, &rng, s->eps);
-  }
-  for (int64_t t = 0; t <= s->steps; t++) {
-    int ok;
-    if (t > 0)
-      jam_cont_step(c, &ok); /* on a closed ring the leader meets the tail by design */
-    jam_cont_get(c, NULL, v);
-    double lo = v[0], hi = v[0], sum = 0;
-    for (int32_t i = 0; i < s->N; i++) {
-      lo = fmin(lo, v[i]);
-      hi = fmax(hi, v[i]);
-      sum += v[i];
-    }
-    if (hi - lo >= 1e-9)
-      settled = -1;
-    else if (settled < 0)
-      settled = t;
-    if (t % o->trace_every == 0) {
-      spread[k] = hi - lo;
-      mean[k++] = sum / s->N;
-    }
+  int st = jam_platoon_closed_run(&o->spec, o->trace_every, jam_cli_catch_stop(), &r);
+  if (st != JAM_OK) {
+    jam_platoon_closed_free(&r);
+    if (st == JAM_ECANCELED)
+      return jam_cli_stopped(CMD);
+    jam_cli_error(CMD, "%s", jam_status_string(st));
+    return JAM_EXIT_FAILURE;
   }
   if (jam_dat_open(&d, o->closed) != JAM_OK) {
     jam_cli_error(CMD, "cannot write '%s': %s", o->closed, strerror(errno));
-    goto out;
+    jam_platoon_closed_free(&r);
+    return JAM_EXIT_FAILURE;
   }
   params_header(d, o, cmdline);
   jam_dat_printf(d, "# closed ring: no car is held; spread = largest minus smallest speed\n"
                     "# fit settled_at %lld (first step from which the spread stays below 1e-9; "
-                    "-1: not within the run)\n", (long long)settled);
+                    "-1: not within the run)\n", (long long)r.settled_at);
   jam_dat_columns(d, "t spread mean_speed");
-  for (int64_t r = 0; r < k; r++)
-    jam_dat_printf(d, "%lld %.6g %.10g\n", (long long)(r * o->trace_every), spread[r], mean[r]);
-  code = close_out(o->closed, d);
-out:
-  jam_cont_free(c);
-  free(v);
-  free(spread);
-  free(mean);
-  return code;
+  for (int64_t k = 0; k < r.rows; k++)
+    jam_dat_printf(d, "%lld %.6g %.10g\n", (long long)(k * r.every), r.spread[k],
+                   r.mean_speed[k]);
+  jam_platoon_closed_free(&r);
+  return close_out(o->closed, d);
 }
 
 static int run_any(const void *opts, const char *cmdline) {

@@ -1,11 +1,10 @@
-/* check_cont.c -- the continuous model's rules, the platoon, braking intervals. */
+/* check_cont.c -- the continuous model: its rules by hand, its parameters, order over long runs. */
 /* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
 
 #include "jam_cont.h"
-#include "jam_platoon.h"
 #include "jam_rng.h"
 #include "jam_status.h"
 
@@ -98,47 +97,6 @@ START_TEST(order_and_gaps_over_long_runs) {
 }
 END_TEST
 
-START_TEST(braking_intervals_counted) {
-  /* flags 0 1 1 0 0 0 1 0 1 1 1 0 0 1 at steps 0..13: episodes start at 1,
-     6, 8, 13; the first has no predecessor; then tau = 6 - 2 - 1 = 3,
-     8 - 6 - 1 = 1, 13 - 10 - 1 = 2 */
-  const int b[] = {0, 1, 1, 0, 0, 0, 1, 0, 1, 1, 1, 0, 0, 1};
-  const int64_t want[] = {0, 0, 0, 0, 0, 0, 3, 0, 1, 0, 0, 0, 0, 2};
-  jam_platoon_brakes k = JAM_PLATOON_BRAKES_ZERO;
-  for (int t = 0; t < 14; t++)
-    ck_assert_int_eq(jam_platoon_brakes_observe(&k, t, b[t]), want[t]);
-}
-END_TEST
-
-START_TEST(replicas_differ) {
-  /* replicas differing only in L (by 1) separate through round-off at the
-     wrap: their braking interval sequences differ */
-  jam_platoon_spec s = {.N = 61, .L = 2440, .dL = 1, .p = JAM_CONT_PARAMS_PAPER,
-                        .prec = JAM_CONT_DOUBLE, .transient = 0, .steps = 60000, .seed = 1};
-  jam_platoon_result a, b;
-  ck_assert_int_eq(jam_platoon_replica(&s, 0, &a), JAM_OK);
-  ck_assert_int_eq(jam_platoon_replica(&s, 1, &b), JAM_OK);
-  ck_assert_int_gt(a.n, 100);
-  int same = a.n == b.n;
-  for (int64_t i = 0; same && i < a.n; i++)
-    same = a.tau[i] == b.tau[i];
-  ck_assert(!same);
-  /* the same replica twice: the same sequence (determinism) */
-  jam_platoon_result c;
-  ck_assert_int_eq(jam_platoon_replica(&s, 1, &c), JAM_OK);
-  ck_assert_int_eq(c.n, b.n);
-  for (int64_t i = 0; i < c.n; i++)
-    ck_assert_int_eq(c.tau[i], b.tau[i]);
-  free(a.tau);
-  free(b.tau);
-  free(c.tau);
-  /* a ring too short: the platoon wraps onto itself and the run says so */
-  s.L = 200;
-  ck_assert_int_eq(jam_platoon_replica(&s, 0, &a), JAM_EINVAL);
-  free(a.tau);
-}
-END_TEST
-
 static Suite *make_cont_suite(void) {
   Suite *s = suite_create("cont");
   TCase *tc = tcase_create("core");
@@ -146,8 +104,6 @@ static Suite *make_cont_suite(void) {
   tcase_add_test(tc, rule_branches_hand_worked);
   tcase_add_test(tc, parameters_checked);
   tcase_add_test(tc, order_and_gaps_over_long_runs);
-  tcase_add_test(tc, braking_intervals_counted);
-  tcase_add_test(tc, replicas_differ);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -1,0 +1,326 @@
+/* check_platoon.c -- braking intervals, the Fig. 12 histogram run and the closed ring. */
+/* SPDX-License-Identifier: MIT */
+#include <check.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jam_platoon.h"
+#include "jam_rng.h"
+#include "jam_stats.h"
+#include "jam_status.h"
+
+/* A small histogram run: 30 cars on 1200 cells (the default 40 N), 3
+   replicas of 1000 + 20000 steps (a few hundred intervals each). */
+static jam_platoon_spec small_spec(void) {
+  return (jam_platoon_spec){.N = 30, .L = 1200, .dL = 1, .p = JAM_CONT_PARAMS_PAPER,
+                            .prec = JAM_CONT_DOUBLE, .transient = 1000, .steps = 20000,
+                            .seed = 3};
+}
+
+static jam_platoon_histspec small_hist(void) {
+  return (jam_platoon_histspec){.replicas = 3, .per_decade = 10, .fit_min = 3, .fit_max = 3000,
+                                .min_tail = 50, .xmin_max = 300, .boot = 10};
+}
+
+static int cmp_i64(const void *a, const void *b) {
+  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+  return (x > y) - (x < y);
+}
+
+START_TEST(braking_intervals_counted) {
+  /* flags 0 1 1 0 0 0 1 0 1 1 1 0 0 1 at steps 0..13: episodes start at 1,
+     6, 8, 13; the first has no predecessor; then tau = 6 - 2 - 1 = 3,
+     8 - 6 - 1 = 1, 13 - 10 - 1 = 2 */
+  const int b[] = {0, 1, 1, 0, 0, 0, 1, 0, 1, 1, 1, 0, 0, 1};
+  const int64_t want[] = {0, 0, 0, 0, 0, 0, 3, 0, 1, 0, 0, 0, 0, 2};
+  jam_platoon_brakes k = JAM_PLATOON_BRAKES_ZERO;
+  for (int t = 0; t < 14; t++)
+    ck_assert_int_eq(jam_platoon_brakes_observe(&k, t, b[t]), want[t]);
+}
+END_TEST
+
+START_TEST(replicas_differ) {
+  /* replicas differing only in L (by 1) separate through round-off at the
+     wrap: their braking interval sequences differ */
+  jam_platoon_spec s = {.N = 61, .L = 2440, .dL = 1, .p = JAM_CONT_PARAMS_PAPER,
+                        .prec = JAM_CONT_DOUBLE, .transient = 0, .steps = 60000, .seed = 1};
+  jam_platoon_result a, b;
+  ck_assert_int_eq(jam_platoon_run_replica(&s, 0, &a), JAM_OK);
+  ck_assert_int_eq(jam_platoon_run_replica(&s, 1, &b), JAM_OK);
+  ck_assert_int_gt(a.n, 100);
+  int same = a.n == b.n;
+  for (int64_t i = 0; same && i < a.n; i++)
+    same = a.tau[i] == b.tau[i];
+  ck_assert(!same);
+  /* the same replica twice: the same sequence (determinism) */
+  jam_platoon_result c;
+  ck_assert_int_eq(jam_platoon_run_replica(&s, 1, &c), JAM_OK);
+  ck_assert_int_eq(c.n, b.n);
+  for (int64_t i = 0; i < c.n; i++)
+    ck_assert_int_eq(c.tau[i], b.tau[i]);
+  free(a.tau);
+  free(b.tau);
+  free(c.tau);
+  /* a ring too short: the platoon wraps onto itself and the run says so */
+  s.L = 200;
+  ck_assert_int_eq(jam_platoon_run_replica(&s, 0, &a), JAM_EINVAL);
+  free(a.tau);
+}
+END_TEST
+
+START_TEST(histogram_merges_in_replica_order) {
+  /* the merged intervals are replica 0's, then 1's, then 2's, each as
+     jam_platoon_run_replica gives them; the counts of the bins add up to
+     the number of intervals, and each bin holds exactly the intervals in
+     its bounds */
+  jam_platoon_spec s = small_spec();
+  jam_platoon_histspec hs = small_hist();
+  jam_platoon_histogram r;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, NULL, NULL, &r), JAM_OK);
+  int64_t off = 0, brakings = 0, episodes = 0;
+  for (int64_t k = 0; k < hs.replicas; k++) {
+    jam_platoon_result one;
+    ck_assert_int_eq(jam_platoon_run_replica(&s, k, &one), JAM_OK);
+    ck_assert_int_gt(one.n, 50);
+    ck_assert_int_le(off + one.n, r.n);
+    ck_assert_mem_eq(r.tau + off, one.tau, (size_t)one.n * sizeof *one.tau);
+    off += one.n;
+    brakings += one.brakings;
+    episodes += one.episodes;
+    free(one.tau);
+  }
+  ck_assert_int_eq(off, r.n);
+  ck_assert_int_eq(r.brakings, brakings);
+  ck_assert_int_eq(r.episodes, episodes);
+  ck_assert_int_eq(r.h.total, r.n);
+  int64_t sum = 0, max = 0;
+  for (int64_t i = 0; i < r.n; i++)
+    max = r.tau[i] > max ? r.tau[i] : max;
+  for (int k = 0; k < r.h.nbins; k++) {
+    int64_t in = 0;
+    for (int64_t i = 0; i < r.n; i++)
+      in += r.tau[i] >= r.h.lo[k] && r.tau[i] <= r.h.hi[k];
+    ck_assert_int_eq(r.h.count[k], in);
+    sum += r.h.count[k];
+    if (k > 0)
+      ck_assert_int_eq(r.h.lo[k], r.h.hi[k - 1] + 1);
+  }
+  ck_assert_int_eq(sum, r.n);
+  ck_assert_int_eq(r.h.lo[0], 1);
+  ck_assert_int_ge(r.h.hi[r.h.nbins - 1], max); /* the bins cover 1..max tau */
+  jam_platoon_histogram_free(&r);
+  ck_assert_ptr_null(r.tau);
+}
+END_TEST
+
+START_TEST(histogram_fits_as_documented) {
+  /* ls: the power fit of n_tau = count / width against the bin midpoint
+     sqrt(lo hi) over the bins with midpoints in [3, 3000]; ls_count: of the
+     count; ml: jam_stats_plfit of the sorted intervals with stream 0xB007 of
+     the seed. Each recomputed here from r.h and r.tau: the same numbers. */
+  jam_platoon_spec s = small_spec();
+  jam_platoon_histspec hs = small_hist();
+  jam_platoon_histogram r;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, NULL, NULL, &r), JAM_OK);
+  double x[200], yu[200], yc[200];
+  int m = 0;
+  for (int k = 0; k < r.h.nbins; k++) {
+    double mid = sqrt((double)r.h.lo[k] * (double)r.h.hi[k]);
+    if (mid < 3 || mid > 3000 || r.h.count[k] == 0)
+      continue;
+    x[m] = mid;
+    yc[m] = (double)r.h.count[k];
+    yu[m++] = (double)r.h.count[k] / (double)(r.h.hi[k] - r.h.lo[k] + 1);
+  }
+  jam_stats_powerfit_result fu, fc;
+  ck_assert_int_eq(jam_stats_powerfit(x, yu, NULL, m, &fu), JAM_OK);
+  ck_assert_int_eq(jam_stats_powerfit(x, yc, NULL, m, &fc), JAM_OK);
+  ck_assert_int_eq(r.ls.n, m);
+  ck_assert_double_eq(r.ls.exponent, fu.exponent);
+  ck_assert_double_eq(r.ls.exponent_err, fu.exponent_err);
+  ck_assert_double_eq(r.ls_count.exponent, fc.exponent);
+  ck_assert_double_eq(r.ls_count.prefactor, fc.prefactor);
+  /* the intervals of a platoon are bursty: a falling n(tau) */
+  ck_assert_double_lt(r.ls.exponent, 0);
+  int64_t *sorted = malloc((size_t)r.n * sizeof *sorted);
+  memcpy(sorted, r.tau, (size_t)r.n * sizeof *sorted);
+  qsort(sorted, (size_t)r.n, sizeof *sorted, cmp_i64);
+  jam_rng rng;
+  jam_rng_init(&rng, s.seed, UINT64_C(0xB007));
+  jam_stats_plfit_result ml;
+  ck_assert_int_eq(jam_stats_plfit(sorted, r.n, 50, 300, 10, &rng, &ml), JAM_OK);
+  ck_assert_int_eq(r.ml.xmin, ml.xmin);
+  ck_assert_int_eq(r.ml.ntail, ml.ntail);
+  ck_assert_double_eq(r.ml.alpha, ml.alpha);
+  ck_assert_double_eq(r.ml.alpha_err, ml.alpha_err);
+  ck_assert_double_eq(r.ml.ks, ml.ks);
+  ck_assert_double_eq(r.ml.p_value, ml.p_value);
+  free(sorted);
+  jam_platoon_histogram_free(&r);
+  /* a likelihood tail longer than all the data: no fit, and no error */
+  hs.min_tail = 1000000;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, NULL, NULL, &r), JAM_OK);
+  ck_assert_int_eq(r.ml.ntail, 0);
+  ck_assert(isnan(r.ml.alpha));
+  ck_assert_int_gt(r.n, 0);
+  jam_platoon_histogram_free(&r);
+}
+END_TEST
+
+START_TEST(histogram_same_for_any_thread_count) {
+  /* 1, 2 and 3 threads (inside the test: Check forks before any OpenMP
+     region): the same merged intervals, bins and fits, bit for bit */
+  jam_platoon_spec s = small_spec();
+  jam_platoon_histspec hs = small_hist();
+  hs.replicas = 5;
+  jam_platoon_histogram one;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, NULL, NULL, &one), JAM_OK);
+  for (int threads = 2; threads <= 3; threads++) {
+    jam_platoon_histogram r;
+    ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, threads, NULL, NULL, NULL, &r), JAM_OK);
+    ck_assert_int_eq(r.n, one.n);
+    ck_assert_mem_eq(r.tau, one.tau, (size_t)one.n * sizeof *one.tau);
+    ck_assert_int_eq(r.h.nbins, one.h.nbins);
+    ck_assert_mem_eq(r.h.count, one.h.count, (size_t)one.h.nbins * sizeof *one.h.count);
+    ck_assert_mem_eq(&r.ls, &one.ls, sizeof r.ls);
+    ck_assert_mem_eq(&r.ml, &one.ml, sizeof r.ml);
+    ck_assert_int_eq(r.brakings, one.brakings);
+    jam_platoon_histogram_free(&r);
+  }
+  jam_platoon_histogram_free(&one);
+}
+END_TEST
+
+/* A progress callback that records what it was told. */
+struct seen {
+  int calls;
+  int64_t last_done, last_total;
+  int ordered;
+};
+
+static void record(void *arg, int64_t done, int64_t total) {
+  struct seen *s = arg;
+  s->ordered &= done > s->last_done;
+  s->calls++;
+  s->last_done = done;
+  s->last_total = total;
+}
+
+START_TEST(histogram_progress_stop_and_errors) {
+  /* on one thread the callback hears of every replica, 1..R of R */
+  jam_platoon_spec s = small_spec();
+  s.steps = 3000;
+  jam_platoon_histspec hs = small_hist();
+  hs.replicas = 4;
+  struct seen seen = {0, 0, 0, 1};
+  jam_platoon_histogram r;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, record, &seen, &r), JAM_OK);
+  ck_assert_int_eq(seen.calls, 4);
+  ck_assert_int_eq(seen.last_done, 4);
+  ck_assert_int_eq(seen.last_total, 4);
+  ck_assert(seen.ordered);
+  jam_platoon_histogram_free(&r);
+  /* a stop flag already set: nothing runs */
+  volatile sig_atomic_t stop = 1;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 2, &stop, NULL, NULL, &r), JAM_ECANCELED);
+  ck_assert_int_eq(r.n, 0);
+  jam_platoon_histogram_free(&r);
+  /* a ring too short (61 cars on 200 cells): JAM_EINVAL */
+  s.N = 61;
+  s.L = 200;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, NULL, NULL, &r), JAM_EINVAL);
+  jam_platoon_histogram_free(&r);
+  s = small_spec();
+  hs.replicas = 0;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, NULL, NULL, &r), JAM_EINVAL);
+  hs.replicas = 1;
+  hs.per_decade = 0;
+  ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, NULL, NULL, &r), JAM_EINVAL);
+  jam_platoon_histogram_free(&r);
+}
+END_TEST
+
+START_TEST(closed_ring_uniform_hand_worked) {
+  /* 4 cars evenly spaced on 40 cells (gaps dx = 10), at rest, no held
+     leader: every car sees dx = 10, far from braking (v <= 5 < dx - alpha
+     = 9.5), and accelerates by min(1, gamma dx) = 1 while v < dx - beta = 7
+     and v < vmax = 5: mean speed 0, 1, 2, 3, 4, 5, 5, ... after steps 0, 1,
+     2, ...; all speeds equal (integers, so exactly): spread 0 from step 0.
+     A leader still held at v_lead = 4.99999 would leave a spread 1e-5. */
+  jam_platoon_spec s = {.N = 4, .L = 40, .p = JAM_CONT_PARAMS_PAPER, .prec = JAM_CONT_DOUBLE,
+                        .steps = 8, .seed = 1};
+  const double mean[] = {0, 1, 2, 3, 4, 5, 5, 5, 5};
+  for (int prec = 0; prec < 2; prec++) {
+    s.prec = (enum jam_cont_precision)prec;
+    jam_platoon_closed c;
+    ck_assert_int_eq(jam_platoon_closed_run(&s, 1, NULL, &c), JAM_OK);
+    ck_assert_int_eq(c.rows, 9);
+    ck_assert_int_eq(c.every, 1);
+    for (int k = 0; k < 9; k++) {
+      ck_assert_double_eq(c.mean_speed[k], mean[k]);
+      ck_assert_double_eq(c.spread[k], 0);
+    }
+    ck_assert_int_eq(c.settled_at, 0);
+    jam_platoon_closed_free(&c);
+    /* every 3 steps: rows after steps 0, 3, 6 (8 / 3 + 1 = 3 rows) */
+    ck_assert_int_eq(jam_platoon_closed_run(&s, 3, NULL, &c), JAM_OK);
+    ck_assert_int_eq(c.rows, 3);
+    ck_assert_double_eq(c.mean_speed[1], 3);
+    ck_assert_double_eq(c.mean_speed[2], 5);
+    jam_platoon_closed_free(&c);
+  }
+}
+END_TEST
+
+START_TEST(closed_ring_perturbed) {
+  /* 61 cars, positions shifted by 0.5 (u - 1/2), 4000 steps: on 1024 cells
+     (gaps near 16.8) every car reaches vmax together and the spread stays
+     0 from the start (settled_at 0); on 400 cells (gaps near 6.6) the
+     speeds never settle (-1); the spread stays above 0 and, like every
+     speed, below vmax + 1 (acceleration adds up to 1 to a speed below vmax)
+     (the values of `jamlab figure fig10`'s closed rings). Step 0 is at
+     rest: spread 0, mean 0. */
+  jam_platoon_spec s = {.N = 61, .L = 1024, .p = JAM_CONT_PARAMS_PAPER,
+                        .prec = JAM_CONT_DOUBLE, .steps = 4000, .eps = 0.5, .seed = 14};
+  jam_platoon_closed c;
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 100, NULL, &c), JAM_OK);
+  ck_assert_int_eq(c.rows, 41);
+  ck_assert_int_eq(c.settled_at, 0);
+  jam_platoon_closed_free(&c);
+  s.L = 400;
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 100, NULL, &c), JAM_OK);
+  ck_assert_int_eq(c.settled_at, -1);
+  ck_assert_double_eq(c.spread[0], 0);
+  ck_assert_double_eq(c.mean_speed[0], 0);
+  for (int64_t k = 1; k < c.rows; k++) {
+    ck_assert(c.spread[k] > 1e-9 && c.spread[k] < 6);
+    ck_assert(c.mean_speed[k] >= 0 && c.mean_speed[k] < 6);
+  }
+  jam_platoon_closed_free(&c);
+  volatile sig_atomic_t stop = 1;
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 100, &stop, &c), JAM_ECANCELED);
+  jam_platoon_closed_free(&c);
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 0, NULL, &c), JAM_EINVAL);
+  jam_platoon_closed_free(&c);
+}
+END_TEST
+
+static Suite *make_platoon_suite(void) {
+  Suite *s = suite_create("platoon");
+  TCase *tc = tcase_create("core");
+  tcase_set_timeout(tc, 120);
+  tcase_add_test(tc, braking_intervals_counted);
+  tcase_add_test(tc, replicas_differ);
+  tcase_add_test(tc, histogram_merges_in_replica_order);
+  tcase_add_test(tc, histogram_fits_as_documented);
+  tcase_add_test(tc, histogram_same_for_any_thread_count);
+  tcase_add_test(tc, histogram_progress_stop_and_errors);
+  tcase_add_test(tc, closed_ring_uniform_hand_worked);
+  tcase_add_test(tc, closed_ring_perturbed);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
+#define JAM_SUITE make_platoon_suite
+#include "check_main.h"
