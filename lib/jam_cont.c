@@ -129,7 +129,7 @@ int jam_cont_step(jam_cont *c, int *wrap_ok) {
   return braked;
 }
 
-int64_t jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked) {
+int jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked, int64_t *brakings) {
   int64_t count = 0;
   int ok = 1;
   for (int64_t t = 0; t < steps && ok; t++) {
@@ -138,7 +138,9 @@ int64_t jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked) {
     if (braked)
       braked[t] = (uint8_t)b;
   }
-  return ok ? count : -1;
+  if (brakings)
+    *brakings = count;
+  return ok ? JAM_OK : JAM_EINVAL;
 }
 
 void jam_cont_release_leader(jam_cont *c) { c->p.v_lead = HUGE_VAL; }

@@ -56,9 +56,10 @@ void jam_cont_perturb(jam_cont *c, struct jam_rng *rng, double eps);
 int jam_cont_step(jam_cont *c, int *wrap_ok);
 
 /* jam_cont_run: `steps` steps; braked[t] (caller-owned, may be NULL) gets
-   the braking flag of the last car at each step. Returns the number of
-   braking steps, or -1 if the platoon wrapped onto itself. */
-int64_t jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked);
+   the braking flag of the last car at each step, and *brakings (may be
+   NULL) the number of braking steps. Returns JAM_OK, or JAM_EINVAL if the
+   platoon wrapped onto itself (the run stops after that step). */
+int jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked, int64_t *brakings);
 
 /* jam_cont_release_leader: from now on the leader follows the rules like
    every car (a closed ring without a slow leader). */

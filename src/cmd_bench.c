@@ -255,7 +255,7 @@ struct cont_work {
 static int step_platoon(void *ctx, int64_t i, void *result) {
   const struct cont_work *w = ctx;
   (void)result;
-  return jam_cont_run(w->c[i], w->steps, NULL) < 0 ? JAM_EINVAL : JAM_OK;
+  return jam_cont_run(w->c[i], w->steps, NULL, NULL);
 }
 
 static void cont_rows(jam_dat *d, const struct opts *o, int all) {

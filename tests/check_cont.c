@@ -97,6 +97,35 @@ START_TEST(order_and_gaps_over_long_runs) {
 }
 END_TEST
 
+START_TEST(run_reports_brakings_and_wraps) {
+  /* jam_cont_run: the braking flags of the last car step by step and their
+     count, the same as stepping by hand; a ring too short for the platoon
+     (61 cars on 200 cells) wraps: JAM_EINVAL */
+  jam_cont_params p = JAM_CONT_PARAMS_PAPER;
+  jam_cont *a, *b;
+  ck_assert_int_eq(jam_cont_alloc(&a, 30, 1200, JAM_CONT_DOUBLE, &p), JAM_OK);
+  ck_assert_int_eq(jam_cont_alloc(&b, 30, 1200, JAM_CONT_DOUBLE, &p), JAM_OK);
+  static uint8_t flags[5000];
+  int64_t brakings = -1, by_hand = 0;
+  ck_assert_int_eq(jam_cont_run(a, 5000, flags, &brakings), JAM_OK);
+  for (int t = 0; t < 5000; t++) {
+    int ok;
+    int f = jam_cont_step(b, &ok);
+    ck_assert(ok);
+    ck_assert_int_eq(flags[t], f);
+    by_hand += f;
+  }
+  ck_assert_int_eq(brakings, by_hand);
+  ck_assert_int_gt(brakings, 0);
+  ck_assert_int_eq(jam_cont_run(a, 10, NULL, NULL), JAM_OK);
+  jam_cont_free(a);
+  jam_cont_free(b);
+  ck_assert_int_eq(jam_cont_alloc(&a, 61, 200, JAM_CONT_DOUBLE, &p), JAM_OK);
+  ck_assert_int_eq(jam_cont_run(a, 100000, NULL, &brakings), JAM_EINVAL);
+  jam_cont_free(a);
+}
+END_TEST
+
 static Suite *make_cont_suite(void) {
   Suite *s = suite_create("cont");
   TCase *tc = tcase_create("core");
@@ -104,6 +133,7 @@ static Suite *make_cont_suite(void) {
   tcase_add_test(tc, rule_branches_hand_worked);
   tcase_add_test(tc, parameters_checked);
   tcase_add_test(tc, order_and_gaps_over_long_runs);
+  tcase_add_test(tc, run_reports_brakings_and_wraps);
   suite_add_tcase(s, tc);
   return s;
 }
