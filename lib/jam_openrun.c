@@ -1,4 +1,4 @@
-/* jam_openrun.c -- one open-road run with its measurements (paper, section 5, Figs 7-9). */
+/* jam_openrun.c -- open-road runs with their measurements, and the table of boundary rules (paper, section 5). */
 /* SPDX-License-Identifier: MIT */
 #include <math.h>
 #include <stdlib.h>
@@ -46,6 +46,7 @@ static void track_free(struct track *k) {
 int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observer observer,
                     void *arg, int keep_headways, jam_openrun_result *res) {
   jam_open *o;
+  *res = (jam_openrun_result){.wave_speed = NAN, .gap_speed = NAN};
   int st = jam_open_alloc(&o, sp->L, sp->vmax, sp->inject, sp->forced);
   if (st != JAM_OK)
     return st;
@@ -148,3 +149,60 @@ int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observ
   return st;
 }
 
+/* The variant table's ensemble: task k is sample k % samples of pair k / samples. */
+struct variants {
+  const jam_openrun_spec *base;
+  uint64_t seed;
+  int64_t samples;
+};
+
+/* The rules of pair p: inject 1 + p / 4 (after .. reservoir), forced p % 4. */
+static enum jam_open_inject pair_inject(int p) { return (enum jam_open_inject)(1 + p / JAM_OPENRUN_NFORCED); }
+static enum jam_open_forced pair_forced(int p) { return (enum jam_open_forced)(p % JAM_OPENRUN_NFORCED); }
+
+static int variant_task(void *ctx, int64_t k, void *result) {
+  const struct variants *w = ctx;
+  int pair = (int)(k / w->samples);
+  jam_openrun_spec s = *w->base;
+  s.inject = pair_inject(pair);
+  s.forced = pair_forced(pair);
+  s.init = JAM_OPENRUN_RANDOM;
+  jam_rng rng;
+  jam_rng_init(&rng, w->seed, (uint64_t)k);
+  s.density = 0.3 + 0.7 * jam_rng_uniform(&rng);
+  return jam_openrun_run(&s, &rng, NULL, NULL, 0, result);
+}
+
+int jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
+                             int threads, const volatile sig_atomic_t *stop,
+                             jam_ensemble_progress progress, void *progress_arg,
+                             jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS]) {
+  const int pairs = JAM_OPENRUN_NVARIANTS;
+  if (samples < 1 || samples > INT64_MAX / pairs)
+    return JAM_EINVAL;
+  jam_openrun_result *res = malloc((size_t)pairs * (size_t)samples * sizeof *res);
+  if (!res)
+    return JAM_ENOMEM;
+  jam_openrun_spec run = *base;
+  run.stop = stop;
+  struct variants w = {&run, seed, samples};
+  int st = jam_ensemble_run_stoppable(pairs * samples, threads, variant_task, &w, res, sizeof *res,
+                                      progress, progress_arg, stop);
+  for (int p = 0; p < pairs && st == JAM_OK; p++) { /* reduced in sample order */
+    jam_openrun_variant *v = &rows[p];
+    *v = (jam_openrun_variant){pair_inject(p), pair_forced(p), samples, JAM_STATS_MOMENTS_ZERO,
+                               JAM_STATS_MOMENTS_ZERO, JAM_STATS_MOMENTS_ZERO, 0, 1};
+    for (int64_t i = 0; i < samples; i++) {
+      const jam_openrun_result *r = &res[p * samples + i];
+      jam_stats_moments_add(&v->exit_flow, r->exit_flow);
+      jam_stats_moments_add(&v->bulk_density, r->bulk_density);
+      jam_stats_moments_add(&v->point_flow, r->point_flow);
+      v->critical &= fabs(r->exit_flow - 5.0 / 6) < 1e-3 &&
+                     fabs(r->bulk_density - 1.0 / 6) < 1e-3 && r->headway_mode == 6;
+      if (i == 0)
+        v->headway_mode = r->headway_mode;
+    }
+  }
+  free(res);
+  return st;
+}

@@ -6,8 +6,10 @@
 #include <signal.h>
 #include <stdint.h>
 
+#include "jam_ensemble.h"
 #include "jam_open.h"
 #include "jam_rng.h"
+#include "jam_stats.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -58,11 +60,47 @@ typedef int (*jam_openrun_observer)(void *arg, const jam_open *o);
 
 /* jam_openrun_run: build the road of spec, draw the random start (if any)
    from rng, run it, measure. If keep_headways, res->headway_counts is the
-   whole histogram of the headways (L+1 entries, the caller frees it). observer (with arg) sees every step; a
-   non-zero return from it stops the run with that status. Returns JAM_OK,
-   JAM_EINVAL, JAM_ENOMEM or the observer's status. */
+   whole histogram of the headways (L+1 entries, the caller frees it).
+   observer (with arg) sees every step; a non-zero return from it stops the
+   run with that status. With a disturbance, the fronts' positions are kept
+   (16 bytes per step each) for their least-squares speeds. Returns JAM_OK,
+   JAM_EINVAL, JAM_ENOMEM, JAM_ECANCELED (*spec->stop) or the observer's
+   status; *res is zeroed first, so headway_counts is NULL after a failure. */
 int jam_openrun_run(const jam_openrun_spec *spec, jam_rng *rng, jam_openrun_observer observer,
                     void *arg, int keep_headways, jam_openrun_result *res);
+
+/* The variant table: every rule pair that lets cars in (inject after,
+   before, gap, outside, reservoir) with every forced acceleration (none,
+   cell0, leftmost, entry): 5 x 4 rows, row p = (inject 1 + p / 4, forced
+   p % 4). */
+#define JAM_OPENRUN_NFORCED 4
+#define JAM_OPENRUN_NVARIANTS (5 * JAM_OPENRUN_NFORCED)
+
+typedef struct jam_openrun_variant {
+  enum jam_open_inject inject;
+  enum jam_open_forced forced;
+  int64_t samples;
+  jam_stats_moments exit_flow, bulk_density, point_flow; /* over the samples, in order */
+  int32_t headway_mode; /* that of sample 0 */
+  int critical;         /* 1 when every sample has exit flow 5/6 and bulk density
+                           1/6 (each to 1e-3) and headway mode 6 */
+} jam_openrun_variant;
+
+/* jam_openrun_variants_run: the variant table from random starts. Task
+   k = p * samples + i (sample i of row p) runs base with row p's rules and
+   a random start (init random, jam and density of base ignored) of density
+   0.3 + 0.7 u, u the first draw of stream k of seed, which then draws the
+   start; L, vmax, steps, measure_from, point and disturb_at come from base.
+   The tasks run over `threads` threads (jam_ensemble_threads) and are
+   reduced in sample order, so rows[] (caller-owned, NVARIANTS entries) do
+   not depend on the thread count. stop (may be NULL) is checked by every
+   run; progress (may be NULL, with progress_arg) sees the tasks done of
+   NVARIANTS * samples. Returns JAM_OK, JAM_EINVAL (samples < 1, or a bad
+   base), JAM_ENOMEM or JAM_ECANCELED; rows[] are filled only on JAM_OK. */
+int jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
+                             int threads, const volatile sig_atomic_t *stop,
+                             jam_ensemble_progress progress, void *progress_arg,
+                             jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS]);
 
 #ifdef __cplusplus
 }

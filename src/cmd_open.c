@@ -4,8 +4,6 @@
 
 #include <errno.h>
 #include <getopt.h>
-#include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,16 +12,16 @@
 #include "jam_cmd.h"
 #include "jam_dat.h"
 #include "jam_diagram.h"
-#include "jam_ensemble.h"
 #include "jam_gpscript.h"
 #include "jam_gridcli.h"
 #include "jam_openrun.h"
+#include "jam_progress.h"
 #include "jam_stats.h"
 #include "jam_status.h"
 
 #define CMD "open"
 #define NINJECT 6
-#define NFORCED 4
+#define NFORCED JAM_OPENRUN_NFORCED
 
 struct opts {
   jam_openrun_spec spec;
@@ -392,52 +390,24 @@ out:
   return code;
 }
 
-/* --variants: task k is sample k % samples of rule pair k / samples. */
-struct variants {
-  const struct opts *o;
-  int64_t samples;
-};
-
-static int variant_task(void *ctx, int64_t k, void *result) {
-  const struct variants *w = ctx;
-  int64_t pair = k / w->samples;
-  jam_openrun_spec s = w->o->spec;
-  s.inject = (enum jam_open_inject)(1 + pair / NFORCED);
-  s.forced = (enum jam_open_forced)(pair % NFORCED);
-  s.init = JAM_OPENRUN_RANDOM;
-  jam_rng rng;
-  jam_rng_init(&rng, w->o->seed, (uint64_t)k);
-  s.density = 0.3 + 0.7 * jam_rng_uniform(&rng);
-  return jam_openrun_run(&s, &rng, NULL, NULL, 0, result);
-}
-
+/* --variants: the table of every rule pair (jam_openrun_variants_run). */
 static int run_variants(const struct opts *o, const char *cmdline) {
-  const int pairs = (NINJECT - 1) * NFORCED;
-  jam_openrun_result *res = malloc((size_t)pairs * (size_t)o->samples * sizeof *res);
-  if (!res) {
-    jam_cli_error(CMD, "out of memory");
-    return JAM_EXIT_FAILURE;
-  }
-  struct opts run = *o;
-  run.spec.stop = jam_cli_catch_stop();
-  struct variants w = {&run, o->samples};
-  int st = jam_ensemble_run_stoppable(pairs * o->samples, o->threads, variant_task, &w, res,
-                                      sizeof *res, NULL, NULL, run.spec.stop);
-  if (st == JAM_ECANCELED) {
-    free(res);
+  jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS];
+  jam_progress prog;
+  jam_ensemble_progress show = jam_progress_start(&prog, CMD, "samples", 0);
+  int st = jam_openrun_variants_run(&o->spec, o->seed, o->samples, o->threads,
+                                    jam_cli_catch_stop(), show, &prog, rows);
+  jam_progress_finish(&prog);
+  if (st == JAM_ECANCELED)
     return jam_cli_stopped(CMD);
-  }
   if (st != JAM_OK) {
-    free(res);
     jam_cli_error(CMD, "%s", jam_status_string(st));
     return JAM_EXIT_FAILURE;
   }
   jam_dat *d;
   st = o->output ? jam_dat_open(&d, o->output) : jam_dat_use_stream(&d, stdout);
-  if (st != JAM_OK) {
-    free(res);
-    return fail_write(o->output, NULL, NULL);
-  }
+  if (st != JAM_OK)
+    return fail_write(o->output ? o->output : "standard output", NULL, NULL);
   header(d, o, cmdline);
   jam_dat_param(d, "samples", "%lld", (long long)o->samples);
   jam_dat_printf(d, "# every rule pair from random starts: each cell taken with a probability "
@@ -450,28 +420,16 @@ static int run_variants(const struct opts *o, const char *cmdline) {
                     "(to 1e-3), headway mode 6\n");
   jam_dat_columns(d, "inject forced samples exit_flow exit_flow_sd bulk_density bulk_density_sd "
                      "point_flow headway_mode critical");
-  for (int p = 0; p < pairs; p++) {
-    jam_stats_moments f = JAM_STATS_MOMENTS_ZERO, rho = JAM_STATS_MOMENTS_ZERO, q = JAM_STATS_MOMENTS_ZERO;
-    int critical = 1, mode = 0;
-    for (int64_t i = 0; i < o->samples; i++) {
-      const jam_openrun_result *r = &res[p * o->samples + i];
-      jam_stats_moments_add(&f, r->exit_flow);
-      jam_stats_moments_add(&rho, r->bulk_density);
-      jam_stats_moments_add(&q, r->point_flow);
-      critical &= fabs(r->exit_flow - 5.0 / 6) < 1e-3 && fabs(r->bulk_density - 1.0 / 6) < 1e-3 &&
-                  r->headway_mode == 6;
-      if (i == 0)
-        mode = r->headway_mode;
-    }
-    jam_dat_printf(d, "%d %d %lld", 1 + p / NFORCED, p % NFORCED, (long long)o->samples);
-    jam_gridcli_num(d, jam_stats_moments_mean(&f));
-    jam_gridcli_num(d, jam_stats_moments_sd(&f));
-    jam_gridcli_num(d, jam_stats_moments_mean(&rho));
-    jam_gridcli_num(d, jam_stats_moments_sd(&rho));
-    jam_gridcli_num(d, jam_stats_moments_mean(&q));
-    jam_dat_printf(d, " %d %d\n", mode, critical);
+  for (int p = 0; p < JAM_OPENRUN_NVARIANTS; p++) {
+    const jam_openrun_variant *v = &rows[p];
+    jam_dat_printf(d, "%d %d %lld", (int)v->inject, (int)v->forced, (long long)v->samples);
+    jam_gridcli_num(d, jam_stats_moments_mean(&v->exit_flow));
+    jam_gridcli_num(d, jam_stats_moments_sd(&v->exit_flow));
+    jam_gridcli_num(d, jam_stats_moments_mean(&v->bulk_density));
+    jam_gridcli_num(d, jam_stats_moments_sd(&v->bulk_density));
+    jam_gridcli_num(d, jam_stats_moments_mean(&v->point_flow));
+    jam_dat_printf(d, " %d %d\n", v->headway_mode, v->critical);
   }
-  free(res);
   if (jam_dat_close(d) != JAM_OK)
     return fail_write(o->output ? o->output : "standard output", NULL, NULL);
   if (!o->output && jam_cli_close_stdout(CMD))

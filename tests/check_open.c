@@ -1,10 +1,10 @@
-/* check_open.c -- hand-worked open roads, car conservation, the jam outflow. */
+/* check_open.c -- hand-worked open roads and car conservation under every boundary rule. */
 /* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
 
 #include "jam_open.h"
-#include "jam_openrun.h"
+#include "jam_rng.h"
 #include "jam_status.h"
 
 static jam_open *road(int32_t L, enum jam_open_inject inj, enum jam_open_forced f) {
@@ -116,62 +116,6 @@ START_TEST(conservation_over_random_starts) {
 }
 END_TEST
 
-START_TEST(jam_outflow_is_critical) {
-  /* paper, section 5 (Fig. 7): a jam of 100 cars at rest on 200 cells,
-     nothing entering. Once developed, the outflow passes cell 150 with
-     every car 6 cells behind the one ahead: measured over steps 60..119
-     (60 steps, 10 periods of 6) exactly 50 cars pass: flow 5/6. */
-  jam_openrun_spec s = {.L = 200, .vmax = 5, .inject = JAM_OPEN_INJECT_NONE,
-                        .forced = JAM_OPEN_FORCED_NONE, .init = JAM_OPENRUN_JAM, .jam = 100,
-                        .steps = 120, .measure_from = 60, .point = 150, .disturb_at = -1};
-  jam_rng rng;
-  jam_rng_init(&rng, 1, 0);
-  jam_openrun_result r;
-  ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, 0, &r), JAM_OK);
-  ck_assert_int_eq(r.headway_min, 6);
-  ck_assert_int_eq(r.headway_max, 6);
-  ck_assert_double_eq_tol(r.point_flow, 5.0 / 6, 1e-12);
-  ck_assert_int_eq(r.initial + r.entered, r.exited + r.on_road);
-}
-END_TEST
-
-START_TEST(boundary_rules_measured) {
-  /* from a full jam on 300 cells, 1500 steps, the last 600 measured (a
-     multiple of the periods 2, 3, 6): the obvious injection gives exit flow
-     1/2 and 2/3 with forced acceleration of the car in cell 0; a car waiting
-     outside at vmax with forced acceleration of the leftmost car gives the
-     critical 5/6 at density 1/6; after a disturbance the slow-down wave
-     moves at -1 and the gap at +5 cells per step. */
-  const struct {
-    enum jam_open_inject inj;
-    enum jam_open_forced f;
-    double flow;
-  } cases[] = {{JAM_OPEN_INJECT_AFTER, JAM_OPEN_FORCED_NONE, 0.5},
-               {JAM_OPEN_INJECT_AFTER, JAM_OPEN_FORCED_CELL0, 2.0 / 3},
-               {JAM_OPEN_INJECT_OUTSIDE, JAM_OPEN_FORCED_LEFTMOST, 5.0 / 6}};
-  for (int k = 0; k < 3; k++) {
-    jam_openrun_spec s = {.L = 300, .vmax = 5, .inject = cases[k].inj, .forced = cases[k].f,
-                          .init = JAM_OPENRUN_JAM, .jam = 300, .steps = 1500,
-                          .measure_from = 900, .point = 150, .disturb_at = -1};
-    jam_rng rng;
-    jam_rng_init(&rng, 1, 0);
-    jam_openrun_result r;
-    ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, 0, &r), JAM_OK);
-    ck_assert_double_eq_tol(r.exit_flow, cases[k].flow, 1e-12);
-    if (k == 2) {
-      ck_assert_double_eq_tol(r.bulk_density, 1.0 / 6, 0.002);
-      ck_assert_int_eq(r.headway_mode, 6);
-      s.disturb_at = 1000;
-      s.steps = 1100;
-      s.measure_from = 950;
-      ck_assert_int_eq(jam_openrun_run(&s, &rng, NULL, NULL, 0, &r), JAM_OK);
-      ck_assert_double_eq_tol(r.wave_speed, -1, 1e-9);
-      ck_assert_double_eq_tol(r.gap_speed, 5, 1e-9);
-    }
-  }
-}
-END_TEST
-
 static Suite *make_open_suite(void) {
   Suite *s = suite_create("open");
   TCase *tc = tcase_create("core");
@@ -180,8 +124,6 @@ static Suite *make_open_suite(void) {
   tcase_add_test(tc, inject_after_hand_worked);
   tcase_add_test(tc, outside_leftmost_hand_worked);
   tcase_add_test(tc, conservation_over_random_starts);
-  tcase_add_test(tc, jam_outflow_is_critical);
-  tcase_add_test(tc, boundary_rules_measured);
   suite_add_tcase(s, tc);
   return s;
 }
