@@ -6,7 +6,7 @@
 CHECK_SUITES = tests/check_rng tests/check_ring tests/check_update \
 	tests/check_steady tests/check_output tests/check_stats tests/check_ensemble \
 	tests/check_table tests/check_open tests/check_cont tests/check_platoon \
-	tests/check_openrun tests/check_chaos
+	tests/check_openrun tests/check_measure tests/check_chaos
 check_PROGRAMS += $(CHECK_SUITES)
 LDADD = lib/libjamlab.la $(CHECK_LIBS) $(LIBS)
 EXTRA_DIST += tests/check_main.h
