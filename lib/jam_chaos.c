@@ -1,4 +1,4 @@
-/* jam_chaos.c -- float against double and L against L + dL: distances and growth rates of the platoon. */
+/* jam_chaos.c -- float against double, L against L + dL: distances and growth rates. */
 /* SPDX-License-Identifier: MIT */
 #include <math.h>
 #include <stdlib.h>
@@ -59,8 +59,12 @@ static int64_t first_above(const double *d, int64_t rows, int64_t every, double 
 
 int jam_chaos_run(const jam_chaos_spec *s, const volatile sig_atomic_t *stop,
                   jam_chaos_result *out) {
-  *out = (jam_chaos_result){.every = s->every, .growth_precision = NAN, .growth_length = NAN,
-                            .onset_precision = -1, .onset_length = -1, .macro_precision = -1,
+  *out = (jam_chaos_result){.every = s->every,
+                            .growth_precision = NAN,
+                            .growth_length = NAN,
+                            .onset_precision = -1,
+                            .onset_length = -1,
+                            .macro_precision = -1,
                             .macro_length = -1};
   if (s->every < 1 || s->steps < 0)
     return JAM_EINVAL;

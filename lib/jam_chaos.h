@@ -1,4 +1,4 @@
-/* jam_chaos.h -- chaos against round-off: how fast nearby runs of the continuous model separate. */
+/* jam_chaos.h -- chaos against round-off: how fast nearby continuous-model runs separate. */
 /* SPDX-License-Identifier: MIT */
 #ifndef JAM_CHAOS_H
 #define JAM_CHAOS_H
@@ -17,20 +17,20 @@ extern "C" {
    the held leader) run three times: in double on a ring of length L, in
    float on L, in double on L + dL. */
 typedef struct jam_chaos_spec {
-  int32_t N;        /* cars, >= 2 */
-  double L, dL;     /* ring lengths L and L + dL (cells), both > N */
+  int32_t N;    /* cars, >= 2 */
+  double L, dL; /* ring lengths L and L + dL (cells), both > N */
   jam_cont_params p;
-  int64_t steps;    /* steps, >= 0 */
-  int64_t every;    /* steps between rows, >= 1 */
+  int64_t steps; /* steps, >= 0 */
+  int64_t every; /* steps between rows, >= 1 */
 } jam_chaos_spec;
 
 /* The distances against time, and what they show. */
 typedef struct jam_chaos_result {
-  int64_t rows;          /* steps / every + 1 */
+  int64_t rows; /* steps / every + 1 */
   int64_t every;
-  double *d_precision;   /* rows values: double on L against float on L after
-                            step r * every (jam_chaos_distance); owned */
-  double *d_length;      /* rows values: double on L against double on L + dL; owned */
+  double *d_precision; /* rows values: double on L against float on L after
+                          step r * every (jam_chaos_distance); owned */
+  double *d_length;    /* rows values: double on L against double on L + dL; owned */
   double growth_precision, growth_length; /* jam_chaos_growth of each, per step */
   int64_t onset_precision, onset_length;  /* first row step with d > 0, or -1 */
   int64_t macro_precision, macro_length;  /* first row step with d > 0.1, or -1 */

@@ -30,8 +30,8 @@ void jam_progress_show(void *arg, int64_t done, int64_t total) {
     return;
   p->last = t;
   double rate = done / (t - p->start + 1e-9);
-  fprintf(stderr, "\rjamlab %s: %lld/%lld %s, %.3g/s, %.0f s left   ", p->cmd,
-          (long long)done, (long long)total, p->unit, rate, (double)(total - done) / rate);
+  fprintf(stderr, "\rjamlab %s: %lld/%lld %s, %.3g/s, %.0f s left   ", p->cmd, (long long)done,
+          (long long)total, p->unit, rate, (double)(total - done) / rate);
   p->shown = done < total;
   if (done == total)
     fputc('\n', stderr);

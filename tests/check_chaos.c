@@ -64,8 +64,8 @@ START_TEST(runs_of_the_figure) {
      figure's chaos.dat): float and double first differ at step 3 and are
      0.1 apart at step 125; L and L + 1 at 200 and 358; growth rates 0.0628035
      and 0.170525 per step. */
-  jam_chaos_spec s = {.N = 61, .L = 1024, .dL = 1, .p = JAM_CONT_PARAMS_PAPER, .steps = 2000,
-                      .every = 1};
+  jam_chaos_spec s = {
+      .N = 61, .L = 1024, .dL = 1, .p = JAM_CONT_PARAMS_PAPER, .steps = 2000, .every = 1};
   jam_chaos_result r;
   ck_assert_int_eq(jam_chaos_run(&s, NULL, &r), JAM_OK);
   ck_assert_int_eq(r.rows, 2001);
@@ -97,8 +97,8 @@ END_TEST
 START_TEST(same_ring_never_diverges) {
   /* dL = 0: the two double runs are the same run: distance 0 throughout,
      no onset, no growth rate */
-  jam_chaos_spec s = {.N = 40, .L = 1600, .dL = 0, .p = JAM_CONT_PARAMS_PAPER, .steps = 3000,
-                      .every = 10};
+  jam_chaos_spec s = {
+      .N = 40, .L = 1600, .dL = 0, .p = JAM_CONT_PARAMS_PAPER, .steps = 3000, .every = 10};
   jam_chaos_result r;
   ck_assert_int_eq(jam_chaos_run(&s, NULL, &r), JAM_OK);
   for (int64_t k = 0; k < r.rows; k++)
@@ -114,8 +114,8 @@ END_TEST
 START_TEST(errors_and_stop) {
   /* 61 cars on 200 cells: the leader reaches the tail (JAM_EINVAL); a stop
      flag already set: JAM_ECANCELED; every = 0: JAM_EINVAL */
-  jam_chaos_spec s = {.N = 61, .L = 200, .dL = 1, .p = JAM_CONT_PARAMS_PAPER, .steps = 100000,
-                      .every = 1};
+  jam_chaos_spec s = {
+      .N = 61, .L = 200, .dL = 1, .p = JAM_CONT_PARAMS_PAPER, .steps = 100000, .every = 1};
   jam_chaos_result r;
   ck_assert_int_eq(jam_chaos_run(&s, NULL, &r), JAM_EINVAL);
   jam_chaos_result_free(&r);

@@ -1,4 +1,4 @@
-/* check_measure.c -- one sample's transient and damage times and flow, and the reduction of a grid point. */
+/* check_measure.c -- one sample's tau_t, tau_d and flow; the reduction of a grid point. */
 /* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
@@ -13,8 +13,13 @@ START_TEST(single_car_hand_worked) {
      at t = 3 - v0 (tau_t in 0..3, each of the 4 in 200 samples), then runs
      at 3: flow 3/10 exactly. The damage (v 3 -> 2 just before the motion)
      is undone in the next step: C'(1) at speed 3 ~ C'(2), tau_d = 1. */
-  jam_measure_spec spec = {.scheme = JAM_UPDATE_PARALLEL, .L = 10, .N = 1, .vmax = 3,
-                           .vinit = JAM_RING_VINIT_VMAX, .max_steps = 1000, .seed = 4,
+  jam_measure_spec spec = {.scheme = JAM_UPDATE_PARALLEL,
+                           .L = 10,
+                           .N = 1,
+                           .vmax = 3,
+                           .vinit = JAM_RING_VINIT_VMAX,
+                           .max_steps = 1000,
+                           .seed = 4,
                            .damage = 1};
   int seen[4] = {0, 0, 0, 0};
   for (int i = 0; i < 200; i++) {
@@ -37,9 +42,14 @@ START_TEST(full_ring_hand_worked) {
   /* N = L = 12: every gap is 0, so the first step stops every car (v =
      min(v + 1, 0)): C(1) ~ C(2) at rest, tau_t = 1 (C(0) has the random
      speeds), flow 0; no car is fast enough to disturb. */
-  jam_measure_spec spec = {.scheme = JAM_UPDATE_PARALLEL, .L = 12, .N = 12,
-                           .vmax = JAM_RING_VMAX_INF, .vinit = JAM_RING_VINIT_RING,
-                           .max_steps = 1000, .seed = 2, .damage = 1};
+  jam_measure_spec spec = {.scheme = JAM_UPDATE_PARALLEL,
+                           .L = 12,
+                           .N = 12,
+                           .vmax = JAM_RING_VMAX_INF,
+                           .vinit = JAM_RING_VINIT_RING,
+                           .max_steps = 1000,
+                           .seed = 2,
+                           .damage = 1};
   for (int i = 0; i < 20; i++) {
     jam_measure_result r;
     ck_assert_int_eq(jam_measure_sample(&spec, i, &r), JAM_OK);
@@ -59,9 +69,13 @@ START_TEST(parallel_vmax_inf_flow_is_exact) {
   const int32_t L[] = {50, 101, 200}, N[] = {5, 17, 45};
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++) {
-      jam_measure_spec spec = {.scheme = JAM_UPDATE_PARALLEL, .L = L[a], .N = N[b],
-                               .vmax = JAM_RING_VMAX_INF, .vinit = JAM_RING_VINIT_RING,
-                               .max_steps = 100000, .seed = 6};
+      jam_measure_spec spec = {.scheme = JAM_UPDATE_PARALLEL,
+                               .L = L[a],
+                               .N = N[b],
+                               .vmax = JAM_RING_VMAX_INF,
+                               .vinit = JAM_RING_VINIT_RING,
+                               .max_steps = 100000,
+                               .seed = 6};
       for (int i = 0; i < 10; i++) {
         jam_measure_result r;
         ck_assert_int_eq(jam_measure_sample(&spec, i, &r), JAM_OK);
@@ -77,8 +91,13 @@ END_TEST
 START_TEST(samples_are_reproducible) {
   /* the same (spec, i) gives the same result; a neighbouring sample has its
      own stream, one further on: stream(L, N, i + 1) = stream(L, N, i) + 1 */
-  jam_measure_spec spec = {.scheme = JAM_UPDATE_LEFT, .L = 300, .N = 50, .vmax = 5,
-                           .vinit = JAM_RING_VINIT_RING, .max_steps = 100000, .seed = 9,
+  jam_measure_spec spec = {.scheme = JAM_UPDATE_LEFT,
+                           .L = 300,
+                           .N = 50,
+                           .vmax = 5,
+                           .vinit = JAM_RING_VINIT_RING,
+                           .max_steps = 100000,
+                           .seed = 9,
                            .damage = 1};
   jam_measure_result a, b;
   for (int i = 0; i < 5; i++) {
@@ -107,23 +126,62 @@ START_TEST(summary_hand_worked) {
        one censored run (flow NaN, not averaged);
        flows of the 7 others .5 .25 .75 .5 .5 .25 .25: mean 3/7;
        steps 1..8: 36 in all */
-  const jam_measure_result r[8] = {
-      {.outcome = JAM_STEADY_SETTLED, .damage = JAM_MEASURE_DAMAGE_SETTLED, .tau_t = 2,
-       .period = 1, .tau_d = 1, .flow = 0.5, .steps = 1},
-      {.outcome = JAM_STEADY_SETTLED, .damage = JAM_MEASURE_DAMAGE_SETTLED, .tau_t = 4,
-       .period = 1, .tau_d = 3, .flow = 0.25, .steps = 2},
-      {.outcome = JAM_STEADY_SETTLED, .damage = JAM_MEASURE_DAMAGE_CYCLE, .tau_t = 6,
-       .period = 1, .tau_d = -1, .flow = 0.75, .steps = 3},
-      {.outcome = JAM_STEADY_SETTLED, .damage = JAM_MEASURE_DAMAGE_NONE, .tau_t = 4,
-       .period = 1, .tau_d = -1, .flow = 0.5, .steps = 4},
-      {.outcome = JAM_STEADY_CYCLE, .damage = JAM_MEASURE_DAMAGE_SKIPPED, .tau_t = 5,
-       .period = 3, .tau_d = -1, .flow = 0.5, .steps = 5},
-      {.outcome = JAM_STEADY_CYCLE, .damage = JAM_MEASURE_DAMAGE_SKIPPED, .tau_t = 7,
-       .period = 5, .tau_d = -1, .flow = 0.25, .steps = 6},
-      {.outcome = JAM_STEADY_CENSORED, .damage = JAM_MEASURE_DAMAGE_SKIPPED, .tau_t = -1,
-       .period = 0, .tau_d = -1, .flow = NAN, .steps = 7},
-      {.outcome = JAM_STEADY_SETTLED, .damage = JAM_MEASURE_DAMAGE_CENSORED, .tau_t = 4,
-       .period = 1, .tau_d = -1, .flow = 0.25, .steps = 8}};
+  const jam_measure_result r[8] = {{.outcome = JAM_STEADY_SETTLED,
+                                    .damage = JAM_MEASURE_DAMAGE_SETTLED,
+                                    .tau_t = 2,
+                                    .period = 1,
+                                    .tau_d = 1,
+                                    .flow = 0.5,
+                                    .steps = 1},
+                                   {.outcome = JAM_STEADY_SETTLED,
+                                    .damage = JAM_MEASURE_DAMAGE_SETTLED,
+                                    .tau_t = 4,
+                                    .period = 1,
+                                    .tau_d = 3,
+                                    .flow = 0.25,
+                                    .steps = 2},
+                                   {.outcome = JAM_STEADY_SETTLED,
+                                    .damage = JAM_MEASURE_DAMAGE_CYCLE,
+                                    .tau_t = 6,
+                                    .period = 1,
+                                    .tau_d = -1,
+                                    .flow = 0.75,
+                                    .steps = 3},
+                                   {.outcome = JAM_STEADY_SETTLED,
+                                    .damage = JAM_MEASURE_DAMAGE_NONE,
+                                    .tau_t = 4,
+                                    .period = 1,
+                                    .tau_d = -1,
+                                    .flow = 0.5,
+                                    .steps = 4},
+                                   {.outcome = JAM_STEADY_CYCLE,
+                                    .damage = JAM_MEASURE_DAMAGE_SKIPPED,
+                                    .tau_t = 5,
+                                    .period = 3,
+                                    .tau_d = -1,
+                                    .flow = 0.5,
+                                    .steps = 5},
+                                   {.outcome = JAM_STEADY_CYCLE,
+                                    .damage = JAM_MEASURE_DAMAGE_SKIPPED,
+                                    .tau_t = 7,
+                                    .period = 5,
+                                    .tau_d = -1,
+                                    .flow = 0.25,
+                                    .steps = 6},
+                                   {.outcome = JAM_STEADY_CENSORED,
+                                    .damage = JAM_MEASURE_DAMAGE_SKIPPED,
+                                    .tau_t = -1,
+                                    .period = 0,
+                                    .tau_d = -1,
+                                    .flow = NAN,
+                                    .steps = 7},
+                                   {.outcome = JAM_STEADY_SETTLED,
+                                    .damage = JAM_MEASURE_DAMAGE_CENSORED,
+                                    .tau_t = 4,
+                                    .period = 1,
+                                    .tau_d = -1,
+                                    .flow = 0.25,
+                                    .steps = 8}};
   jam_measure_spec spec = {.scheme = JAM_UPDATE_PARALLEL, .L = 40, .N = 9, .vmax = 5};
   jam_measure_summary s;
   jam_measure_summarize(&spec, r, 8, &s);

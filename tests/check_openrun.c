@@ -12,9 +12,16 @@ START_TEST(jam_outflow_is_critical) {
      nothing entering. Once developed, the outflow passes cell 150 with
      every car 6 cells behind the one ahead: measured over steps 60..119
      (60 steps, 10 periods of 6) exactly 50 cars pass: flow 5/6. */
-  jam_openrun_spec s = {.L = 200, .vmax = 5, .inject = JAM_OPEN_INJECT_NONE,
-                        .forced = JAM_OPEN_FORCED_NONE, .init = JAM_OPENRUN_JAM, .jam = 100,
-                        .steps = 120, .measure_from = 60, .point = 150, .disturb_at = -1};
+  jam_openrun_spec s = {.L = 200,
+                        .vmax = 5,
+                        .inject = JAM_OPEN_INJECT_NONE,
+                        .forced = JAM_OPEN_FORCED_NONE,
+                        .init = JAM_OPENRUN_JAM,
+                        .jam = 100,
+                        .steps = 120,
+                        .measure_from = 60,
+                        .point = 150,
+                        .disturb_at = -1};
   jam_rng rng;
   jam_rng_init(&rng, 1, 0);
   jam_openrun_result r;
@@ -44,9 +51,16 @@ START_TEST(boundary_rules_measured) {
                {JAM_OPEN_INJECT_AFTER, JAM_OPEN_FORCED_CELL0, 2.0 / 3},
                {JAM_OPEN_INJECT_OUTSIDE, JAM_OPEN_FORCED_LEFTMOST, 5.0 / 6}};
   for (int k = 0; k < 3; k++) {
-    jam_openrun_spec s = {.L = 300, .vmax = 5, .inject = cases[k].inj, .forced = cases[k].f,
-                          .init = JAM_OPENRUN_JAM, .jam = 300, .steps = 1500,
-                          .measure_from = 900, .point = 150, .disturb_at = -1};
+    jam_openrun_spec s = {.L = 300,
+                          .vmax = 5,
+                          .inject = cases[k].inj,
+                          .forced = cases[k].f,
+                          .init = JAM_OPENRUN_JAM,
+                          .jam = 300,
+                          .steps = 1500,
+                          .measure_from = 900,
+                          .point = 150,
+                          .disturb_at = -1};
     jam_rng rng;
     jam_rng_init(&rng, 1, 0);
     jam_openrun_result r;
@@ -70,9 +84,16 @@ START_TEST(headways_kept_when_asked) {
   /* the jam outflow again, with the headway histogram: 50 cars pass cell
      150 in the measured steps, all at headway 6 (the cells from the car to
      the one ahead, x_ahead - x) */
-  jam_openrun_spec s = {.L = 200, .vmax = 5, .inject = JAM_OPEN_INJECT_NONE,
-                        .forced = JAM_OPEN_FORCED_NONE, .init = JAM_OPENRUN_JAM, .jam = 100,
-                        .steps = 120, .measure_from = 60, .point = 150, .disturb_at = -1};
+  jam_openrun_spec s = {.L = 200,
+                        .vmax = 5,
+                        .inject = JAM_OPEN_INJECT_NONE,
+                        .forced = JAM_OPEN_FORCED_NONE,
+                        .init = JAM_OPENRUN_JAM,
+                        .jam = 100,
+                        .steps = 120,
+                        .measure_from = 60,
+                        .point = 150,
+                        .disturb_at = -1};
   jam_rng rng;
   jam_rng_init(&rng, 1, 0);
   jam_openrun_result r;
@@ -91,10 +112,17 @@ END_TEST
 
 /* The variant table of a small road: 120 cells, 600 steps, 4 samples. */
 static jam_openrun_spec variant_base(void) {
-  return (jam_openrun_spec){.L = 120, .vmax = 5, .inject = JAM_OPEN_INJECT_OUTSIDE,
-                            .forced = JAM_OPEN_FORCED_LEFTMOST, .init = JAM_OPENRUN_JAM,
-                            .jam = 120, .density = 0.5, .steps = 600, .measure_from = 300,
-                            .point = 60, .disturb_at = -1};
+  return (jam_openrun_spec){.L = 120,
+                            .vmax = 5,
+                            .inject = JAM_OPEN_INJECT_OUTSIDE,
+                            .forced = JAM_OPEN_FORCED_LEFTMOST,
+                            .init = JAM_OPENRUN_JAM,
+                            .jam = 120,
+                            .density = 0.5,
+                            .steps = 600,
+                            .measure_from = 300,
+                            .point = 60,
+                            .disturb_at = -1};
 }
 
 static void same_rows(const jam_openrun_variant *a, const jam_openrun_variant *b) {
@@ -205,8 +233,7 @@ START_TEST(variants_progress_stop_and_errors) {
   base.measure_from = 10;
   jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS];
   int64_t seen[3] = {0, 0, 0};
-  ck_assert_int_eq(jam_openrun_variants_run(&base, 1, 2, 1, NULL, count_calls, seen, rows),
-                   JAM_OK);
+  ck_assert_int_eq(jam_openrun_variants_run(&base, 1, 2, 1, NULL, count_calls, seen, rows), JAM_OK);
   ck_assert_int_eq(seen[0], 40);
   ck_assert_int_eq(seen[1], 40);
   ck_assert_int_eq(seen[2], 40);

@@ -13,14 +13,24 @@
 /* A small histogram run: 30 cars on 1200 cells (the default 40 N), 3
    replicas of 1000 + 20000 steps (a few hundred intervals each). */
 static jam_platoon_spec small_spec(void) {
-  return (jam_platoon_spec){.N = 30, .L = 1200, .dL = 1, .p = JAM_CONT_PARAMS_PAPER,
-                            .prec = JAM_CONT_DOUBLE, .transient = 1000, .steps = 20000,
+  return (jam_platoon_spec){.N = 30,
+                            .L = 1200,
+                            .dL = 1,
+                            .p = JAM_CONT_PARAMS_PAPER,
+                            .prec = JAM_CONT_DOUBLE,
+                            .transient = 1000,
+                            .steps = 20000,
                             .seed = 3};
 }
 
 static jam_platoon_histspec small_hist(void) {
-  return (jam_platoon_histspec){.replicas = 3, .per_decade = 10, .fit_min = 3, .fit_max = 3000,
-                                .min_tail = 50, .xmin_max = 300, .boot = 10};
+  return (jam_platoon_histspec){.replicas = 3,
+                                .per_decade = 10,
+                                .fit_min = 3,
+                                .fit_max = 3000,
+                                .min_tail = 50,
+                                .xmin_max = 300,
+                                .boot = 10};
 }
 
 static int cmp_i64(const void *a, const void *b) {
@@ -43,8 +53,14 @@ END_TEST
 START_TEST(replicas_differ) {
   /* replicas differing only in L (by 1) separate through round-off at the
      wrap: their braking interval sequences differ */
-  jam_platoon_spec s = {.N = 61, .L = 2440, .dL = 1, .p = JAM_CONT_PARAMS_PAPER,
-                        .prec = JAM_CONT_DOUBLE, .transient = 0, .steps = 60000, .seed = 1};
+  jam_platoon_spec s = {.N = 61,
+                        .L = 2440,
+                        .dL = 1,
+                        .p = JAM_CONT_PARAMS_PAPER,
+                        .prec = JAM_CONT_DOUBLE,
+                        .transient = 0,
+                        .steps = 60000,
+                        .seed = 1};
   jam_platoon_result a, b;
   ck_assert_int_eq(jam_platoon_run_replica(&s, 0, &a), JAM_OK);
   ck_assert_int_eq(jam_platoon_run_replica(&s, 1, &b), JAM_OK);
@@ -248,8 +264,8 @@ START_TEST(closed_ring_uniform_hand_worked) {
      and v < vmax = 5: mean speed 0, 1, 2, 3, 4, 5, 5, ... after steps 0, 1,
      2, ...; all speeds equal (integers, so exactly): spread 0 from step 0.
      A leader still held at v_lead = 4.99999 would leave a spread 1e-5. */
-  jam_platoon_spec s = {.N = 4, .L = 40, .p = JAM_CONT_PARAMS_PAPER, .prec = JAM_CONT_DOUBLE,
-                        .steps = 8, .seed = 1};
+  jam_platoon_spec s = {
+      .N = 4, .L = 40, .p = JAM_CONT_PARAMS_PAPER, .prec = JAM_CONT_DOUBLE, .steps = 8, .seed = 1};
   const double mean[] = {0, 1, 2, 3, 4, 5, 5, 5, 5};
   for (int prec = 0; prec < 2; prec++) {
     s.prec = (enum jam_cont_precision)prec;
@@ -281,8 +297,13 @@ START_TEST(closed_ring_perturbed) {
      speed, below vmax + 1 (acceleration adds up to 1 to a speed below vmax)
      (the values of `jamlab figure fig10`'s closed rings). Step 0 is at
      rest: spread 0, mean 0. */
-  jam_platoon_spec s = {.N = 61, .L = 1024, .p = JAM_CONT_PARAMS_PAPER,
-                        .prec = JAM_CONT_DOUBLE, .steps = 4000, .eps = 0.5, .seed = 14};
+  jam_platoon_spec s = {.N = 61,
+                        .L = 1024,
+                        .p = JAM_CONT_PARAMS_PAPER,
+                        .prec = JAM_CONT_DOUBLE,
+                        .steps = 4000,
+                        .eps = 0.5,
+                        .seed = 14};
   jam_platoon_closed c;
   ck_assert_int_eq(jam_platoon_closed_run(&s, 100, NULL, &c), JAM_OK);
   ck_assert_int_eq(c.rows, 41);
