@@ -1,13 +1,11 @@
-/* check_cont.c -- the continuous model's rules, the platoon, braking intervals, power-law fits. */
+/* check_cont.c -- the continuous model: its rules by hand, its parameters, order over long runs. */
 /* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
 
 #include "jam_cont.h"
-#include "jam_platoon.h"
 #include "jam_rng.h"
-#include "jam_stats.h"
 #include "jam_status.h"
 
 /* One step of two cars on a ring of 1000: car 0 at 0 with speed v, the
@@ -99,101 +97,32 @@ START_TEST(order_and_gaps_over_long_runs) {
 }
 END_TEST
 
-START_TEST(braking_intervals_counted) {
-  /* flags 0 1 1 0 0 0 1 0 1 1 1 0 0 1 at steps 0..13: episodes start at 1,
-     6, 8, 13; the first has no predecessor; then tau = 6 - 2 - 1 = 3,
-     8 - 6 - 1 = 1, 13 - 10 - 1 = 2 */
-  const int b[] = {0, 1, 1, 0, 0, 0, 1, 0, 1, 1, 1, 0, 0, 1};
-  const int64_t want[] = {0, 0, 0, 0, 0, 0, 3, 0, 1, 0, 0, 0, 0, 2};
-  jam_platoon_brakes k = JAM_PLATOON_BRAKES_ZERO;
-  for (int t = 0; t < 14; t++)
-    ck_assert_int_eq(jam_platoon_brakes_observe(&k, t, b[t]), want[t]);
-}
-END_TEST
-
-START_TEST(replicas_differ) {
-  /* replicas differing only in L (by 1) separate through round-off at the
-     wrap: their braking interval sequences differ */
-  jam_platoon_spec s = {.N = 61, .L = 2440, .dL = 1, .p = JAM_CONT_PARAMS_PAPER,
-                        .prec = JAM_CONT_DOUBLE, .transient = 0, .steps = 60000, .seed = 1};
-  jam_platoon_result a, b;
-  ck_assert_int_eq(jam_platoon_replica(&s, 0, &a), JAM_OK);
-  ck_assert_int_eq(jam_platoon_replica(&s, 1, &b), JAM_OK);
-  ck_assert_int_gt(a.n, 100);
-  int same = a.n == b.n;
-  for (int64_t i = 0; same && i < a.n; i++)
-    same = a.tau[i] == b.tau[i];
-  ck_assert(!same);
-  /* the same replica twice: the same sequence (determinism) */
-  jam_platoon_result c;
-  ck_assert_int_eq(jam_platoon_replica(&s, 1, &c), JAM_OK);
-  ck_assert_int_eq(c.n, b.n);
-  for (int64_t i = 0; i < c.n; i++)
-    ck_assert_int_eq(c.tau[i], b.tau[i]);
-  free(a.tau);
-  free(b.tau);
-  free(c.tau);
-  /* a ring too short: the platoon wraps onto itself and the run says so */
-  s.L = 200;
-  ck_assert_int_eq(jam_platoon_replica(&s, 0, &a), JAM_EINVAL);
-  free(a.tau);
-}
-END_TEST
-
-static int cmp_i64(const void *a, const void *b) {
-  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-  return (x > y) - (x < y);
-}
-
-START_TEST(power_law_fits_recover_the_exponent) {
-  /* zeta(2, 1) = pi^2/6; zeta(3, 2) = zeta(3) - 1 */
-  ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(2, 1), 1.6449340668482264, 1e-10);
-  ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(3, 2), 0.2020569031595943, 1e-10);
-  /* 20000 draws of a discrete power law with alpha = 2.2, xmin = 5 (the
-     continuous approximation of Clauset et al., rounded), below that a
-     uniform body in 1..4: the likelihood fit finds xmin near 5 and alpha
-     within 3 of its bootstrap errors; the least-squares slope of the
-     log-binned n(tau) over 10..1000 within 0.15 */
-  jam_rng rng;
-  jam_rng_init(&rng, 77, 0);
-  const int64_t n = 20000;
-  int64_t *x = malloc((size_t)n * sizeof *x);
-  for (int64_t i = 0; i < n; i++) {
-    if (jam_rng_uniform(&rng) < 0.3)
-      x[i] = 1 + (int64_t)jam_rng_below(&rng, 4);
-    else
-      x[i] = (int64_t)floor(4.5 * pow(1 - jam_rng_uniform(&rng), -1 / 1.2) + 0.5);
+START_TEST(run_reports_brakings_and_wraps) {
+  /* jam_cont_run: the braking flags of the last car step by step and their
+     count, the same as stepping by hand; a ring too short for the platoon
+     (61 cars on 200 cells) wraps: JAM_EINVAL */
+  jam_cont_params p = JAM_CONT_PARAMS_PAPER;
+  jam_cont *a, *b;
+  ck_assert_int_eq(jam_cont_alloc(&a, 30, 1200, JAM_CONT_DOUBLE, &p), JAM_OK);
+  ck_assert_int_eq(jam_cont_alloc(&b, 30, 1200, JAM_CONT_DOUBLE, &p), JAM_OK);
+  static uint8_t flags[5000];
+  int64_t brakings = -1, by_hand = 0;
+  ck_assert_int_eq(jam_cont_run(a, 5000, flags, &brakings), JAM_OK);
+  for (int t = 0; t < 5000; t++) {
+    int ok;
+    int f = jam_cont_step(b, &ok);
+    ck_assert(ok);
+    ck_assert_int_eq(flags[t], f);
+    by_hand += f;
   }
-  qsort(x, (size_t)n, sizeof *x, cmp_i64);
-  jam_stats_plfit_result f;
-  ck_assert_int_eq(jam_stats_plfit(x, n, 50, 100, 50, &rng, &f), 0);
-  ck_assert_int_ge(f.xmin, 4);
-  ck_assert_int_le(f.xmin, 12);
-  ck_assert_double_lt(fabs(f.alpha - 2.2), 3 * f.alpha_err + 0.01);
-  ck_assert_double_lt(f.alpha_err, 0.05);
-  ck_assert_double_gt(f.p_value, 0.01);
-  jam_stats_loghist h;
-  ck_assert_int_eq(jam_stats_loghist_make(&h, x, n, x[n - 1], 10), 0);
-  ck_assert_int_eq(h.total, n);
-  double bx[200], by[200];
-  int m = 0;
-  int64_t seen = 0;
-  for (int k = 0; k < h.nbins; k++) {
-    seen += h.count[k];
-    if (k > 0)
-      ck_assert_int_eq(h.lo[k], h.hi[k - 1] + 1);
-    double mid = sqrt((double)h.lo[k] * (double)h.hi[k]);
-    if (mid >= 10 && mid <= 1000 && h.count[k] > 0) {
-      bx[m] = mid;
-      by[m++] = (double)h.count[k] / (double)(h.hi[k] - h.lo[k] + 1);
-    }
-  }
-  ck_assert_int_eq(seen, n);
-  jam_stats_powerfit_result ls;
-  ck_assert_int_eq(jam_stats_powerfit(bx, by, NULL, m, &ls), 0);
-  ck_assert_double_lt(fabs(-ls.exponent - 2.2), 0.15);
-  jam_stats_loghist_free(&h);
-  free(x);
+  ck_assert_int_eq(brakings, by_hand);
+  ck_assert_int_gt(brakings, 0);
+  ck_assert_int_eq(jam_cont_run(a, 10, NULL, NULL), JAM_OK);
+  jam_cont_free(a);
+  jam_cont_free(b);
+  ck_assert_int_eq(jam_cont_alloc(&a, 61, 200, JAM_CONT_DOUBLE, &p), JAM_OK);
+  ck_assert_int_eq(jam_cont_run(a, 100000, NULL, &brakings), JAM_EINVAL);
+  jam_cont_free(a);
 }
 END_TEST
 
@@ -204,9 +133,7 @@ static Suite *make_cont_suite(void) {
   tcase_add_test(tc, rule_branches_hand_worked);
   tcase_add_test(tc, parameters_checked);
   tcase_add_test(tc, order_and_gaps_over_long_runs);
-  tcase_add_test(tc, braking_intervals_counted);
-  tcase_add_test(tc, replicas_differ);
-  tcase_add_test(tc, power_law_fits_recover_the_exponent);
+  tcase_add_test(tc, run_reports_brakings_and_wraps);
   suite_add_tcase(s, tc);
   return s;
 }
