@@ -17,7 +17,7 @@ struct jam_transient {
   int32_t *xc, *vc;            /* the checkpoint */
   int32_t *xp, *vp;            /* the configuration before, in a replay */
   uint32_t *coef;              /* the random odd words of quick_fp */
-  jam_steady *ref;             /* the exact per-step detector, for a rare replay */
+  jam_steady *ref;             /* the exact per-step detector, made for a rare replay */
   const volatile sig_atomic_t *stop; /* jam_transient_run gives up when set */
 };
 
@@ -101,13 +101,10 @@ jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *r
   s->xp = malloc((size_t)N * sizeof *s->xp);
   s->vp = malloc((size_t)N * sizeof *s->vp);
   s->coef = malloc((size_t)N * sizeof *s->coef);
-  int status = JAM_ENOMEM;
-  if (s->cur && s->prev && s->snap && s->fail && s->x0 && s->v0 && s->xc && s->vc && s->xp &&
-      s->vp && s->coef)
-    status = jam_steady_alloc(&s->ref, N, rule);
-  if (status != JAM_OK) {
+  if (!s->cur || !s->prev || !s->snap || !s->fail || !s->x0 || !s->v0 || !s->xc || !s->vc ||
+      !s->xp || !s->vp || !s->coef) {
     jam_transient_free(s);
-    return status;
+    return JAM_ENOMEM;
   }
   uint64_t z = 0x243f6a8885a308d3ULL; /* fixed: the table is part of the method */
   for (int32_t i = 0; i < N; i++)
@@ -211,9 +208,12 @@ static int free_period(jam_transient *s, const jam_ring *r, int64_t p,
    (a steady state whose translation the quick checks do not look for),
    known to lie before step `bound`. */
 static int replay_from_start(jam_transient *s, jam_ring *r, int64_t bound, int64_t *tau) {
+  int status = s->ref ? JAM_OK : jam_steady_alloc(&s->ref, s->N, s->rule);
+  if (status != JAM_OK)
+    return status;
   memcpy(r->x, s->x0, (size_t)s->N * sizeof *r->x);
   memcpy(r->v, s->v0, (size_t)s->N * sizeof *r->v);
-  int status = jam_steady_start(s->ref, r);
+  status = jam_steady_start(s->ref, r);
   if (status != JAM_OK)
     return status;
   for (int64_t t = 1; t <= bound + 1; t++) {
@@ -269,10 +269,25 @@ static int cycle_onset(jam_transient *s, const jam_ring *shape, int64_t p, int64
   return status;
 }
 
+/* 1 if the cells are in ring order: every one in 0..L-1, and cyclically
+   strictly increasing from car 0 (exactly one cyclic descent, which also
+   makes them distinct). One branch-free pass. */
+JAM_KERNEL
+static int in_ring_order(int32_t N, int32_t L, const int32_t *restrict x) {
+  int32_t bad = 0, descents = 0;
+  for (int32_t i = 0; i + 1 < N; i++) {
+    bad |= (x[i] < 0) | (x[i] >= L);
+    descents += x[i + 1] <= x[i];
+  }
+  bad |= (x[N - 1] < 0) | (x[N - 1] >= L);
+  descents += x[0] <= x[N - 1];
+  return !bad && descents == 1;
+}
+
 /* The end of a run: the cars must still be in ring order (the detectors'
    contract); a rule that let them overtake gets JAM_ERULE, not an answer. */
 static int finish(const jam_ring *r, jam_steady_result *res, jam_steady_result val) {
-  if (jam_ring_check(r) != JAM_OK)
+  if (!in_ring_order(r->N, r->L, r->x))
     return JAM_ERULE;
   *res = val;
   return JAM_OK;
