@@ -8,7 +8,7 @@
 #include "jam_stats.h"
 #include "jam_status.h"
 
-int jam_chaos_distance(const jam_cont *a, const jam_cont *b, double *work, double *d) {
+jam_status jam_chaos_distance(const jam_cont *a, const jam_cont *b, double *work, double *d) {
   int32_t N = jam_cont_n(a);
   if (jam_cont_n(b) != N)
     return JAM_EINVAL;
@@ -26,7 +26,7 @@ int jam_chaos_distance(const jam_cont *a, const jam_cont *b, double *work, doubl
   return JAM_OK;
 }
 
-int jam_chaos_growth(const double *d, int64_t rows, int64_t every, double *rate) {
+jam_status jam_chaos_growth(const double *d, int64_t rows, int64_t every, double *rate) {
   double *t = malloc((size_t)(rows > 0 ? rows : 1) * sizeof *t);
   double *y = malloc((size_t)(rows > 0 ? rows : 1) * sizeof *y);
   int64_t n = 0;
@@ -57,7 +57,7 @@ static int64_t first_above(const double *d, int64_t rows, int64_t every, double 
   return -1;
 }
 
-int jam_chaos_run(const jam_chaos_spec *s, const volatile sig_atomic_t *stop,
+jam_status jam_chaos_run(const jam_chaos_spec *s, const volatile sig_atomic_t *stop,
                   jam_chaos_result *out) {
   *out = (jam_chaos_result){.every = s->every,
                             .growth_precision = NAN,

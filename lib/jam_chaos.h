@@ -7,6 +7,7 @@
 #include <stdint.h>
 
 #include "jam_cont.h"
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -41,14 +42,14 @@ typedef struct jam_chaos_result {
    distance taken on its own ring, so rings of different L compare), in
    *d (cells). work: 2 N doubles of the caller's. Returns JAM_OK, or
    JAM_EINVAL if a and b differ in N. */
-int jam_chaos_distance(const jam_cont *a, const jam_cont *b, double *work, double *d);
+jam_status jam_chaos_distance(const jam_cont *a, const jam_cont *b, double *work, double *d);
 
 /* jam_chaos_growth: the growth rate of the distances d[0..rows-1] (row r
    after step r * every): the least-squares slope (jam_stats_linfit) of
    ln d against the step over the rows with 1e-9 < d < 0.1 (between the
    round-off floor and saturation), in *rate (per step), NaN with fewer
    than 3 such rows. Returns JAM_OK or JAM_ENOMEM. */
-int jam_chaos_growth(const double *d, int64_t rows, int64_t every, double *rate);
+jam_status jam_chaos_growth(const double *d, int64_t rows, int64_t every, double *rate);
 
 /* jam_chaos_run: the three runs of spec, their distances every `every`
    steps with growth rates, onsets and macroscopic times. stop (may be
@@ -56,7 +57,7 @@ int jam_chaos_growth(const double *d, int64_t rows, int64_t every, double *rate)
    jam_chaos_result_free, also after a failure). Returns JAM_OK, JAM_EINVAL
    (a bad spec, or a platoon wrapped onto itself: L too small), JAM_ENOMEM
    or JAM_ECANCELED. */
-int jam_chaos_run(const jam_chaos_spec *spec, const volatile sig_atomic_t *stop,
+jam_status jam_chaos_run(const jam_chaos_spec *spec, const volatile sig_atomic_t *stop,
                   jam_chaos_result *out);
 
 /* jam_chaos_result_free: release the arrays of r and zero it. */

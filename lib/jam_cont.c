@@ -34,7 +34,7 @@ struct jam_cont {
   void *x, *v; /* N (+1 for x) values of the precision, 64-byte aligned */
 };
 
-int jam_cont_check(const jam_cont_params *p, const char **why) {
+jam_status jam_cont_check(const jam_cont_params *p, const char **why) {
   const double a[] = {p->alpha, p->beta, p->gamma, p->vmax, p->v_lead};
   *why = NULL;
   for (int k = 0; k < 5; k++)
@@ -58,7 +58,7 @@ static void *alloc_reals(int32_t n, size_t size) {
   return aligned_alloc(64, bytes);
 }
 
-int jam_cont_alloc(jam_cont **out, int32_t N, double L, enum jam_cont_precision prec,
+jam_status jam_cont_alloc(jam_cont **out, int32_t N, double L, enum jam_cont_precision prec,
                    const jam_cont_params *p) {
   const char *why;
   *out = NULL;
@@ -129,7 +129,7 @@ int jam_cont_step(jam_cont *c, int *wrap_ok) {
   return braked;
 }
 
-int jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked, int64_t *brakings) {
+jam_status jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked, int64_t *brakings) {
   int64_t count = 0;
   int ok = 1;
   for (int64_t t = 0; t < steps && ok; t++) {

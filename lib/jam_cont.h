@@ -4,6 +4,7 @@
 #define JAM_CONT_H
 
 #include <stdint.h>
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -24,7 +25,7 @@ typedef struct jam_cont_params {
    meaningful: 0 < alpha < 1, beta > alpha, gamma > 0, vmax > 0 and
    0 < v_lead <= vmax, all finite; else JAM_EINVAL and *why names the rule
    broken (a static string). */
-int jam_cont_check(const jam_cont_params *p, const char **why);
+jam_status jam_cont_check(const jam_cont_params *p, const char **why);
 
 enum jam_cont_precision { JAM_CONT_DOUBLE = 0, JAM_CONT_FLOAT = 1 };
 
@@ -37,7 +38,7 @@ typedef struct jam_cont jam_cont;
 /* jam_cont_alloc: N >= 2 cars at positions 1..N with v = 0 on a ring of
    length L > N (cells are units of length), precision prec, parameters p
    (checked). Returns JAM_OK, JAM_EINVAL or JAM_ENOMEM. */
-int jam_cont_alloc(jam_cont **out, int32_t N, double L, enum jam_cont_precision prec,
+jam_status jam_cont_alloc(jam_cont **out, int32_t N, double L, enum jam_cont_precision prec,
                    const jam_cont_params *p);
 
 /* jam_cont_free: release c; NULL is a no-op. */
@@ -59,7 +60,7 @@ int jam_cont_step(jam_cont *c, int *wrap_ok);
    the braking flag of the last car at each step, and *brakings (may be
    NULL) the number of braking steps. Returns JAM_OK, or JAM_EINVAL if the
    platoon wrapped onto itself (the run stops after that step). */
-int jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked, int64_t *brakings);
+jam_status jam_cont_run(jam_cont *c, int64_t steps, uint8_t *braked, int64_t *brakings);
 
 /* jam_cont_release_leader: from now on the leader follows the rules like
    every car (a closed ring without a slow leader). */

@@ -10,7 +10,7 @@ static const char *const inject_names[] = {"none", "after", "before", "gap", "ou
                                            "reservoir"};
 static const char *const forced_names[] = {"none", "cell0", "leftmost", "entry"};
 
-int jam_open_parse_inject(const char *name, enum jam_open_inject *out) {
+jam_status jam_open_parse_inject(const char *name, enum jam_open_inject *out) {
   for (int k = 0; k < 6; k++)
     if (strcmp(name, inject_names[k]) == 0) {
       *out = (enum jam_open_inject)k;
@@ -19,7 +19,7 @@ int jam_open_parse_inject(const char *name, enum jam_open_inject *out) {
   return JAM_EINVAL;
 }
 
-int jam_open_parse_forced(const char *name, enum jam_open_forced *out) {
+jam_status jam_open_parse_forced(const char *name, enum jam_open_forced *out) {
   for (int k = 0; k < 4; k++)
     if (strcmp(name, forced_names[k]) == 0) {
       *out = (enum jam_open_forced)k;
@@ -36,7 +36,7 @@ const char *jam_open_forced_name(enum jam_open_forced f) {
   return (unsigned)f < 4 ? forced_names[f] : "?";
 }
 
-int jam_open_alloc(jam_open **out, int32_t L, int32_t vmax, enum jam_open_inject inject,
+jam_status jam_open_alloc(jam_open **out, int32_t L, int32_t vmax, enum jam_open_inject inject,
                    enum jam_open_forced forced) {
   *out = NULL;
   if (L < 2 || vmax < 1 || (unsigned)inject > JAM_OPEN_INJECT_RESERVOIR ||
@@ -80,7 +80,7 @@ void jam_open_jam(jam_open *o, int32_t lo, int32_t hi) {
   }
 }
 
-int jam_open_set(jam_open *o, int32_t n, const int32_t *x, const int32_t *v) {
+jam_status jam_open_set(jam_open *o, int32_t n, const int32_t *x, const int32_t *v) {
   if (n < 0 || n > o->L)
     return JAM_EINVAL;
   for (int32_t i = 0; i < n; i++)

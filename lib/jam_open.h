@@ -4,6 +4,7 @@
 #define JAM_OPEN_H
 
 #include <stdint.h>
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -53,7 +54,7 @@ typedef struct jam_open {
 
 /* jam_open_alloc: an empty road of L >= 2 cells with speed limit vmax >= 1
    and the given boundary rules. Returns JAM_OK, JAM_EINVAL or JAM_ENOMEM. */
-int jam_open_alloc(jam_open **out, int32_t L, int32_t vmax, enum jam_open_inject inject,
+jam_status jam_open_alloc(jam_open **out, int32_t L, int32_t vmax, enum jam_open_inject inject,
                    enum jam_open_forced forced);
 
 /* jam_open_free: release o; NULL is a no-op. */
@@ -65,7 +66,7 @@ void jam_open_jam(jam_open *o, int32_t lo, int32_t hi);
 
 /* jam_open_set: put n cars at the increasing cells x[] with speeds v[].
    Returns JAM_OK or JAM_EINVAL. */
-int jam_open_set(jam_open *o, int32_t n, const int32_t *x, const int32_t *v);
+jam_status jam_open_set(jam_open *o, int32_t n, const int32_t *x, const int32_t *v);
 
 /* jam_open_step: one parallel step: (injection before), speed update of
    every car v <- min(v+1, gap, vmax) (the front car sees free road),
@@ -78,8 +79,8 @@ int32_t jam_open_step(jam_open *o, int32_t slow_cell);
 /* jam_open_parse_inject / jam_open_parse_forced: names as in the options
    (none, after, before, gap, outside, reservoir / none, cell0, leftmost,
    entry). Return JAM_OK or JAM_EINVAL. */
-int jam_open_parse_inject(const char *name, enum jam_open_inject *out);
-int jam_open_parse_forced(const char *name, enum jam_open_forced *out);
+jam_status jam_open_parse_inject(const char *name, enum jam_open_inject *out);
+jam_status jam_open_parse_forced(const char *name, enum jam_open_forced *out);
 const char *jam_open_inject_name(enum jam_open_inject i);
 const char *jam_open_forced_name(enum jam_open_forced f);
 

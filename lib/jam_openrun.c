@@ -43,7 +43,7 @@ static void track_free(struct track *k) {
   free(k->x);
 }
 
-int jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observer observer,
+jam_status jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observer observer,
                     void *arg, int keep_headways, jam_openrun_result *res) {
   jam_open *o;
   *res = (jam_openrun_result){.wave_speed = NAN, .gap_speed = NAN};
@@ -173,7 +173,7 @@ static int variant_task(void *ctx, int64_t k, void *result) {
   return jam_openrun_run(&s, &rng, NULL, NULL, 0, result);
 }
 
-int jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
+jam_status jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
                              int threads, const volatile sig_atomic_t *stop,
                              jam_ensemble_progress progress, void *progress_arg,
                              jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS]) {

@@ -10,6 +10,7 @@
 #include "jam_open.h"
 #include "jam_rng.h"
 #include "jam_stats.h"
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -66,7 +67,7 @@ typedef int (*jam_openrun_observer)(void *arg, const jam_open *o);
    (16 bytes per step each) for their least-squares speeds. Returns JAM_OK,
    JAM_EINVAL, JAM_ENOMEM, JAM_ECANCELED (*spec->stop) or the observer's
    status; *res is zeroed first, so headway_counts is NULL after a failure. */
-int jam_openrun_run(const jam_openrun_spec *spec, jam_rng *rng, jam_openrun_observer observer,
+jam_status jam_openrun_run(const jam_openrun_spec *spec, jam_rng *rng, jam_openrun_observer observer,
                     void *arg, int keep_headways, jam_openrun_result *res);
 
 /* The variant table: every rule pair that lets cars in (inject after,
@@ -97,7 +98,7 @@ typedef struct jam_openrun_variant {
    run; progress (may be NULL, with progress_arg) sees the tasks done of
    NVARIANTS * samples. Returns JAM_OK, JAM_EINVAL (samples < 1, or a bad
    base), JAM_ENOMEM or JAM_ECANCELED; rows[] are filled only on JAM_OK. */
-int jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
+jam_status jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
                              int threads, const volatile sig_atomic_t *stop,
                              jam_ensemble_progress progress, void *progress_arg,
                              jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS]);

@@ -23,7 +23,7 @@ int64_t jam_platoon_brakes_observe(jam_platoon_brakes *k, int64_t t, int b) {
   return tau;
 }
 
-int jam_platoon_run_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result *res) {
+jam_status jam_platoon_run_replica(const jam_platoon_spec *s, int64_t r, jam_platoon_result *res) {
   *res = (jam_platoon_result){.status = JAM_OK};
   jam_cont *c;
   int st = jam_cont_alloc(&c, s->N, s->L + (double)r * s->dL, s->prec, &s->p);
@@ -125,7 +125,7 @@ static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspe
   return st;
 }
 
-int jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
+jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
                               int threads, const volatile sig_atomic_t *stop,
                               jam_ensemble_progress progress, void *progress_arg,
                               jam_platoon_histogram *out) {
@@ -176,7 +176,7 @@ void jam_platoon_histogram_free(jam_platoon_histogram *h) {
   memset(h, 0, sizeof *h);
 }
 
-int jam_platoon_closed_run(const jam_platoon_spec *s, int64_t every,
+jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t every,
                            const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
   *out = (jam_platoon_closed){.every = every, .settled_at = -1};
   if (every < 1 || s->steps < 0)

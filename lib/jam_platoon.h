@@ -9,6 +9,7 @@
 #include "jam_cont.h"
 #include "jam_ensemble.h"
 #include "jam_stats.h"
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -59,7 +60,7 @@ int64_t jam_platoon_brakes_observe(jam_platoon_brakes *k, int64_t t, int b);
 
 /* jam_platoon_run_replica: run replica r of spec into *res (res->tau to be
    freed by the caller, also on failure). Returns res->status. */
-int jam_platoon_run_replica(const jam_platoon_spec *spec, int64_t r, jam_platoon_result *res);
+jam_status jam_platoon_run_replica(const jam_platoon_spec *spec, int64_t r, jam_platoon_result *res);
 
 /* jam_platoon_min_length: a ring shorter than this cannot hold the platoon
    at cruising speed (every car at v_lead, at least v_lead + alpha behind
@@ -107,7 +108,7 @@ typedef struct jam_platoon_histogram {
    Returns JAM_OK, JAM_EINVAL (a bad argument, or a replica's platoon
    wrapped onto itself: the ring is too short), JAM_ENOMEM or
    JAM_ECANCELED. */
-int jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
+jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
                               int threads, const volatile sig_atomic_t *stop,
                               jam_ensemble_progress progress, void *progress_arg,
                               jam_platoon_histogram *out);
@@ -137,7 +138,7 @@ typedef struct jam_platoon_closed {
    with jam_platoon_closed_free, also after a failure). Returns JAM_OK,
    JAM_EINVAL (every < 1, N < 2, L <= N or bad parameters), JAM_ENOMEM or
    JAM_ECANCELED. */
-int jam_platoon_closed_run(const jam_platoon_spec *spec, int64_t every,
+jam_status jam_platoon_closed_run(const jam_platoon_spec *spec, int64_t every,
                            const volatile sig_atomic_t *stop, jam_platoon_closed *out);
 
 /* jam_platoon_closed_free: release the arrays of c and zero it. */

@@ -40,7 +40,7 @@ double jam_stats_moments_sem(const jam_stats_moments *m) {
   return m->n > 1 ? jam_stats_moments_sd(m) / sqrt((double)m->n) : NAN;
 }
 
-int jam_stats_linfit(const double *x, const double *y, const double *w, int64_t n,
+jam_status jam_stats_linfit(const double *x, const double *y, const double *w, int64_t n,
                      jam_stats_linfit_result *fit) {
   double sw = 0, mx = 0, my = 0, sxx = 0, sxy = 0, chi2 = 0;
   *fit = (jam_stats_linfit_result){0, NAN, NAN, NAN, NAN};
@@ -91,7 +91,7 @@ static int fit_point(const double *x, const double *y, const double *yerr, int i
   return 1;
 }
 
-int jam_stats_powerfit(const double *x, const double *y, const double *yerr, int n,
+jam_status jam_stats_powerfit(const double *x, const double *y, const double *yerr, int n,
                        jam_stats_powerfit_result *fit) {
   *fit = (jam_stats_powerfit_result){0, NAN, NAN, NAN, NAN};
   size_t size = (size_t)(n > 0 ? n : 1) * sizeof(double);
@@ -183,7 +183,7 @@ static int cmp_i64(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-int jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_max, int boot,
+jam_status jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_max, int boot,
                     jam_rng *rng, jam_stats_plfit_result *fit) {
   *fit = (jam_stats_plfit_result){0, 0, NAN, NAN, NAN, NAN};
   double best = HUGE_VAL;
@@ -235,7 +235,7 @@ int jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_
   return JAM_OK;
 }
 
-int jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade) {
+jam_status jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade) {
   memset(h, 0, sizeof *h);
   if (per_decade < 1)
     return JAM_EINVAL;

@@ -4,6 +4,7 @@
 #define JAM_STATS_H
 
 #include <stdint.h>
+#include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -53,7 +54,7 @@ typedef struct jam_stats_linfit_result {
    points (x, y, w are read only and stay the caller's). Returns JAM_OK, or
    JAM_EINVAL when n < 2 or the x values do not differ (then *fit holds
    n = 0 and NaNs). */
-int jam_stats_linfit(const double *x, const double *y, const double *w, int64_t n,
+jam_status jam_stats_linfit(const double *x, const double *y, const double *w, int64_t n,
                      jam_stats_linfit_result *fit);
 
 /* A fit y = prefactor * x^exponent by weighted least squares of ln y on
@@ -74,7 +75,7 @@ typedef struct jam_stats_powerfit_result {
    JAM_EINVAL when fewer than 2 points remain or their x values do not
    differ, JAM_ENOMEM (working arrays of n points): *fit then holds n = 0
    and NaNs. */
-int jam_stats_powerfit(const double *x, const double *y, const double *yerr, int n,
+jam_status jam_stats_powerfit(const double *x, const double *y, const double *yerr, int n,
                        jam_stats_powerfit_result *fit);
 
 /* jam_stats_hurwitz_zeta: zeta(s, q) = sum over k >= 0 of (q + k)^-s for
@@ -109,7 +110,7 @@ struct jam_rng;
    candidate has enough points (*fit: xmin = ntail = 0, NaNs); JAM_ENOMEM
    (the bootstrap's m values) with the fit found but alpha_err and p_value
    NaN. */
-int jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_max, int boot,
+jam_status jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_max, int boot,
                     struct jam_rng *rng, jam_stats_plfit_result *fit);
 
 /* Logarithmic bins over the integers 1..: bin k holds the integers in
@@ -127,7 +128,7 @@ typedef struct jam_stats_loghist {
    last bin are ignored; total counts the others). The arrays are owned by
    *h: free them with jam_stats_loghist_free, also after a failure (h then
    holds none). Returns JAM_OK, JAM_EINVAL (per_decade < 1) or JAM_ENOMEM. */
-int jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade);
+jam_status jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade);
 
 /* jam_stats_loghist_free: release the arrays of h and zero it (a zeroed or
    freed h may be freed again). */
