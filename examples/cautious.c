@@ -1,4 +1,5 @@
-/* cautious.c -- a user's own rule: a cautious driver who keeps one more empty cell, run like the built-in ones. */
+/* cautious.c -- a user's own rule: a cautious driver who keeps one more empty cell, run like the
+ * built-in ones. */
 /* SPDX-License-Identifier: MIT */
 /* Build against the installed library:
      cc cautious.c $(pkg-config --cflags --libs jamlab) -o cautious
@@ -61,14 +62,19 @@ static int sample(void *ctx, int64_t i, void *result) {
    cells, vmax 5, on all threads. */
 static int measure(const jam_rule *rule, int32_t L, int32_t N, int64_t n,
                    jam_measure_summary *sum) {
-  jam_measure_spec spec = {.rule = rule, .L = L, .N = N, .vmax = 5,
-                           .vinit = JAM_RING_VINIT_VMAX, .max_steps = 1000000,
-                           .seed = 2026, .damage = 1};
+  jam_measure_spec spec = {.rule = rule,
+                           .L = L,
+                           .N = N,
+                           .vmax = 5,
+                           .vinit = JAM_RING_VINIT_VMAX,
+                           .max_steps = 1000000,
+                           .seed = 2026,
+                           .damage = 1};
   jam_measure_result *res = malloc((size_t)n * sizeof *res);
   if (!res)
     return JAM_ENOMEM;
-  int st = jam_ensemble_run(n, jam_ensemble_threads(0), sample, &spec, res, sizeof *res, NULL,
-                            NULL);
+  int st =
+      jam_ensemble_run(n, jam_ensemble_threads(0), sample, &spec, res, sizeof *res, NULL, NULL);
   if (st == JAM_OK)
     jam_measure_summarize(&spec, res, n, sum);
   free(res);

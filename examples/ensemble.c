@@ -1,4 +1,5 @@
-/* ensemble.c -- an ensemble driven from C: the paper's left-circular damage law <tau_d> = 3 - 1/N, on all threads. */
+/* ensemble.c -- an ensemble driven from C: the paper's left-circular damage law <tau_d> = 3 - 1/N,
+ * on all threads. */
 /* SPDX-License-Identifier: MIT */
 /* Build against the installed library:
      cc ensemble.c $(pkg-config --cflags --libs jamlab) -o ensemble
@@ -35,9 +36,14 @@ int main(void) {
          threads);
   printf("# N tau_t tau_d tau_d_sem 3-1/N settled damaged\n");
   for (int32_t N = 5; N <= 80; N *= 2) {
-    jam_measure_spec spec = {.rule = &jam_rule_left, .L = 4 * N, .N = N,
-                             .vmax = JAM_RING_VMAX_INF, .vinit = JAM_RING_VINIT_RING,
-                             .max_steps = 1000000, .seed = 1993, .damage = 1};
+    jam_measure_spec spec = {.rule = &jam_rule_left,
+                             .L = 4 * N,
+                             .N = N,
+                             .vmax = JAM_RING_VMAX_INF,
+                             .vinit = JAM_RING_VINIT_RING,
+                             .max_steps = 1000000,
+                             .seed = 1993,
+                             .damage = 1};
     int st = jam_ensemble_run(n, threads, sample, &spec, res, sizeof *res, NULL, NULL);
     if (st != JAM_OK) {
       fprintf(stderr, "ensemble: %s\n", jam_status_string(st));

@@ -24,8 +24,8 @@ static inline uint64_t mix64(uint64_t z) {
 
 /* One key per car: its gap in the high word, its speed in the low word. */
 JAM_KERNEL
-__attribute__((unused)) static void keys_from(int32_t N, int32_t L, const int32_t *restrict x, const int32_t *restrict v,
-                      uint64_t *restrict key) {
+__attribute__((unused)) static void keys_from(int32_t N, int32_t L, const int32_t *restrict x,
+                                              const int32_t *restrict v, uint64_t *restrict key) {
   for (int32_t i = 0; i + 1 < N; i++) {
     int32_t g = x[i + 1] - x[i] - 1;
     g += (g >> 31) & L;
@@ -49,8 +49,7 @@ static inline int rotated_by(const uint64_t *a, const uint64_t *b, int32_t N, in
 }
 
 /* Is b a rotation of a? Knuth-Morris-Pratt search for a in b+b, O(N). */
-static inline int is_rotation(const uint64_t *a, const uint64_t *b, int32_t N,
-                       int32_t *fail) {
+static inline int is_rotation(const uint64_t *a, const uint64_t *b, int32_t N, int32_t *fail) {
   fail[0] = 0;
   for (int32_t i = 1, k = 0; i < N; i++) {
     while (k > 0 && a[i] != a[k])
@@ -69,8 +68,8 @@ static inline int is_rotation(const uint64_t *a, const uint64_t *b, int32_t N,
   return 0;
 }
 
-static inline int keys_equal(const uint64_t *a, const uint64_t *b, int32_t N,
-                      int pinned, int32_t *fail) {
+static inline int keys_equal(const uint64_t *a, const uint64_t *b, int32_t N, int pinned,
+                             int32_t *fail) {
   if (pinned)
     return memcmp(a, b, (size_t)N * sizeof *a) == 0;
   return is_rotation(a, b, N, fail);

@@ -69,7 +69,9 @@ int jam_rule_is_deterministic(const jam_rule *rule) {
   return !(rule->flags & JAM_RULE_STOCHASTIC);
 }
 
-int jam_rule_is_pinned(const jam_rule *rule) { return (rule->flags & JAM_RULE_PINNED) != 0; }
+int jam_rule_is_pinned(const jam_rule *rule) {
+  return (rule->flags & JAM_RULE_PINNED) != 0;
+}
 
 jam_status jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car) {
   if (rule->step_disturbed)

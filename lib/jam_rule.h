@@ -15,8 +15,9 @@ extern "C" {
 
 /* Properties of a rule (the flags field). */
 #define JAM_RULE_STOCHASTIC 1u /* the step draws from its rng: no steady-state detection */
-#define JAM_RULE_PINNED 2u     /* the sweep starts at car 0 (an "update demon"): a steady
-                                  state must map car 0 onto itself */
+#define JAM_RULE_PINNED                                                                            \
+  2u /* the sweep starts at car 0 (an "update demon"): a steady                                    \
+        state must map car 0 onto itself */
 
 /* The damage perturbation of section 3 of the paper that a rule takes. */
 enum jam_rule_damage {

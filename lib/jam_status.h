@@ -19,11 +19,11 @@ extern "C" {
 #endif
 
 enum jam_status {
-  JAM_OK = 0,        /* success */
-  JAM_ENOMEM = 1,    /* an allocation failed */
-  JAM_EINVAL = 2,    /* an argument is out of its documented range */
-  JAM_EIO = 3,       /* reading or writing a file failed (errno is kept) */
-  JAM_ENONE = 4,     /* nothing to act on (e.g. no car fast enough to disturb) */
+  JAM_OK = 0,         /* success */
+  JAM_ENOMEM = 1,     /* an allocation failed */
+  JAM_EINVAL = 2,     /* an argument is out of its documented range */
+  JAM_EIO = 3,        /* reading or writing a file failed (errno is kept) */
+  JAM_ENONE = 4,      /* nothing to act on (e.g. no car fast enough to disturb) */
   JAM_EINVARIANT = 5, /* a model invariant is broken (a bug, never user input) */
   JAM_ECANCELED = 6,  /* stopped on request (a signal) before the end */
   JAM_ERULE = 7       /* the rule does not meet the call's contract (e.g. a stochastic

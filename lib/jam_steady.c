@@ -1,4 +1,5 @@
-/* jam_steady.c -- the exact per-step steady-state and cycle detector (Brent), and exact equivalence. */
+/* jam_steady.c -- the exact per-step steady-state and cycle detector (Brent), and exact
+ * equivalence. */
 /* SPDX-License-Identifier: MIT */
 #include <stdlib.h>
 #include <string.h>
@@ -15,7 +16,7 @@ struct jam_steady {
   uint64_t fp_prev, fp_snap;   /* their fingerprints */
   int32_t *fail;               /* KMP failure table */
   int64_t t, since_snap, power, period;
-  int32_t *x0, *v0;            /* C(0), for the onset replay */
+  int32_t *x0, *v0; /* C(0), for the onset replay */
 };
 
 /* Fingerprint of a key sequence for jam_steady_observe. Pinned: a sum over
@@ -100,8 +101,7 @@ enum jam_steady_event jam_steady_observe(jam_steady *s, const jam_ring *r) {
     s->period = 1;
   } else {
     s->since_snap++;
-    if (fp == s->fp_snap &&
-        keys_equal(s->snap, s->cur, s->N, s->pinned, s->fail)) {
+    if (fp == s->fp_snap && keys_equal(s->snap, s->cur, s->N, s->pinned, s->fail)) {
       ev = JAM_STEADY_EVENT_CYCLE;
       s->period = s->since_snap;
     } else if (s->since_snap == s->power) { /* Brent: move the snapshot */
@@ -118,9 +118,13 @@ enum jam_steady_event jam_steady_observe(jam_steady *s, const jam_ring *r) {
   return ev;
 }
 
-int64_t jam_steady_period(const jam_steady *s) { return s->period; }
+int64_t jam_steady_period(const jam_steady *s) {
+  return s->period;
+}
 
-int64_t jam_steady_time(const jam_steady *s) { return s->t; }
+int64_t jam_steady_time(const jam_steady *s) {
+  return s->t;
+}
 
 jam_status jam_steady_equivalent(const jam_ring *a, const jam_ring *b, int pinned, int *equal) {
   *equal = 0;

@@ -1,4 +1,5 @@
-/* jam_steady.h -- steady states and cycles, C(t+p) a translation of C(t): the exact per-step detector. */
+/* jam_steady.h -- steady states and cycles, C(t+p) a translation of C(t): the exact per-step
+ * detector. */
 /* SPDX-License-Identifier: MIT */
 #ifndef JAM_STEADY_H
 #define JAM_STEADY_H

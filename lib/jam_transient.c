@@ -11,13 +11,13 @@ struct jam_transient {
   int32_t N;
   int pinned;
   const jam_rule *rule;
-  uint64_t *cur, *prev, *snap; /* (gap, v) keys: scratch of the exact checks */
-  int32_t *fail;               /* KMP failure table */
-  int32_t *x0, *v0;            /* C(0), for the onset replay */
-  int32_t *xc, *vc;            /* the checkpoint */
-  int32_t *xp, *vp;            /* the configuration before, in a replay */
-  uint32_t *coef;              /* the random odd words of quick_fp */
-  jam_steady *ref;             /* the exact per-step detector, made for a rare replay */
+  uint64_t *cur, *prev, *snap;       /* (gap, v) keys: scratch of the exact checks */
+  int32_t *fail;                     /* KMP failure table */
+  int32_t *x0, *v0;                  /* C(0), for the onset replay */
+  int32_t *xc, *vc;                  /* the checkpoint */
+  int32_t *xp, *vp;                  /* the configuration before, in a replay */
+  uint32_t *coef;                    /* the random odd words of quick_fp */
+  jam_steady *ref;                   /* the exact per-step detector, made for a rare replay */
   const volatile sig_atomic_t *stop; /* jam_transient_run gives up when set */
 };
 
@@ -113,7 +113,9 @@ jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *r
   return JAM_OK;
 }
 
-void jam_transient_set_stop(jam_transient *s, const volatile sig_atomic_t *stop) { s->stop = stop; }
+void jam_transient_set_stop(jam_transient *s, const volatile sig_atomic_t *stop) {
+  s->stop = stop;
+}
 
 void jam_transient_free(jam_transient *s) {
   if (!s)
@@ -137,8 +139,7 @@ void jam_transient_free(jam_transient *s) {
    first t with C(t+1) = C(t) rotated by 0 (or, not pinned, 1) cars. Returns
    that t with r at C(t+1), or -1 with r at C(t_cp + n) (the check was a
    fingerprint collision). */
-static int64_t replay_steady(jam_transient *s, jam_ring *r,
-                             int64_t t_cp, int64_t n) {
+static int64_t replay_steady(jam_transient *s, jam_ring *r, int64_t t_cp, int64_t n) {
   const size_t bytes = (size_t)s->N * sizeof *r->x;
   const int both = !s->pinned;
   memcpy(r->x, s->xc, bytes);
@@ -153,8 +154,7 @@ static int64_t replay_steady(jam_transient *s, jam_ring *r,
     if (fp[0] == fp_prev[0] || (both && fp[0] == fp_prev[1])) {
       keys_from(r->N, r->L, s->xp, s->vp, s->prev);
       keys_of(r, s->cur);
-      if (rotated_by(s->prev, s->cur, s->N, 0) ||
-          (both && rotated_by(s->prev, s->cur, s->N, 1)))
+      if (rotated_by(s->prev, s->cur, s->N, 0) || (both && rotated_by(s->prev, s->cur, s->N, 1)))
         return t_cp + k - 1;
     }
     fp_prev[0] = fp[0];
@@ -166,8 +166,8 @@ static int64_t replay_steady(jam_transient *s, jam_ring *r,
 /* The least d among the candidates unit, then (pow2) 2 unit, 4 unit, ... or
    (otherwise) 2 unit, 3 unit, ..., below max, with C(t+d) equal to r = C(t)
    (labels pinned, or up to rotation); max when none is. */
-static int least_period(jam_transient *s, const jam_ring *r,
-                        int64_t unit, int64_t max, int pow2, int pinned, int64_t *period) {
+static int least_period(jam_transient *s, const jam_ring *r, int64_t unit, int64_t max, int pow2,
+                        int pinned, int64_t *period) {
   jam_ring *a;
   int status = jam_ring_alloc(&a, r->L, r->N, r->vmax);
   if (status != JAM_OK)
@@ -179,7 +179,8 @@ static int least_period(jam_transient *s, const jam_ring *r,
     for (; done < d; done++)
       jam_rule_step(s->rule, a, NULL);
     keys_of(a, s->cur);
-    if (pinned ? rotated_by(s->snap, s->cur, s->N, 0) : is_rotation(s->snap, s->cur, s->N, s->fail)) {
+    if (pinned ? rotated_by(s->snap, s->cur, s->N, 0)
+               : is_rotation(s->snap, s->cur, s->N, s->fail)) {
       *period = d;
       break;
     }
@@ -191,16 +192,14 @@ static int least_period(jam_transient *s, const jam_ring *r,
 /* r is on a cycle (labels pinned) whose period divides q * STRIDE and is a
    multiple of q (q = the period of the configurations seen every STRIDE
    steps): the least d = q*g, g a divisor of STRIDE, with C(t+d) = C(t). */
-static int exact_period(jam_transient *s, const jam_ring *r,
-                        int64_t q, int64_t *period) {
+static int exact_period(jam_transient *s, const jam_ring *r, int64_t q, int64_t *period) {
   return least_period(s, r, q, q * STRIDE, 1, 1, period);
 }
 
 /* The least d in 1..p with C(t+d) a translation of C(t) in the label-free
    sense, for r = C(t) on a cycle of pinned period p (the parallel scheme:
    its labels may rotate while the configuration repeats sooner). */
-static int free_period(jam_transient *s, const jam_ring *r, int64_t p,
-                       int64_t *period) {
+static int free_period(jam_transient *s, const jam_ring *r, int64_t p, int64_t *period) {
   return least_period(s, r, 1, p, 0, 0, period);
 }
 
@@ -293,7 +292,8 @@ static int finish(const jam_ring *r, jam_steady_result *res, jam_steady_result v
   return JAM_OK;
 }
 
-jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps, jam_steady_result *res) {
+jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
+                             jam_steady_result *res) {
   if (s->N != r->N)
     return JAM_EINVAL;
   const size_t bytes = (size_t)s->N * sizeof *r->x;

@@ -1,4 +1,5 @@
-/* jam_transient.h -- transient runs to a steady state or cycle: the checkpointed detector that ensembles use. */
+/* jam_transient.h -- transient runs to a steady state or cycle: the checkpointed detector that
+ * ensembles use. */
 /* SPDX-License-Identifier: MIT */
 #ifndef JAM_TRANSIENT_H
 #define JAM_TRANSIENT_H
@@ -8,8 +9,8 @@
 
 #include "jam_ring.h"
 #include "jam_rule.h"
-#include "jam_steady.h"
 #include "jam_status.h"
+#include "jam_steady.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -52,7 +53,8 @@ void jam_transient_set_stop(jam_transient *s, const volatile sig_atomic_t *stop)
    (the cars ended out of ring order: the rule broke the contract) or
    JAM_EINVARIANT (a replay did not find what the run saw: a rule that is
    not deterministic after all). */
-jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps, jam_steady_result *res);
+jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
+                             jam_steady_result *res);
 
 #ifdef __cplusplus
 }

@@ -14,8 +14,8 @@ static inline int32_t min3(int32_t a, int32_t b, int32_t c) {
 /* The rule v <- min(v+1, gap, vcap) for cars 0..n-1 of x, with the car
    ahead of car i at x[i+1] (not yet moved). Branch-free so it vectorizes. */
 JAM_KERNEL
-static void speeds_from_cells(int32_t n, int32_t L, int32_t cap,
-                              const int32_t *restrict x, int32_t *restrict v) {
+static void speeds_from_cells(int32_t n, int32_t L, int32_t cap, const int32_t *restrict x,
+                              int32_t *restrict v) {
   for (int32_t i = 0; i < n; i++) {
     int32_t g = x[i + 1] - x[i] - 1;
     g += (g >> 31) & L; /* + L where the road wraps */
@@ -25,8 +25,7 @@ static void speeds_from_cells(int32_t n, int32_t L, int32_t cap,
 
 /* Propagation: every car moves v cells, wrapping at L (v <= L-1). */
 JAM_KERNEL
-static void move_all(int32_t n, int32_t L, int32_t *restrict x,
-                     const int32_t *restrict v) {
+static void move_all(int32_t n, int32_t L, int32_t *restrict x, const int32_t *restrict v) {
   for (int32_t i = 0; i < n; i++) {
     int32_t y = x[i] + v[i];
     x[i] = y >= L ? y - L : y;
@@ -51,8 +50,7 @@ static void step_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
 }
 
 /* Speed of car i from its gap to a car ahead at cell `ahead`. */
-static inline int32_t speed_to(const jam_ring *r, int32_t i, int32_t ahead,
-                               int32_t cap) {
+static inline int32_t speed_to(const jam_ring *r, int32_t i, int32_t ahead, int32_t cap) {
   int32_t g = ahead - r->x[i] - 1;
   if (g < 0)
     g += r->L;
@@ -102,9 +100,9 @@ typedef int32_t jam_v16 __attribute__((vector_size(64)));
 /* lanes moved down by k (lane j takes lane j+k; lanes past 15 take `fill`):
    gcc's __builtin_shuffle, or clang's __builtin_shufflevector */
 #if defined(__clang__)
-#define SHIFT_SEQ(k)                                                                      \
-  (k), (k) + 1, (k) + 2, (k) + 3, (k) + 4, (k) + 5, (k) + 6, (k) + 7, (k) + 8, (k) + 9,     \
-      (k) + 10, (k) + 11, (k) + 12, (k) + 13, (k) + 14, (k) + 15
+#define SHIFT_SEQ(k)                                                                               \
+  (k), (k) + 1, (k) + 2, (k) + 3, (k) + 4, (k) + 5, (k) + 6, (k) + 7, (k) + 8, (k) + 9, (k) + 10,  \
+      (k) + 11, (k) + 12, (k) + 13, (k) + 14, (k) + 15
 #define SHIFT16(v, fill, k, sel) __builtin_shufflevector(v, fill, SHIFT_SEQ(k))
 #else
 #define SHIFT16(v, fill, k, sel) __builtin_shuffle(v, fill, sel)
@@ -234,4 +232,6 @@ void jam_update_left(jam_ring *r, jam_rng *rng) {
   left_sweep(r, jam_ring_vcap(r));
 }
 
-void jam_update_move(jam_ring *r) { move_all(r->N, r->L, r->x, r->v); }
+void jam_update_move(jam_ring *r) {
+  move_all(r->N, r->L, r->x, r->v);
+}

@@ -1,4 +1,5 @@
-/* jam_update.h -- the kernels of the paper's three update schemes (the steps of the built-in rules). */
+/* jam_update.h -- the kernels of the paper's three update schemes (the steps of the built-in
+ * rules). */
 /* SPDX-License-Identifier: MIT */
 #ifndef JAM_UPDATE_H
 #define JAM_UPDATE_H

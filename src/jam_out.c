@@ -1,4 +1,5 @@
-/* jam_out.c -- the outputs of a command as one transaction (temporary files, then all renamed or none). */
+/* jam_out.c -- the outputs of a command as one transaction (temporary files, then all renamed or
+ * none). */
 /* SPDX-License-Identifier: MIT */
 #define _XOPEN_SOURCE 700
 #include <config.h>
@@ -84,13 +85,13 @@ int jam_out_open(jam_out *o, const char *path, jam_dat **d) {
     o->out[k].key = canonical(path);
   }
   for (int j = 0; j < k; j++) {
-    int same = !path ? !o->out[j].path
-               : !o->out[j].path
-                   ? 0
-                   : (o->out[k].exists && o->out[j].exists && o->out[j].dev == o->out[k].dev &&
-                      o->out[j].ino == o->out[k].ino) ||
-                         (o->out[k].key && o->out[j].key &&
-                          strcmp(o->out[k].key, o->out[j].key) == 0);
+    int same =
+        !path ? !o->out[j].path
+        : !o->out[j].path
+            ? 0
+            : (o->out[k].exists && o->out[j].exists && o->out[j].dev == o->out[k].dev &&
+               o->out[j].ino == o->out[k].ino) ||
+                  (o->out[k].key && o->out[j].key && strcmp(o->out[k].key, o->out[j].key) == 0);
     if (same) {
       jam_cli_error(o->cmd, "'%s' and '%s' are the same file: give each output its own",
                     o->out[j].path ? o->out[j].path : "-", path ? path : "-");

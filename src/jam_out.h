@@ -1,4 +1,5 @@
-/* jam_out.h -- all outputs of one command run as one transaction: opened before the work, all or none at the end. */
+/* jam_out.h -- all outputs of one command run as one transaction: opened before the work, all or
+ * none at the end. */
 /* SPDX-License-Identifier: MIT */
 #ifndef JAM_OUT_H
 #define JAM_OUT_H

@@ -1,4 +1,5 @@
-/* check_api.c -- the public API alone: compiled against the installed layout of the headers (<jamlab.h> only). */
+/* check_api.c -- the public API alone: compiled against the installed layout of the headers
+ * (<jamlab.h> only). */
 /* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <jamlab.h>
@@ -12,8 +13,8 @@
 START_TEST(status_strings) {
   /* every status has its own description, and JAM_OK is 0 */
   ck_assert_int_eq(JAM_OK, 0);
-  const jam_status all[] = {JAM_OK,        JAM_ENOMEM,      JAM_EINVAL,    JAM_EIO,
-                            JAM_ENONE,     JAM_EINVARIANT,  JAM_ECANCELED, JAM_ERULE};
+  const jam_status all[] = {JAM_OK,    JAM_ENOMEM,     JAM_EINVAL,    JAM_EIO,
+                            JAM_ENONE, JAM_EINVARIANT, JAM_ECANCELED, JAM_ERULE};
   for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
     for (size_t j = 0; j < i; j++)
       ck_assert_str_ne(jam_status_string(all[i]), jam_status_string(all[j]));
@@ -30,14 +31,20 @@ static void park(jam_ring *r, jam_rng *rng) {
 
 static const jam_rule parked = {.name = "park", .step = park};
 
-static int sample(void *ctx, int64_t i, void *res) { return jam_measure_sample(ctx, i, res); }
+static int sample(void *ctx, int64_t i, void *res) {
+  return jam_measure_sample(ctx, i, res);
+}
 
 START_TEST(user_rule_through_the_public_api) {
-  jam_measure_spec spec = {.rule = &parked, .L = 50, .N = 10, .vmax = 5,
-                           .vinit = JAM_RING_VINIT_VMAX, .max_steps = 100, .seed = 1};
+  jam_measure_spec spec = {.rule = &parked,
+                           .L = 50,
+                           .N = 10,
+                           .vmax = 5,
+                           .vinit = JAM_RING_VINIT_VMAX,
+                           .max_steps = 100,
+                           .seed = 1};
   jam_measure_result res[20];
-  ck_assert_int_eq(jam_ensemble_run(20, 1, sample, &spec, res, sizeof res[0], NULL, NULL),
-                   JAM_OK);
+  ck_assert_int_eq(jam_ensemble_run(20, 1, sample, &spec, res, sizeof res[0], NULL, NULL), JAM_OK);
   jam_measure_summary s;
   jam_measure_summarize(&spec, res, 20, &s);
   /* the first step stops every car: C(1) = C(2), so tau_t = 1 */

@@ -1,4 +1,5 @@
-/* check_rule.c -- rules as values: a user's own rules through the detectors, the damage step, the contract. */
+/* check_rule.c -- rules as values: a user's own rules through the detectors, the damage step, the
+ * contract. */
 /* SPDX-License-Identifier: MIT */
 #include <check.h>
 #include <stdlib.h>
@@ -51,8 +52,10 @@ START_TEST(user_rule_matches_builtin) {
   jam_rng_init(&rng, 4242, 0);
   for (int k = 0; k < 200; k++) {
     jam_measure_spec spec = {.L = 2 + (int32_t)jam_rng_below(&rng, 299),
-                             .vinit = JAM_RING_VINIT_RING, .max_steps = 100000,
-                             .seed = 9, .damage = 1};
+                             .vinit = JAM_RING_VINIT_RING,
+                             .max_steps = 100000,
+                             .seed = 9,
+                             .damage = 1};
     spec.N = 1 + (int32_t)jam_rng_below(&rng, (uint64_t)spec.L);
     int32_t vmax = (int32_t)jam_rng_below(&rng, 7);
     spec.vmax = vmax ? vmax : JAM_RING_VMAX_INF;
@@ -96,8 +99,13 @@ START_TEST(cautious_rule_flow) {
      every car runs at vmax = 2 with gap >= 3: flow = 3 * 2 / 12 = 0.5 =
      min(vmax rho, 1 - 2 rho) = min(0.5, 0.5). The steady state is reached
      and jam_measure's flow is that number exactly. */
-  jam_measure_spec spec = {.rule = &cautious, .L = 12, .N = 3, .vmax = 2,
-                           .vinit = JAM_RING_VINIT_RING, .max_steps = 1000, .seed = 1};
+  jam_measure_spec spec = {.rule = &cautious,
+                           .L = 12,
+                           .N = 3,
+                           .vmax = 2,
+                           .vinit = JAM_RING_VINIT_RING,
+                           .max_steps = 1000,
+                           .seed = 1};
   jam_measure_result res;
   ck_assert_int_eq(jam_measure_sample(&spec, 0, &res), JAM_OK);
   ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
@@ -106,8 +114,13 @@ START_TEST(cautious_rule_flow) {
      min(vmax rho, 1 - 2 rho), the cautious driver's throughput law */
   for (int32_t N = 1; N <= 30; N++)
     for (int i = 0; i < 5; i++) {
-      jam_measure_spec s = {.rule = &cautious, .L = 60, .N = N, .vmax = 3,
-                            .vinit = JAM_RING_VINIT_VMAX, .max_steps = 100000, .seed = 2};
+      jam_measure_spec s = {.rule = &cautious,
+                            .L = 60,
+                            .N = N,
+                            .vmax = 3,
+                            .vinit = JAM_RING_VINIT_VMAX,
+                            .max_steps = 100000,
+                            .seed = 2};
       ck_assert_int_eq(jam_measure_sample(&s, i, &res), JAM_OK);
       ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
       double rho = N / 60.0, law = 3 * rho < 1 - 2 * rho ? 3 * rho : 1 - 2 * rho;
@@ -173,8 +186,10 @@ START_TEST(damage_paths) {
   /* L = 9, cars at 0, 3, 6 with speeds 2, 2, 2: every gap is 2, so every
      car keeps v = 2. Generic AFTER_MOVE (dv 2, vmin 2): all move to 2, 5, 8
      and then one car loses 2. A rule without damage: JAM_ERULE, unchanged. */
-  static const jam_rule after = {.name = "after", .step = jam_update_parallel,
-                                 .damage = JAM_RULE_DAMAGE_AFTER_MOVE, .damage_dv = 2,
+  static const jam_rule after = {.name = "after",
+                                 .step = jam_update_parallel,
+                                 .damage = JAM_RULE_DAMAGE_AFTER_MOVE,
+                                 .damage_dv = 2,
                                  .damage_vmin = 2};
   static const jam_rule none = {.name = "none", .step = jam_update_parallel};
   jam_ring *r;
@@ -200,11 +215,15 @@ END_TEST
 START_TEST(rule_check) {
   static const jam_rule no_step = {.name = "x"};
   static const jam_rule no_name = {.step = jam_update_parallel};
-  static const jam_rule bad_dv = {.name = "x", .step = jam_update_left,
-                                  .damage = JAM_RULE_DAMAGE_AFTER_MOVE, .damage_dv = 3,
+  static const jam_rule bad_dv = {.name = "x",
+                                  .step = jam_update_left,
+                                  .damage = JAM_RULE_DAMAGE_AFTER_MOVE,
+                                  .damage_dv = 3,
                                   .damage_vmin = 2};
-  static const jam_rule no_split = {.name = "x", .step = jam_update_left,
-                                    .damage = JAM_RULE_DAMAGE_BEFORE_MOVE, .damage_dv = 1,
+  static const jam_rule no_split = {.name = "x",
+                                    .step = jam_update_left,
+                                    .damage = JAM_RULE_DAMAGE_BEFORE_MOVE,
+                                    .damage_dv = 1,
                                     .damage_vmin = 1};
   ck_assert_int_eq(jam_rule_check(NULL), JAM_EINVAL);
   ck_assert_int_eq(jam_rule_check(&no_step), JAM_EINVAL);
