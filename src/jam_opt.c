@@ -3,7 +3,9 @@
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
+#include <errno.h>
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,6 +33,35 @@ static void name_list(const char *const *names, char *buf, size_t n) {
     snprintf(buf + strlen(buf), n - strlen(buf), "%s'%s'", i ? ", " : "", names[i]);
 }
 
+int jam_opt_choice_error(const char *cmd, const char *opt, const char *arg,
+                         const char *const *names) {
+  char list[256];
+  name_list(names, list, sizeof list);
+  jam_cli_error(cmd, "%s: '%s' is not one of %s", opt, arg, list);
+  return -1;
+}
+
+/* A real speed limit: "inf" (+INFINITY) or a finite number in (lo, hi]
+   ([lo, hi] without lo_open) into *out; 0, or -1 after the message. */
+static int vmax_real(const char *cmd, const char *opt, const char *arg, const struct jam_opt *o,
+                     double *out) {
+  if (strcmp(arg, "inf") == 0) {
+    *out = INFINITY;
+    return 0;
+  }
+  char *end;
+  errno = 0;
+  double x = strtod(arg, &end);
+  if (end == arg || *end != '\0' || errno == ERANGE || !isfinite(x) ||
+      (o->lo_open ? x <= o->lo : x < o->lo) || x > o->hi) {
+    jam_cli_error(cmd, "%s: '%s' is neither 'inf' nor a number in %s%g, %g]", opt, arg,
+                  o->lo_open ? "(" : "[", o->lo, o->hi);
+    return -1;
+  }
+  *out = x;
+  return 0;
+}
+
 /* One value for entry o: 0, or -1 after the message. */
 static int take(const char *cmd, const struct jam_opt *o, const char *arg, void *opts) {
   char opt[64];
@@ -42,6 +73,7 @@ static int take(const char *cmd, const struct jam_opt *o, const char *arg, void 
   case JAM_OPT_U64: return jam_cli_u64(cmd, opt, arg, p);
   case JAM_OPT_REAL: return jam_cli_real(cmd, opt, arg, o->lo, o->lo_open, o->hi, p);
   case JAM_OPT_VMAX: return jam_cli_vmax(cmd, opt, arg, p);
+  case JAM_OPT_VMAX_REAL: return vmax_real(cmd, opt, arg, o, p);
   case JAM_OPT_RULE: return jam_cli_rule(cmd, opt, arg, p);
   case JAM_OPT_STRING:
     if (o->nonempty && !*arg) {
@@ -63,12 +95,7 @@ static int take(const char *cmd, const struct jam_opt *o, const char *arg, void 
         *(int *)p = k;
         return 0;
       }
-    {
-      char names[256];
-      name_list(o->choices, names, sizeof names);
-      jam_cli_error(cmd, "%s: '%s' is not one of %s", opt, arg, names);
-    }
-    return -1;
+    return jam_opt_choice_error(cmd, opt, arg, o->choices);
   case JAM_OPT_LIST: {
     double **v = p;
     free(*v);

@@ -16,18 +16,19 @@
    line "jamlab CMD: ..." naming the option and the allowed values. */
 
 enum jam_opt_type {
-  JAM_OPT_FLAG,    /* no value: int field set to 1 */
-  JAM_OPT_INT,     /* int64_t in [lo, hi] */
-  JAM_OPT_U64,     /* uint64_t, any (a seed) */
-  JAM_OPT_REAL,    /* finite double in [lo, hi] ((lo, hi] with lo_open) */
-  JAM_OPT_VMAX,    /* int32_t: an integer in 1..hi or "inf" (JAM_RING_VMAX_INF) */
-  JAM_OPT_RULE,    /* const jam_rule *: a built-in rule by name */
-  JAM_OPT_CHOICE,  /* int: the index of the value in choices (NULL-terminated) */
-  JAM_OPT_STRING,  /* const char *: the value as given (a path, a name) */
-  JAM_OPT_LIST,    /* double * (malloc'ed) and int count (field2): numbers and a:b:step
-                      ranges in [lo, hi] ((lo, hi] with lo_open), whole numbers if integer */
-  JAM_OPT_THREADS, /* int: a thread count in 1..JAM_OPT_THREADS_MAX */
-  JAM_OPT_CUSTOM   /* parse(cmd, "--name", value, opts): 0, or -1 after its message */
+  JAM_OPT_FLAG,      /* no value: int field set to 1 */
+  JAM_OPT_INT,       /* int64_t in [lo, hi] */
+  JAM_OPT_U64,       /* uint64_t, any (a seed) */
+  JAM_OPT_REAL,      /* finite double in [lo, hi] ((lo, hi] with lo_open) */
+  JAM_OPT_VMAX,      /* int32_t: an integer in 1..hi or "inf" (JAM_RING_VMAX_INF) */
+  JAM_OPT_VMAX_REAL, /* double: a number in (lo, hi] or "inf" (+INFINITY: no limit) */
+  JAM_OPT_RULE,      /* const jam_rule *: a built-in rule by name */
+  JAM_OPT_CHOICE,    /* int: the index of the value in choices (NULL-terminated) */
+  JAM_OPT_STRING,    /* const char *: the value as given (a path, a name) */
+  JAM_OPT_LIST,      /* double * (malloc'ed) and int count (field2): numbers and a:b:step
+                        ranges in [lo, hi] ((lo, hi] with lo_open), whole numbers if integer */
+  JAM_OPT_THREADS,   /* int: a thread count in 1..JAM_OPT_THREADS_MAX */
+  JAM_OPT_CUSTOM     /* parse(cmd, "--name", value, opts): 0, or -1 after its message */
 };
 
 /* The largest --threads (and OMP_NUM_THREADS the program accepts). */
@@ -64,6 +65,12 @@ struct jam_opt {
 #define JAM_OPT_VMAX_INT(T, m)                                               \
   {.name = "vmax", .type = JAM_OPT_VMAX, .field = offsetof(T, m), .lo = 1,   \
    .hi = 2147483646.0}
+/* the continuous model's speed limit: a positive number, or inf (the same
+   syntax as JAM_OPT_VMAX_INT; the command decides whether it can run
+   without a limit) */
+#define JAM_OPT_VMAX_REAL(T, m)                                                   \
+  {.name = "vmax", .type = JAM_OPT_VMAX_REAL, .field = offsetof(T, m), .lo = 0,   \
+   .lo_open = 1, .hi = 1e6}
 /* the integer model's initial speeds: 'ring' (0..L-1, the paper's) or
    'vmax' (0..vmax); an int field holding enum jam_ring_vinit */
 extern const char *const jam_opt_vinit_names[];
@@ -86,6 +93,14 @@ extern const char *const jam_opt_vinit_names[];
 #define JAM_OPT_HELP (-2)
 int jam_opt_parse(const char *cmd, int argc, char **argv, const struct jam_opt *table,
                   void *opts, void (*usage)(void), int *first_operand);
+
+/* jam_opt_choice_error: the one message of a refused choice, "jamlab CMD:
+   OPT: 'ARG' is not one of 'a', 'b', ...", for the NULL-terminated names
+   (as JAM_OPT_CHOICE prints it; for a JAM_OPT_CUSTOM choice that a library
+   function parses, or a name inside a value). Returns -1, what a
+   JAM_OPT_CUSTOM callback returns after its message. */
+int jam_opt_choice_error(const char *cmd, const char *opt, const char *arg,
+                         const char *const *names);
 
 /* jam_opt_help_footer: the last lines of every --help: the exit statuses,
    the bug-report address and the home page (GNU standards). */
