@@ -2,8 +2,6 @@
 /* SPDX-License-Identifier: MIT */
 #include <config.h>
 
-#include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +11,8 @@
 #include "jam_cli.h"
 #include "jam_cmd.h"
 #include "jam_dat.h"
+#include "jam_opt.h"
+#include "jam_out.h"
 #include "jam_platoon.h"
 #include "jam_progress.h"
 #include "jam_stats.h"
@@ -23,7 +23,9 @@
 
 struct opts {
   jam_platoon_spec spec;
+  int64_t N;
   int have_L;
+  int prec; /* index into prec_names: enum jam_cont_precision */
   int64_t replicas, xmin_max, boot, per_decade, trace_every;
   double fit_min, fit_max;
   int threads;
@@ -35,9 +37,11 @@ struct opts {
   } scan[JAM_PLATOON_SCAN_MAX];
 };
 
-/* The parameters --scan can vary, and where each lives. */
-static const char *const scan_names[] = {"alpha", "beta", "gamma", "vmax", "v-lead"};
-#define NSCAN_NAMES (int)(sizeof scan_names / sizeof scan_names[0])
+/* --precision, in the order of enum jam_cont_precision */
+static const char *const prec_names[] = {"double", "float", NULL};
+
+/* The parameters --scan can vary, and where each lives (scan_spec). */
+static const char *const scan_names[] = {"alpha", "beta", "gamma", "vmax", "v-lead", NULL};
 
 /* The spec of run k: --scan run k (k >= 0) changes one parameter of the
    spec as given (k = -1). */
@@ -51,26 +55,33 @@ static jam_platoon_spec scan_spec(const struct opts *o, int k) {
   return s;
 }
 
-/* Parse one --scan NAME=V1,V2,... into o->scan; 0 or exit status 2. */
-static int parse_scan(struct opts *o, const char *arg) {
+/* --scan NAME=V1,V2,...: the runs appended to opts' scan (a JAM_OPT_CUSTOM
+   callback); 0, or -1 after the message. */
+static int parse_scan(const char *cmd, const char *opt, const char *arg, void *opts) {
+  struct opts *o = opts;
   const char *eq = strchr(arg, '=');
+  if (!eq) {
+    jam_cli_error(cmd, "%s: '%s' is not NAME=VALUES", opt, arg);
+    return -1;
+  }
+  size_t len = (size_t)(eq - arg);
   int k = 0;
-  while (eq && k < NSCAN_NAMES &&
-         !(strlen(scan_names[k]) == (size_t)(eq - arg) && strncmp(arg, scan_names[k], (size_t)(eq - arg)) == 0))
+  while (scan_names[k] && !(strlen(scan_names[k]) == len && strncmp(arg, scan_names[k], len) == 0))
     k++;
-  if (!eq || k == NSCAN_NAMES) {
-    jam_cli_error(CMD, "--scan: '%s' is not NAME=VALUES with NAME one of alpha, beta, gamma, "
-                       "vmax, v-lead", arg);
-    return JAM_EXIT_USAGE;
+  if (!scan_names[k]) {
+    char shown[64];
+    snprintf(shown, sizeof shown, "%.*s", (int)(len < sizeof shown ? len : sizeof shown - 1),
+             arg);
+    return jam_opt_choice_error(cmd, opt, shown, scan_names);
   }
   double *v;
   int n;
-  if (jam_cli_list(CMD, "--scan", eq + 1, 0, 1, 1e6, 0, &v, &n))
-    return JAM_EXIT_USAGE;
+  if (jam_cli_list(cmd, opt, eq + 1, 0, 1, 1e6, 0, &v, &n))
+    return -1;
   if (o->nscan + n > JAM_PLATOON_SCAN_MAX) {
-    jam_cli_error(CMD, "--scan: more than %d runs in all", JAM_PLATOON_SCAN_MAX);
+    jam_cli_error(cmd, "%s: more than %d runs in all", opt, JAM_PLATOON_SCAN_MAX);
     free(v);
-    return JAM_EXIT_USAGE;
+    return -1;
   }
   for (int i = 0; i < n; i++)
     o->scan[o->nscan++] = (struct scan_run){k, v[i]};
@@ -91,7 +102,9 @@ static void usage(void) {
       "  -L, --length=L         ring length (default 40 N)\n"
       "      --delta-length=D   replica r runs on L + r D (default 1)\n"
       "      --alpha=A --beta=B --gamma=G --vmax=V --v-lead=W\n"
-      "                         the rules' parameters (default 0.5, 3, 0.1, 5, 4.99999)\n"
+      "                         the rules' parameters (default 0.5, 3, 0.1, 5, 4.99999);\n"
+      "                         --vmax is a number in (0, 1e6] ('inf', no limit, is\n"
+      "                         refused: the continuous model needs a finite vmax)\n"
       "      --precision=P      double (default) or float\n"
       "      --transient=T0     steps discarded (default 100000)\n"
       "  -t, --steps=T          steps measured (default 100000)\n"
@@ -113,98 +126,85 @@ static void usage(void) {
       "      --scan=NAME=LIST   instead: one histogram run per value of LIST for the\n"
       "                         parameter NAME (alpha, beta, gamma, vmax, v-lead), the\n"
       "                         others as given; repeatable; one row per run (the\n"
-      "                         robustness table): fitted exponents and counts\n"
+      "                         robustness table, to -o): fitted exponents and counts\n"
       "      --closed=FILE      instead: a closed ring without a slow leader (the leader\n"
       "                         follows the rules too), cars evenly spaced at rest\n"
       "                         (shifted by --perturb): the spread of the speeds\n"
       "                         against time, and the step from which it stays below 1e-9\n"
       "  -h, --help             show this help and exit\n"
-      "  -V, --version          show the version and exit\n");
+      "  -V, --version          show the version and exit\n"
+      "A FILE '-' is standard output.\n");
 }
 
+#define BIG 1e12
+#define T_MAX (double)(INT64_C(1) << 40)
+static const struct jam_opt options[] = {
+    {.name = "cars", .short_name = 'N', .type = JAM_OPT_INT, .field = offsetof(struct opts, N),
+     .lo = 2, .hi = 10000000},
+    {.name = "length", .short_name = 'L', .type = JAM_OPT_REAL,
+     .field = offsetof(struct opts, spec.L), .lo = 0, .lo_open = 1, .hi = BIG,
+     .seen = JAM_OPT_SEEN(struct opts, have_L)},
+    {.name = "delta-length", .type = JAM_OPT_REAL, .field = offsetof(struct opts, spec.dL),
+     .lo = 0, .hi = 1e6},
+    {.name = "alpha", .type = JAM_OPT_REAL, .field = offsetof(struct opts, spec.p.alpha), .lo = 0,
+     .lo_open = 1, .hi = 0.999999},
+    {.name = "beta", .type = JAM_OPT_REAL, .field = offsetof(struct opts, spec.p.beta), .lo = 0,
+     .lo_open = 1, .hi = 1e6},
+    {.name = "gamma", .type = JAM_OPT_REAL, .field = offsetof(struct opts, spec.p.gamma), .lo = 0,
+     .lo_open = 1, .hi = 1e6},
+    JAM_OPT_VMAX_REAL(struct opts, spec.p.vmax),
+    {.name = "v-lead", .type = JAM_OPT_REAL, .field = offsetof(struct opts, spec.p.v_lead),
+     .lo = 0, .lo_open = 1, .hi = 1e6},
+    {.name = "precision", .type = JAM_OPT_CHOICE, .field = offsetof(struct opts, prec),
+     .choices = prec_names},
+    {.name = "transient", .type = JAM_OPT_INT, .field = offsetof(struct opts, spec.transient),
+     .lo = 0, .hi = T_MAX},
+    {.name = "steps", .short_name = 't', .type = JAM_OPT_INT,
+     .field = offsetof(struct opts, spec.steps), .lo = 1, .hi = T_MAX},
+    {.name = "replicas", .short_name = 'R', .type = JAM_OPT_INT,
+     .field = offsetof(struct opts, replicas), .lo = 1, .hi = 1000000},
+    {.name = "perturb", .type = JAM_OPT_REAL, .field = offsetof(struct opts, spec.eps), .lo = 0,
+     .hi = 1},
+    JAM_OPT_SEED(struct opts, spec.seed),
+    {.name = "per-decade", .type = JAM_OPT_INT, .field = offsetof(struct opts, per_decade),
+     .lo = 1, .hi = 100},
+    {.name = "fit-min", .type = JAM_OPT_REAL, .field = offsetof(struct opts, fit_min), .lo = 0,
+     .lo_open = 1, .hi = BIG},
+    {.name = "fit-max", .type = JAM_OPT_REAL, .field = offsetof(struct opts, fit_max), .lo = 0,
+     .lo_open = 1, .hi = BIG},
+    {.name = "xmin-max", .type = JAM_OPT_INT, .field = offsetof(struct opts, xmin_max), .lo = 1,
+     .hi = T_MAX},
+    {.name = "boot", .type = JAM_OPT_INT, .field = offsetof(struct opts, boot), .lo = 0,
+     .hi = 100000},
+    JAM_OPT_THREADS_OPT(struct opts, threads),
+    JAM_OPT_OUTPUT(struct opts, output),
+    {.name = "trace", .type = JAM_OPT_STRING, .field = offsetof(struct opts, trace)},
+    {.name = "trace-every", .type = JAM_OPT_INT, .field = offsetof(struct opts, trace_every),
+     .lo = 1, .hi = T_MAX},
+    {.name = "chaos", .type = JAM_OPT_STRING, .field = offsetof(struct opts, chaos)},
+    {.name = "closed", .type = JAM_OPT_STRING, .field = offsetof(struct opts, closed)},
+    {.name = "scan", .type = JAM_OPT_CUSTOM, .parse = parse_scan},
+    JAM_OPT_END};
+
 static int parse(int argc, char **argv, struct opts *o) {
-  enum { O_DL = 256, O_ALPHA, O_BETA, O_GAMMA, O_VMAX, O_VLEAD, O_PREC, O_TRANS, O_PERT, O_PD,
-         O_FMIN, O_FMAX, O_XMAX, O_BOOT, O_TRACE, O_TEVERY, O_CHAOS, O_CLOSED, O_SCAN };
-  static const struct option longopts[] = {
-      {"cars", required_argument, NULL, 'N'},         {"length", required_argument, NULL, 'L'},
-      {"delta-length", required_argument, NULL, O_DL}, {"alpha", required_argument, NULL, O_ALPHA},
-      {"beta", required_argument, NULL, O_BETA},      {"gamma", required_argument, NULL, O_GAMMA},
-      {"vmax", required_argument, NULL, O_VMAX},      {"v-lead", required_argument, NULL, O_VLEAD},
-      {"precision", required_argument, NULL, O_PREC}, {"transient", required_argument, NULL, O_TRANS},
-      {"steps", required_argument, NULL, 't'},        {"replicas", required_argument, NULL, 'R'},
-      {"perturb", required_argument, NULL, O_PERT},   {"seed", required_argument, NULL, 's'},
-      {"per-decade", required_argument, NULL, O_PD},  {"fit-min", required_argument, NULL, O_FMIN},
-      {"fit-max", required_argument, NULL, O_FMAX},   {"xmin-max", required_argument, NULL, O_XMAX},
-      {"boot", required_argument, NULL, O_BOOT},      {"threads", required_argument, NULL, 'j'},
-      {"output", required_argument, NULL, 'o'},       {"trace", required_argument, NULL, O_TRACE},
-      {"trace-every", required_argument, NULL, O_TEVERY},
-      {"chaos", required_argument, NULL, O_CHAOS},    {"closed", required_argument, NULL, O_CLOSED},
-      {"scan", required_argument, NULL, O_SCAN},
-      {"help", no_argument, NULL, 'h'},
-      {"version", no_argument, NULL, 'V'},            {NULL, 0, NULL, 0}};
-  int64_t N = 190, n;
-  *o = (struct opts){.replicas = 8, .xmin_max = 300, .boot = 100, .per_decade = 10,
-                     .trace_every = 1, .fit_min = 3, .fit_max = 3000};
-  o->spec = (jam_platoon_spec){.dL = 1, .p = JAM_CONT_PARAMS_PAPER, .prec = JAM_CONT_DOUBLE,
-                               .transient = 100000, .steps = 100000, .seed = 1};
-  jam_cont_params *p = &o->spec.p;
-  const double big = 1e12;
-  int c;
-  jam_cli_getopt_reset();
-  while ((c = getopt_long(argc, argv, ":N:L:t:R:s:j:o:hV", longopts, NULL)) != -1) {
-    int bad = 0;
-    switch (c) {
-    case 'N': bad = jam_cli_int(CMD, "--cars", optarg, 2, 10000000, &N); break;
-    case 'L':
-      bad = jam_cli_real(CMD, "--length", optarg, 0, 1, big, &o->spec.L);
-      o->have_L = 1;
-      break;
-    case O_DL: bad = jam_cli_real(CMD, "--delta-length", optarg, 0, 0, 1e6, &o->spec.dL); break;
-    case O_ALPHA: bad = jam_cli_real(CMD, "--alpha", optarg, 0, 1, 0.999999, &p->alpha); break;
-    case O_BETA: bad = jam_cli_real(CMD, "--beta", optarg, 0, 1, 1e6, &p->beta); break;
-    case O_GAMMA: bad = jam_cli_real(CMD, "--gamma", optarg, 0, 1, 1e6, &p->gamma); break;
-    case O_VMAX: bad = jam_cli_real(CMD, "--vmax", optarg, 0, 1, 1e6, &p->vmax); break;
-    case O_VLEAD: bad = jam_cli_real(CMD, "--v-lead", optarg, 0, 1, 1e6, &p->v_lead); break;
-    case O_PREC:
-      if (strcmp(optarg, "double") == 0)
-        o->spec.prec = JAM_CONT_DOUBLE;
-      else if (strcmp(optarg, "float") == 0)
-        o->spec.prec = JAM_CONT_FLOAT;
-      else {
-        jam_cli_error(CMD, "--precision: '%s' is neither 'double' nor 'float'", optarg);
-        bad = 1;
-      }
-      break;
-    case O_TRANS: bad = jam_cli_int(CMD, "--transient", optarg, 0, INT64_C(1) << 40, &o->spec.transient); break;
-    case 't': bad = jam_cli_int(CMD, "--steps", optarg, 1, INT64_C(1) << 40, &o->spec.steps); break;
-    case 'R': bad = jam_cli_int(CMD, "--replicas", optarg, 1, 1000000, &o->replicas); break;
-    case O_PERT: bad = jam_cli_real(CMD, "--perturb", optarg, 0, 0, 1, &o->spec.eps); break;
-    case 's': bad = jam_cli_u64(CMD, "--seed", optarg, &o->spec.seed); break;
-    case O_PD: bad = jam_cli_int(CMD, "--per-decade", optarg, 1, 100, &o->per_decade); break;
-    case O_FMIN: bad = jam_cli_real(CMD, "--fit-min", optarg, 0, 1, big, &o->fit_min); break;
-    case O_FMAX: bad = jam_cli_real(CMD, "--fit-max", optarg, 0, 1, big, &o->fit_max); break;
-    case O_XMAX: bad = jam_cli_int(CMD, "--xmin-max", optarg, 1, INT64_C(1) << 40, &o->xmin_max); break;
-    case O_BOOT: bad = jam_cli_int(CMD, "--boot", optarg, 0, 100000, &o->boot); break;
-    case 'j':
-      bad = jam_cli_int(CMD, "--threads", optarg, 1, 4096, &n);
-      o->threads = (int)n;
-      break;
-    case 'o': o->output = optarg; break;
-    case O_TRACE: o->trace = optarg; break;
-    case O_TEVERY: bad = jam_cli_int(CMD, "--trace-every", optarg, 1, INT64_C(1) << 40, &o->trace_every); break;
-    case O_CHAOS: o->chaos = optarg; break;
-    case O_CLOSED: o->closed = optarg; break;
-    case O_SCAN: bad = parse_scan(o, optarg); break;
-    default: return jam_cli_other_option(CMD, c, argv, usage);
-    }
-    if (bad)
-      return JAM_EXIT_USAGE;
-  }
-  if (jam_cli_no_operands(CMD, argc, argv))
-    return JAM_EXIT_USAGE;
+  *o = (struct opts){.N = 190, .prec = JAM_CONT_DOUBLE, .replicas = 8, .xmin_max = 300,
+                     .boot = 100, .per_decade = 10, .trace_every = 1, .fit_min = 3,
+                     .fit_max = 3000};
+  o->spec = (jam_platoon_spec){.dL = 1, .p = JAM_CONT_PARAMS_PAPER, .transient = 100000,
+                               .steps = 100000, .seed = 1};
+  int code = jam_opt_parse(CMD, argc, argv, options, o, usage, NULL);
+  if (code >= 0)
+    return code;
+  int64_t N = o->N;
   o->spec.N = (int32_t)N;
+  o->spec.prec = (enum jam_cont_precision)o->prec;
   if (!o->have_L)
     o->spec.L = 40.0 * (double)N;
+  if (isinf(o->spec.p.vmax)) {
+    jam_cli_error(CMD, "--vmax: 'inf' is refused: the continuous model takes finite "
+                       "parameters only (give a number in (0, 1e6])");
+    return JAM_EXIT_USAGE;
+  }
   const char *why;
   for (int k = -1; k < o->nscan; k++) { /* the parameters as given, and each scanned run */
     jam_cont_params q = scan_spec(o, k).p;
@@ -233,6 +233,11 @@ static int parse(int argc, char **argv, struct opts *o) {
     jam_cli_error(CMD, "give one of --scan, --trace, --chaos and --closed");
     return JAM_EXIT_USAGE;
   }
+  if (o->output && (o->trace || o->chaos || o->closed)) {
+    jam_cli_error(CMD, "-o/--output names the histogram or --scan table: %s writes its own FILE",
+                  o->trace ? "--trace" : o->chaos ? "--chaos" : "--closed");
+    return JAM_EXIT_USAGE;
+  }
   if ((double)N * (double)(o->spec.transient + o->spec.steps) * (double)o->replicas * (o->nscan ? o->nscan : 1) > 1e15) {
     jam_cli_error(CMD, "--replicas: %lld x %lld steps x %lld cars is more than 10^15 car-updates",
                   (long long)o->replicas, (long long)(o->spec.transient + o->spec.steps),
@@ -253,28 +258,11 @@ static void params_header(jam_dat *d, const struct opts *o, const char *cmdline)
   jam_dat_param(d, "gamma", "%.17g", s->p.gamma);
   jam_dat_param(d, "vmax", "%.17g", s->p.vmax);
   jam_dat_param(d, "v_lead", "%.17g", s->p.v_lead);
-  jam_dat_param(d, "precision", "%s", s->prec == JAM_CONT_FLOAT ? "float" : "double");
+  jam_dat_param(d, "precision", "%s", prec_names[s->prec]);
   jam_dat_param(d, "transient", "%lld", (long long)s->transient);
   jam_dat_param(d, "steps", "%lld", (long long)s->steps);
   jam_dat_param(d, "replicas", "%lld", (long long)o->replicas);
   jam_dat_param(d, "perturb", "%.17g", s->eps);
-}
-
-static int open_out(const char *path, jam_dat **d) {
-  int st = path ? jam_dat_open(d, path) : jam_dat_use_stream(d, stdout);
-  if (st != JAM_OK)
-    jam_cli_error(CMD, "cannot write '%s': %s", path ? path : "standard output", strerror(errno));
-  return st == JAM_OK ? JAM_EXIT_OK : JAM_EXIT_FAILURE;
-}
-
-static int close_out(const char *path, jam_dat *d) {
-  if (jam_dat_close(d) != JAM_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", path ? path : "standard output", strerror(errno));
-    return JAM_EXIT_FAILURE;
-  }
-  if (!path && jam_cli_close_stdout(CMD))
-    return JAM_EXIT_FAILURE;
-  return JAM_EXIT_OK;
 }
 
 /* The binning and fits of a histogram run, from the options. */
@@ -306,13 +294,15 @@ static int hist_compute(const struct opts *o, const jam_platoon_spec *spec, jam_
   return st == JAM_OK ? JAM_EXIT_OK : run_failed(st, spec);
 }
 
-static int run_histogram(const struct opts *o, const char *cmdline) {
+/* The modes: each writes its table to d (opened by run_any before the
+   work) and returns the exit status, 0 when d is to be committed. */
+
+static int run_histogram(const struct opts *o, const char *cmdline, jam_dat *d) {
   jam_platoon_histogram r;
   jam_progress prog;
   jam_ensemble_progress show = jam_progress_start(&prog, CMD, "replicas", 0);
   int code = hist_compute(o, &o->spec, &prog, show, &r);
-  jam_dat *d;
-  if (code != JAM_EXIT_OK || (code = open_out(o->output, &d)) != JAM_EXIT_OK)
+  if (code != JAM_EXIT_OK)
     goto out;
   params_header(d, o, cmdline);
   jam_dat_printf(d, "# tau: steps from the end of one braking episode of the last car to the "
@@ -337,7 +327,6 @@ static int run_histogram(const struct opts *o, const char *cmdline) {
                    (long long)h->hi[k], sqrt((double)h->lo[k] * (double)h->hi[k]),
                    (long long)h->count[k], nt, h->total ? nt / (double)h->total : 0.0);
   }
-  code = close_out(o->output, d);
 out:
   jam_platoon_histogram_free(&r);
   return code;
@@ -351,8 +340,7 @@ struct scan_row {
   jam_stats_plfit_result ml;
 };
 
-static int run_scan(const struct opts *o, const char *cmdline) {
-  jam_dat *d;
+static int run_scan(const struct opts *o, const char *cmdline, jam_dat *d) {
   int code = JAM_EXIT_OK;
   struct scan_row *rows = calloc((size_t)o->nscan, sizeof *rows);
   if (!rows) {
@@ -369,7 +357,7 @@ static int run_scan(const struct opts *o, const char *cmdline) {
     rows[k] = (struct scan_row){r.n, r.ls, r.ml};
     jam_platoon_histogram_free(&r);
   }
-  if (code == JAM_EXIT_OK && (code = open_out(o->output, &d)) == JAM_EXIT_OK) {
+  if (code == JAM_EXIT_OK) {
     params_header(d, o, cmdline);
     jam_dat_printf(d, "# scan: one run of the replicas per row, with one parameter set to "
                       "value and the others as in the params above\n");
@@ -381,38 +369,31 @@ static int run_scan(const struct opts *o, const char *cmdline) {
                      r->ml.alpha_err, (long long)r->ml.xmin, -r->ls.exponent,
                      r->ls.exponent_err, (long long)r->n);
     }
-    code = close_out(o->output, d);
   }
   free(rows);
   return code;
 }
 
-/* --trace: replica 0's positions every K steps, and the leader's. */
-static int run_trace(const struct opts *o, const char *cmdline) {
+/* --trace: replica 0's positions every K steps, and the leader's; stops
+   at a signal (checked every step). */
+static int run_trace(const struct opts *o, const char *cmdline, jam_dat *d) {
   const jam_platoon_spec *s = &o->spec;
+  const volatile sig_atomic_t *stop = jam_cli_catch_stop();
   jam_cont *c;
   int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
   double *x = malloc((size_t)s->N * sizeof *x);
-  jam_dat *d = NULL;
   if (st != JAM_OK || !x) {
     jam_cont_free(c);
     free(x);
     jam_cli_error(CMD, "%s", jam_status_string(st != JAM_OK ? st : JAM_ENOMEM));
     return JAM_EXIT_FAILURE;
   }
-  int code = st == JAM_OK && jam_dat_open(&d, o->trace) == JAM_OK ? JAM_EXIT_OK : JAM_EXIT_FAILURE;
-  if (code != JAM_EXIT_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", o->trace, strerror(errno));
-    jam_cont_free(c);
-    free(x);
-    return code;
-  }
   params_header(d, o, cmdline);
   jam_dat_printf(d, "# t: step; car: 0 = the last car, N-1 = the leader; x: position on the "
                     "ring after step t; behind: distance behind the leader\n");
   jam_dat_columns(d, "t car x behind");
   int ok = 1;
-  for (int64_t t = 0; t <= s->steps && ok; t++) {
+  for (int64_t t = 0; t <= s->steps && ok && !*stop; t++) {
     if (t > 0)
       jam_cont_step(c, &ok);
     if (t % o->trace_every)
@@ -426,28 +407,23 @@ static int run_trace(const struct opts *o, const char *cmdline) {
   }
   jam_cont_free(c);
   free(x);
+  if (*stop)
+    return jam_cli_stopped(CMD);
   if (!ok) {
-    jam_dat_discard(d);
     jam_cli_error(CMD, "the platoon wrapped onto itself: use a longer --length");
     return JAM_EXIT_FAILURE;
   }
-  return close_out(o->trace, d);
+  return JAM_EXIT_OK;
 }
 
 /* --chaos: float against double and L against L + dL (jam_chaos_run). */
-static int run_chaos(const struct opts *o, const char *cmdline) {
+static int run_chaos(const struct opts *o, const char *cmdline, jam_dat *d) {
   const jam_platoon_spec *s = &o->spec;
   jam_chaos_spec cs = {.N = s->N, .L = s->L, .dL = s->dL, .p = s->p, .steps = s->steps,
                        .every = o->trace_every};
   jam_chaos_result r;
-  jam_dat *d = NULL;
-  if (jam_dat_open(&d, o->chaos) != JAM_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", o->chaos, strerror(errno));
-    return JAM_EXIT_FAILURE;
-  }
   int st = jam_chaos_run(&cs, jam_cli_catch_stop(), &r);
   if (st != JAM_OK) {
-    jam_dat_discard(d);
     jam_chaos_result_free(&r);
     if (st == JAM_EINVAL) {
       jam_cli_error(CMD, "the platoon wrapped onto itself: use a longer --length");
@@ -471,24 +447,18 @@ static int run_chaos(const struct opts *o, const char *cmdline) {
     jam_dat_printf(d, "%lld %.6g %.6g\n", (long long)(k * r.every), r.d_precision[k],
                    r.d_length[k]);
   jam_chaos_result_free(&r);
-  return close_out(o->chaos, d);
+  return JAM_EXIT_OK;
 }
 
 /* --closed: no held leader; the spread of the speeds every K steps. */
-static int run_closed(const struct opts *o, const char *cmdline) {
+static int run_closed(const struct opts *o, const char *cmdline, jam_dat *d) {
   jam_platoon_closed r;
-  jam_dat *d = NULL;
   int st = jam_platoon_closed_run(&o->spec, o->trace_every, jam_cli_catch_stop(), &r);
   if (st != JAM_OK) {
     jam_platoon_closed_free(&r);
     if (st == JAM_ECANCELED)
       return jam_cli_stopped(CMD);
     jam_cli_error(CMD, "%s", jam_status_string(st));
-    return JAM_EXIT_FAILURE;
-  }
-  if (jam_dat_open(&d, o->closed) != JAM_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", o->closed, strerror(errno));
-    jam_platoon_closed_free(&r);
     return JAM_EXIT_FAILURE;
   }
   params_header(d, o, cmdline);
@@ -500,16 +470,27 @@ static int run_closed(const struct opts *o, const char *cmdline) {
     jam_dat_printf(d, "%lld %.6g %.10g\n", (long long)(k * r.every), r.spread[k],
                    r.mean_speed[k]);
   jam_platoon_closed_free(&r);
-  return close_out(o->closed, d);
+  return JAM_EXIT_OK;
 }
 
+/* The mode the options ask for, its one output opened (jam_out) before
+   the work and committed after it, or removed after a failure or a stop. */
 static int run_any(const void *opts, const char *cmdline) {
   const struct opts *o = opts;
-  return o->nscan    ? run_scan(o, cmdline)
-         : o->trace  ? run_trace(o, cmdline)
-         : o->chaos  ? run_chaos(o, cmdline)
-         : o->closed ? run_closed(o, cmdline)
-                     : run_histogram(o, cmdline);
+  int (*mode)(const struct opts *, const char *, jam_dat *) =
+      o->nscan ? run_scan : o->trace ? run_trace : o->chaos ? run_chaos
+                          : o->closed ? run_closed : run_histogram;
+  const char *path = o->trace ? o->trace : o->chaos ? o->chaos : o->closed ? o->closed
+                                                                           : o->output;
+  jam_out *out = jam_out_new(CMD);
+  jam_dat *d = NULL;
+  int code = out ? jam_out_open(out, path, &d) : JAM_EXIT_FAILURE;
+  if (code < 0)
+    code = mode(o, cmdline, d);
+  if (code == JAM_EXIT_OK)
+    return jam_out_commit(out);
+  jam_out_abort(out);
+  return code;
 }
 
 static int exec_platoon(int argc, char **argv) {
