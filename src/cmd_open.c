@@ -2,11 +2,8 @@
 /* SPDX-License-Identifier: MIT */
 #include <config.h>
 
-#include <errno.h>
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "jam_cli.h"
 #include "jam_cmd.h"
@@ -15,7 +12,10 @@
 #include "jam_gpscript.h"
 #include "jam_gridcli.h"
 #include "jam_openrun.h"
+#include "jam_opt.h"
+#include "jam_out.h"
 #include "jam_progress.h"
+#include "jam_ring.h"
 #include "jam_stats.h"
 #include "jam_status.h"
 
@@ -23,14 +23,24 @@
 #define NINJECT 6
 #define NFORCED JAM_OPENRUN_NFORCED
 
+/* The open road's largest --vmax: speeds, cells and twice vmax stay
+   well inside int32_t on a road of up to 10^7 cells. */
+#define OPEN_VMAX_MAX 1000000
+
 struct opts {
   jam_openrun_spec spec;
+  int64_t L, jam, T, T0, P, D;
+  int32_t vmax;
+  int init; /* index into init_names: enum jam_openrun_init */
   uint64_t seed;
-  int variants, have_measure, have_density, have_jam;
+  int variants, have_measure, have_density, have_jam, have_point;
   int64_t samples;
   int threads;
   const char *text, *dat, *gnuplot, *output, *headways;
 };
+
+/* --init, in the order of enum jam_openrun_init */
+static const char *const init_names[] = {"jam", "empty", "random", NULL};
 
 static void usage(void) {
   printf(
@@ -42,7 +52,8 @@ static void usage(void) {
       "at a cell, the density in the middle half of the road and, after a\n"
       "disturbance, the speeds of the slow-down wave and of the gap it leaves.\n\n"
       "  -L, --length=L         cells (default 100)\n"
-      "      --vmax=K           speed limit (default 5)\n"
+      "      --vmax=K           speed limit in cells/step, 1..1000000 (default 5); not\n"
+      "                         'inf': entering and forced cars take v = vmax\n"
       "      --inject=RULE      none: nothing enters (Fig. 7); after: after the motion\n"
       "                         a car with v = vmax into cell 0 if empty; before: the\n"
       "                         same before the speed update; gap: after the motion,\n"
@@ -72,106 +83,97 @@ static void usage(void) {
       "  -n, --samples=S        random starts per rule pair with --variants (default 20)\n"
       "  -j, --threads=N        threads for --variants (the output does not depend on it)\n"
       "  -h, --help             show this help and exit\n"
-      "  -V, --version          show the version and exit\n");
+      "  -V, --version          show the version and exit\n"
+      "A FILE '-' is standard output; each output needs its own file.\n");
 }
 
+/* --inject and --forced: the library's names (jam_open_parse_inject,
+   jam_open_parse_forced); JAM_OPT_CUSTOM callbacks. */
+static int parse_inject(const char *cmd, const char *opt, const char *arg, void *opts) {
+  struct opts *o = opts;
+  if (jam_open_parse_inject(arg, &o->spec.inject) == JAM_OK)
+    return 0;
+  const char *names[NINJECT + 1] = {NULL};
+  for (int k = 0; k < NINJECT; k++)
+    names[k] = jam_open_inject_name((enum jam_open_inject)k);
+  return jam_opt_choice_error(cmd, opt, arg, names);
+}
+
+static int parse_forced(const char *cmd, const char *opt, const char *arg, void *opts) {
+  struct opts *o = opts;
+  if (jam_open_parse_forced(arg, &o->spec.forced) == JAM_OK)
+    return 0;
+  const char *names[NFORCED + 1] = {NULL};
+  for (int k = 0; k < NFORCED; k++)
+    names[k] = jam_open_forced_name((enum jam_open_forced)k);
+  return jam_opt_choice_error(cmd, opt, arg, names);
+}
+
+#define T_MAX (double)(INT64_C(1) << 40)
+static const struct jam_opt options[] = {
+    {.name = "length", .short_name = 'L', .type = JAM_OPT_INT, .field = offsetof(struct opts, L),
+     .lo = 2, .hi = 10000000},
+    JAM_OPT_VMAX_INT(struct opts, vmax),
+    {.name = "inject", .type = JAM_OPT_CUSTOM, .parse = parse_inject},
+    {.name = "forced", .type = JAM_OPT_CUSTOM, .parse = parse_forced},
+    {.name = "init", .type = JAM_OPT_CHOICE, .field = offsetof(struct opts, init),
+     .choices = init_names},
+    {.name = "jam", .type = JAM_OPT_INT, .field = offsetof(struct opts, jam), .lo = 0,
+     .hi = 10000000, .seen = JAM_OPT_SEEN(struct opts, have_jam)},
+    {.name = "density", .short_name = 'r', .type = JAM_OPT_REAL,
+     .field = offsetof(struct opts, spec.density), .lo = 0, .hi = 1,
+     .seen = JAM_OPT_SEEN(struct opts, have_density)},
+    {.name = "steps", .short_name = 't', .type = JAM_OPT_INT, .field = offsetof(struct opts, T),
+     .lo = 1, .hi = T_MAX},
+    {.name = "measure-from", .type = JAM_OPT_INT, .field = offsetof(struct opts, T0), .lo = 0,
+     .hi = T_MAX, .seen = JAM_OPT_SEEN(struct opts, have_measure)},
+    {.name = "point", .type = JAM_OPT_INT, .field = offsetof(struct opts, P), .lo = 1,
+     .hi = 10000000, .seen = JAM_OPT_SEEN(struct opts, have_point)},
+    {.name = "disturb", .type = JAM_OPT_INT, .field = offsetof(struct opts, D), .lo = 0,
+     .hi = T_MAX},
+    JAM_OPT_SEED(struct opts, seed),
+    {.name = "text", .type = JAM_OPT_STRING, .field = offsetof(struct opts, text)},
+    {.name = "dat", .type = JAM_OPT_STRING, .field = offsetof(struct opts, dat)},
+    {.name = "gnuplot", .type = JAM_OPT_STRING, .field = offsetof(struct opts, gnuplot)},
+    JAM_OPT_OUTPUT(struct opts, output),
+    {.name = "variants", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, variants)},
+    {.name = "samples", .short_name = 'n', .type = JAM_OPT_INT,
+     .field = offsetof(struct opts, samples), .lo = 1, .hi = 1000000},
+    JAM_OPT_THREADS_OPT(struct opts, threads),
+    {.name = "headways", .type = JAM_OPT_STRING, .field = offsetof(struct opts, headways)},
+    JAM_OPT_END};
+
 static int parse(int argc, char **argv, struct opts *o) {
-  enum { O_VMAX = 256, O_INJ, O_FORCED, O_INIT, O_JAM, O_MEAS, O_POINT, O_DIST, O_TEXT, O_DAT,
-         O_GP, O_VAR, O_HEAD };
-  static const struct option longopts[] = {
-      {"length", required_argument, NULL, 'L'},    {"vmax", required_argument, NULL, O_VMAX},
-      {"inject", required_argument, NULL, O_INJ},  {"forced", required_argument, NULL, O_FORCED},
-      {"init", required_argument, NULL, O_INIT},   {"jam", required_argument, NULL, O_JAM},
-      {"density", required_argument, NULL, 'r'},   {"steps", required_argument, NULL, 't'},
-      {"measure-from", required_argument, NULL, O_MEAS},
-      {"point", required_argument, NULL, O_POINT}, {"disturb", required_argument, NULL, O_DIST},
-      {"seed", required_argument, NULL, 's'},      {"text", required_argument, NULL, O_TEXT},
-      {"dat", required_argument, NULL, O_DAT},     {"gnuplot", required_argument, NULL, O_GP},
-      {"output", required_argument, NULL, 'o'},    {"variants", no_argument, NULL, O_VAR},
-      {"samples", required_argument, NULL, 'n'},   {"threads", required_argument, NULL, 'j'},
-      {"headways", required_argument, NULL, O_HEAD},
-      {"help", no_argument, NULL, 'h'},            {"version", no_argument, NULL, 'V'},
-      {NULL, 0, NULL, 0}};
-  int64_t L = 100, vmax = 5, jam = 0, T = 100, T0 = 0, P = 0, D = -1, n;
-  *o = (struct opts){.seed = 1, .samples = 20};
+  *o = (struct opts){.L = 100, .vmax = 5, .T = 100, .D = -1, .init = JAM_OPENRUN_JAM, .seed = 1,
+                     .samples = 20};
   o->spec = (jam_openrun_spec){.inject = JAM_OPEN_INJECT_OUTSIDE, .forced = JAM_OPEN_FORCED_LEFTMOST,
-                               .init = JAM_OPENRUN_JAM, .density = 0.5};
-  int c, have_point = 0;
-  jam_cli_getopt_reset();
-  while ((c = getopt_long(argc, argv, ":L:r:t:s:o:n:j:hV", longopts, NULL)) != -1) {
-    int bad = 0;
-    switch (c) {
-    case 'L': bad = jam_cli_int(CMD, "--length", optarg, 2, 10000000, &L); break;
-    case O_VMAX: bad = jam_cli_int(CMD, "--vmax", optarg, 1, 1000000, &vmax); break;
-    case O_INJ:
-      if ((bad = jam_open_parse_inject(optarg, &o->spec.inject) != JAM_OK))
-        jam_cli_error(CMD, "--inject: unknown rule '%s' (none, after, before, gap, outside, "
-                           "reservoir)", optarg);
-      break;
-    case O_FORCED:
-      if ((bad = jam_open_parse_forced(optarg, &o->spec.forced) != JAM_OK))
-        jam_cli_error(CMD, "--forced: unknown choice '%s' (none, cell0, leftmost, entry)", optarg);
-      break;
-    case O_INIT:
-      if (strcmp(optarg, "jam") == 0)
-        o->spec.init = JAM_OPENRUN_JAM;
-      else if (strcmp(optarg, "empty") == 0)
-        o->spec.init = JAM_OPENRUN_EMPTY;
-      else if (strcmp(optarg, "random") == 0)
-        o->spec.init = JAM_OPENRUN_RANDOM;
-      else {
-        jam_cli_error(CMD, "--init: '%s' is not jam, empty or random", optarg);
-        bad = 1;
-      }
-      break;
-    case O_JAM:
-      bad = jam_cli_int(CMD, "--jam", optarg, 0, 10000000, &jam);
-      o->have_jam = 1;
-      break;
-    case 'r':
-      bad = jam_cli_real(CMD, "--density", optarg, 0, 0, 1, &o->spec.density);
-      o->have_density = 1;
-      break;
-    case 't': bad = jam_cli_int(CMD, "--steps", optarg, 1, INT64_C(1) << 40, &T); break;
-    case O_MEAS:
-      bad = jam_cli_int(CMD, "--measure-from", optarg, 0, INT64_C(1) << 40, &T0);
-      o->have_measure = 1;
-      break;
-    case O_POINT:
-      bad = jam_cli_int(CMD, "--point", optarg, 1, 10000000, &P);
-      have_point = 1;
-      break;
-    case O_DIST: bad = jam_cli_int(CMD, "--disturb", optarg, 0, INT64_C(1) << 40, &D); break;
-    case 's': bad = jam_cli_u64(CMD, "--seed", optarg, &o->seed); break;
-    case O_TEXT: o->text = optarg; break;
-    case O_DAT: o->dat = optarg; break;
-    case O_GP: o->gnuplot = optarg; break;
-    case 'o': o->output = optarg; break;
-    case O_VAR: o->variants = 1; break;
-    case O_HEAD: o->headways = optarg; break;
-    case 'n': bad = jam_cli_int(CMD, "--samples", optarg, 1, 1000000, &o->samples); break;
-    case 'j':
-      bad = jam_cli_int(CMD, "--threads", optarg, 1, 4096, &n);
-      o->threads = (int)n;
-      break;
-    default: return jam_cli_other_option(CMD, c, argv, usage);
-    }
-    if (bad)
-      return JAM_EXIT_USAGE;
-  }
-  if (jam_cli_no_operands(CMD, argc, argv))
-    return JAM_EXIT_USAGE;
-  if (o->have_jam && jam > L) {
-    jam_cli_error(CMD, "--jam: %lld cars do not fit on --length %lld", (long long)jam, (long long)L);
+                               .density = 0.5};
+  int code = jam_opt_parse(CMD, argc, argv, options, o, usage, NULL);
+  if (code >= 0)
+    return code;
+  int64_t L = o->L, T = o->T, D = o->D;
+  if (o->vmax == JAM_RING_VMAX_INF) {
+    jam_cli_error(CMD, "--vmax: 'inf' is refused: on the open road entering and forced cars "
+                       "take v = vmax, so it must be finite (1..%d)", OPEN_VMAX_MAX);
     return JAM_EXIT_USAGE;
   }
-  if (have_point && P >= L) {
-    jam_cli_error(CMD, "--point: cell %lld is not on the road of %lld cells", (long long)P,
+  if (o->vmax > OPEN_VMAX_MAX) {
+    jam_cli_error(CMD, "--vmax: %d is above the limit %d of the open road (allowed: 1..%d)",
+                  o->vmax, OPEN_VMAX_MAX, OPEN_VMAX_MAX);
+    return JAM_EXIT_USAGE;
+  }
+  if (o->have_jam && o->jam > L) {
+    jam_cli_error(CMD, "--jam: %lld cars do not fit on --length %lld", (long long)o->jam,
                   (long long)L);
     return JAM_EXIT_USAGE;
   }
-  if (o->have_measure && T0 >= T) {
-    jam_cli_error(CMD, "--measure-from: %lld is not below --steps %lld", (long long)T0,
+  if (o->have_point && o->P >= L) {
+    jam_cli_error(CMD, "--point: cell %lld is not on the road of %lld cells", (long long)o->P,
+                  (long long)L);
+    return JAM_EXIT_USAGE;
+  }
+  if (o->have_measure && o->T0 >= T) {
+    jam_cli_error(CMD, "--measure-from: %lld is not below --steps %lld", (long long)o->T0,
                   (long long)T);
     return JAM_EXIT_USAGE;
   }
@@ -188,11 +190,12 @@ static int parse(int argc, char **argv, struct opts *o) {
     return JAM_EXIT_USAGE;
   }
   o->spec.L = (int32_t)L;
-  o->spec.vmax = (int32_t)vmax;
-  o->spec.jam = (int32_t)(o->have_jam ? jam : L);
+  o->spec.vmax = o->vmax;
+  o->spec.init = (enum jam_openrun_init)o->init;
+  o->spec.jam = (int32_t)(o->have_jam ? o->jam : L);
   o->spec.steps = T;
-  o->spec.measure_from = o->have_measure ? T0 : T / 2;
-  o->spec.point = (int32_t)(have_point ? P : L / 2);
+  o->spec.measure_from = o->have_measure ? o->T0 : T / 2;
+  o->spec.point = (int32_t)(o->have_point ? o->P : L / 2);
   o->spec.disturb_at = D;
   return -1;
 }
@@ -225,14 +228,13 @@ static int draw(void *arg, const jam_open *o) {
 
 static void header(jam_dat *d, const struct opts *o, const char *cmdline) {
   const jam_openrun_spec *s = &o->spec;
-  static const char *const init[] = {"jam", "empty", "random"};
   jam_dat_provenance(d, PACKAGE_STRING, cmdline, o->seed);
   jam_dat_param(d, "length", "%d", s->L);
   jam_dat_param(d, "vmax", "%d", s->vmax);
   if (!o->variants) {
     jam_dat_param(d, "inject", "%s", jam_open_inject_name(s->inject));
     jam_dat_param(d, "forced", "%s", jam_open_forced_name(s->forced));
-    jam_dat_param(d, "init", "%s", init[s->init]);
+    jam_dat_param(d, "init", "%s", init_names[s->init]);
     jam_dat_param(d, "jam", "%d", s->jam);
     jam_dat_param(d, "density", "%g", s->density);
     jam_dat_param(d, "disturb", "%lld", (long long)s->disturb_at);
@@ -257,13 +259,6 @@ static void result_row(jam_dat *d, const jam_openrun_result *r) {
 #define RESULT_COLUMNS "exit_flow point_flow bulk_density headway_mean headway_mode headway_min " \
                        "headway_max wave_speed gap_speed initial entered exited on_road"
 
-static int fail_write(const char *path, jam_dat *a, jam_dat *b) {
-  jam_cli_error(CMD, "cannot write '%s': %s", path, strerror(errno));
-  jam_dat_discard(a);
-  jam_dat_discard(b);
-  return JAM_EXIT_FAILURE;
-}
-
 /* The body of a table file: the measurements, or the headway distribution. */
 static void result_table(jam_dat *t, const struct opts *o, const jam_openrun_result *r) {
   (void)o;
@@ -281,46 +276,32 @@ static void headway_table(jam_dat *h, const struct opts *o, const jam_openrun_re
                      (double)r->headway_counts[k] / (double)r->headways);
 }
 
-/* Write one table file (header, then body()); on failure say why and
-   leave no file. Returns 0 or -1. */
-static int write_table(const struct opts *o, const char *cmdline, const char *path,
-                       void (*body)(jam_dat *, const struct opts *, const jam_openrun_result *),
-                       const jam_openrun_result *r) {
-  jam_dat *t;
-  if (jam_dat_open(&t, path) != JAM_OK) {
-    fail_write(path, NULL, NULL);
-    return -1;
-  }
-  header(t, o, cmdline);
-  body(t, o, r);
-  if (jam_dat_close(t) != JAM_OK) {
-    fail_write(path, NULL, NULL);
-    return -1;
-  }
-  return 0;
-}
-
+/* One run: the diagram (--text or standard output), --dat, --gnuplot, the
+   table (-o) and --headways, every one opened (jam_out) before the run and
+   committed after it, or all removed after a failure or a stop. */
 static int run_single(const struct opts *o, const char *cmdline) {
-  struct drawing d = {.out = stdout};
+  struct drawing d = {0};
   jam_openrun_result r = {0}; /* before any goto out: out frees its histogram */
-  jam_dat *text = NULL;
+  jam_dat *text = NULL, *gp = NULL, *table = NULL, *head = NULL;
+  jam_out *out = jam_out_new(CMD);
+  int code = out ? jam_out_open(out, o->text, &text) : JAM_EXIT_FAILURE;
+  if (code < 0 && o->dat)
+    code = jam_out_open(out, o->dat, &d.dat);
+  if (code < 0 && o->gnuplot)
+    code = jam_out_open(out, o->gnuplot, &gp);
+  if (code < 0 && o->output)
+    code = jam_out_open(out, o->output, &table);
+  if (code < 0 && o->headways)
+    code = jam_out_open(out, o->headways, &head);
+  if (code >= 0)
+    goto out;
+  code = JAM_EXIT_FAILURE;
+  d.out = jam_dat_stream(text);
   d.line = malloc((size_t)o->spec.L + 1);
   d.x = malloc(((size_t)o->spec.L + 2) * sizeof *d.x);
   d.v = malloc(((size_t)o->spec.L + 2) * sizeof *d.v);
-  int code = JAM_EXIT_FAILURE;
   if (!d.line || !d.x || !d.v) {
     jam_cli_error(CMD, "out of memory");
-    goto out;
-  }
-  if (o->text && jam_dat_open(&text, o->text) != JAM_OK) {
-    code = fail_write(o->text, NULL, NULL);
-    goto out;
-  }
-  if (text)
-    d.out = jam_dat_stream(text);
-  if (o->dat && jam_dat_open(&d.dat, o->dat) != JAM_OK) {
-    code = fail_write(o->dat, text, NULL);
-    text = NULL;
     goto out;
   }
   fprintf(d.out, "# %s: inject=%s forced=%s L=%d vmax=%d\n", cmdline,
@@ -334,11 +315,15 @@ static int run_single(const struct opts *o, const char *cmdline) {
   }
   jam_rng rng;
   jam_rng_init(&rng, o->seed, 0);
-  int st = jam_openrun_run(&o->spec, &rng, draw, &d, o->headways != NULL, &r);
+  jam_openrun_spec spec = o->spec;
+  spec.stop = jam_cli_catch_stop();
+  int st = jam_openrun_run(&spec, &rng, draw, &d, o->headways != NULL, &r);
+  if (st == JAM_ECANCELED) {
+    code = jam_cli_stopped(CMD);
+    goto out;
+  }
   if (st != JAM_OK) {
     jam_cli_error(CMD, "%s", jam_status_string(st));
-    jam_dat_discard(d.dat);
-    jam_dat_discard(text);
     goto out;
   }
   fprintf(d.out, "# exit flow %.6g, flow at cell %d %.6g, density in cells %d..%d %.6g, "
@@ -349,65 +334,55 @@ static int run_single(const struct opts *o, const char *cmdline) {
     fprintf(d.out, "# disturbance at step %lld: slow-down wave %.6g cells/step, gap %.6g "
                    "cells/step\n",
             (long long)o->spec.disturb_at, r.wave_speed, r.gap_speed);
-  if (d.dat && jam_dat_close(d.dat) != JAM_OK) {
-    d.dat = NULL;
-    code = fail_write(o->dat, text, NULL);
-    text = NULL;
-    goto out;
-  }
-  d.dat = NULL;
-  if (o->gnuplot) {
+  if (gp) {
     char title[200];
     snprintf(title, sizeof title, "jamlab open: inject %s, forced %s, L = %d, vmax = %d",
              jam_open_inject_name(o->spec.inject), jam_open_forced_name(o->spec.forced),
              o->spec.L, o->spec.vmax);
-    if (jam_gpscript_spacetime(o->gnuplot, o->dat, cmdline, o->spec.L, title) != JAM_OK) {
-      code = fail_write(o->gnuplot, text, NULL);
-      text = NULL;
-      goto out;
-    }
+    jam_gpscript_spacetime_write(gp, o->gnuplot, o->dat, cmdline, o->spec.L, title);
   }
-  if ((o->output && write_table(o, cmdline, o->output, result_table, &r)) ||
-      (o->headways && write_table(o, cmdline, o->headways, headway_table, &r))) {
-    code = JAM_EXIT_FAILURE; /* write_table said why */
-    goto out;
+  if (table) {
+    header(table, o, cmdline);
+    result_table(table, o, &r);
   }
-  if (text && jam_dat_close(text) != JAM_OK) {
-    text = NULL;
-    code = fail_write(o->text, NULL, NULL);
-    goto out;
+  if (head) {
+    header(head, o, cmdline);
+    headway_table(head, o, &r);
   }
-  text = NULL;
-  code = JAM_EXIT_OK;
+  code = jam_out_commit(out);
+  out = NULL;
 out:
+  jam_out_abort(out);
   free(r.headway_counts);
-  jam_dat_discard(text);
   free(d.line);
   free(d.x);
   free(d.v);
-  if (!o->text && jam_cli_close_stdout(CMD))
-    code = JAM_EXIT_FAILURE;
   return code;
 }
 
-/* --variants: the table of every rule pair (jam_openrun_variants_run). */
+/* --variants: the table of every rule pair (jam_openrun_variants_run), to
+   -o or standard output, opened before the runs. */
 static int run_variants(const struct opts *o, const char *cmdline) {
+  jam_out *out = jam_out_new(CMD);
+  jam_dat *d = NULL;
+  int code = out ? jam_out_open(out, o->output, &d) : JAM_EXIT_FAILURE;
+  if (code >= 0) {
+    jam_out_abort(out);
+    return code;
+  }
   jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS];
   jam_progress prog;
   jam_ensemble_progress show = jam_progress_start(&prog, CMD, "samples", 0);
   int st = jam_openrun_variants_run(&o->spec, o->seed, o->samples, o->threads,
                                     jam_cli_catch_stop(), show, &prog, rows);
   jam_progress_finish(&prog);
-  if (st == JAM_ECANCELED)
-    return jam_cli_stopped(CMD);
   if (st != JAM_OK) {
+    jam_out_abort(out);
+    if (st == JAM_ECANCELED)
+      return jam_cli_stopped(CMD);
     jam_cli_error(CMD, "%s", jam_status_string(st));
     return JAM_EXIT_FAILURE;
   }
-  jam_dat *d;
-  st = o->output ? jam_dat_open(&d, o->output) : jam_dat_use_stream(&d, stdout);
-  if (st != JAM_OK)
-    return fail_write(o->output ? o->output : "standard output", NULL, NULL);
   header(d, o, cmdline);
   jam_dat_param(d, "samples", "%lld", (long long)o->samples);
   jam_dat_printf(d, "# every rule pair from random starts: each cell taken with a probability "
@@ -430,11 +405,7 @@ static int run_variants(const struct opts *o, const char *cmdline) {
     jam_gridcli_num(d, jam_stats_moments_mean(&v->point_flow));
     jam_dat_printf(d, " %d %d\n", v->headway_mode, v->critical);
   }
-  if (jam_dat_close(d) != JAM_OK)
-    return fail_write(o->output ? o->output : "standard output", NULL, NULL);
-  if (!o->output && jam_cli_close_stdout(CMD))
-    return JAM_EXIT_FAILURE;
-  return JAM_EXIT_OK;
+  return jam_out_commit(out);
 }
 
 static int run_any(const void *opts, const char *cmdline) {
