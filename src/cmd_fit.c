@@ -3,7 +3,6 @@
 #include <config.h>
 
 #include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +12,8 @@
 #include "jam_cmd.h"
 #include "jam_dat.h"
 #include "jam_gridcli.h"
+#include "jam_opt.h"
+#include "jam_out.h"
 #include "jam_stats.h"
 #include "jam_status.h"
 #include "jam_table.h"
@@ -20,9 +21,11 @@
 #define CMD "fit"
 #define MAX_WHERE 8
 
+#define MAX_COLUMN_NAME 255
+
 struct opts {
   const char *x, *y, *yerr, *group, *input, *output;
-  const char *where_col[MAX_WHERE];
+  char where_col[MAX_WHERE][MAX_COLUMN_NAME + 1];
   double where_val[MAX_WHERE];
   int nwhere;
   double xmin, xmax;
@@ -33,7 +36,8 @@ static void usage(void) {
          "Fit y = prefactor * x^exponent to two columns of a jamlab .dat table by\n"
          "least squares on log y against log x (weighted by the error column when\n"
          "given), one fit per value of the --group column. Writes a .dat with the\n"
-         "columns: group n exponent exponent_err prefactor chi2_dof xmin xmax.\n\n"
+         "columns: group n exponent exponent_err prefactor chi2_dof xmin xmax.\n"
+         "FILE '-' is standard input.\n\n"
          "  -x, --x=COL            the column of x\n"
          "  -y, --y=COL            the column of y\n"
          "  -e, --yerr=COL         the column of the error of y (weights 1/(yerr/y)^2)\n"
@@ -46,66 +50,75 @@ static void usage(void) {
          "  -V, --version          show the version and exit\n");
 }
 
-static int parse(int argc, char **argv, struct opts *o) {
-  enum { O_XMIN = 256, O_XMAX };
-  static const struct option longopts[] = {
-      {"x", required_argument, NULL, 'x'},       {"y", required_argument, NULL, 'y'},
-      {"yerr", required_argument, NULL, 'e'},    {"group", required_argument, NULL, 'g'},
-      {"where", required_argument, NULL, 'w'},   {"xmin", required_argument, NULL, O_XMIN},
-      {"xmax", required_argument, NULL, O_XMAX}, {"output", required_argument, NULL, 'o'},
-      {"help", no_argument, NULL, 'h'},          {"version", no_argument, NULL, 'V'},
-      {NULL, 0, NULL, 0}};
-  *o = (struct opts){.xmin = -HUGE_VAL, .xmax = HUGE_VAL};
-  int c;
-  jam_cli_getopt_reset();
-  while ((c = getopt_long(argc, argv, ":x:y:e:g:w:o:hV", longopts, NULL)) != -1) {
-    int bad = 0;
-    switch (c) {
-    case 'x': o->x = optarg; break;
-    case 'y': o->y = optarg; break;
-    case 'e': o->yerr = optarg; break;
-    case 'g': o->group = optarg; break;
-    case 'w': {
-      char *eq = strchr(optarg, '=');
-      if (!eq || eq == optarg || o->nwhere == MAX_WHERE) {
-        jam_cli_error(CMD, "--where: '%s' is not COL=VALUE (at most %d)", optarg, MAX_WHERE);
-        return JAM_EXIT_USAGE;
-      }
-      *eq = '\0';
-      o->where_col[o->nwhere] = optarg;
-      bad = jam_cli_real(CMD, "--where", eq + 1, -HUGE_VAL, 0, HUGE_VAL, &o->where_val[o->nwhere]);
-      o->nwhere++;
-      break;
-    }
-    case O_XMIN: bad = jam_cli_real(CMD, "--xmin", optarg, -HUGE_VAL, 0, HUGE_VAL, &o->xmin); break;
-    case O_XMAX: bad = jam_cli_real(CMD, "--xmax", optarg, -HUGE_VAL, 0, HUGE_VAL, &o->xmax); break;
-    case 'o': o->output = optarg; break;
-    default: return jam_cli_other_option(CMD, c, argv, usage);
-    }
-    if (bad)
-      return JAM_EXIT_USAGE;
+/* --where COL=VALUE, appended to opts' conditions (a JAM_OPT_CUSTOM
+   callback); 0, or -1 after the message. */
+static int parse_where(const char *cmd, const char *opt, const char *arg, void *opts) {
+  struct opts *o = opts;
+  const char *eq = strchr(arg, '=');
+  if (!eq || eq == arg || o->nwhere == MAX_WHERE) {
+    jam_cli_error(cmd, "%s: '%s' is not COL=VALUE (at most %d)", opt, arg, MAX_WHERE);
+    return -1;
   }
+  if (eq - arg > MAX_COLUMN_NAME) {
+    jam_cli_error(cmd, "%s: a column name of more than %d characters", opt, MAX_COLUMN_NAME);
+    return -1;
+  }
+  if (jam_cli_real(cmd, opt, eq + 1, -HUGE_VAL, 0, HUGE_VAL, &o->where_val[o->nwhere]))
+    return -1;
+  snprintf(o->where_col[o->nwhere], sizeof o->where_col[0], "%.*s", (int)(eq - arg), arg);
+  o->nwhere++;
+  return 0;
+}
+
+static const struct jam_opt options[] = {
+    {.name = "x", .short_name = 'x', .type = JAM_OPT_STRING, .field = offsetof(struct opts, x)},
+    {.name = "y", .short_name = 'y', .type = JAM_OPT_STRING, .field = offsetof(struct opts, y)},
+    {.name = "yerr", .short_name = 'e', .type = JAM_OPT_STRING,
+     .field = offsetof(struct opts, yerr)},
+    {.name = "group", .short_name = 'g', .type = JAM_OPT_STRING,
+     .field = offsetof(struct opts, group)},
+    {.name = "where", .short_name = 'w', .type = JAM_OPT_CUSTOM, .parse = parse_where},
+    {.name = "xmin", .type = JAM_OPT_REAL, .field = offsetof(struct opts, xmin), .lo = -HUGE_VAL,
+     .hi = HUGE_VAL},
+    {.name = "xmax", .type = JAM_OPT_REAL, .field = offsetof(struct opts, xmax), .lo = -HUGE_VAL,
+     .hi = HUGE_VAL},
+    JAM_OPT_OUTPUT(struct opts, output),
+    JAM_OPT_END};
+
+static int parse(int argc, char **argv, struct opts *o) {
+  *o = (struct opts){.xmin = -HUGE_VAL, .xmax = HUGE_VAL};
+  int first;
+  int code = jam_opt_parse(CMD, argc, argv, options, o, usage, &first);
+  if (code >= 0)
+    return code;
   if (!o->x || !o->y) {
     jam_cli_error(CMD, "--x and --y are required");
     return JAM_EXIT_USAGE;
   }
-  if (argc - optind != 1) {
-    jam_cli_error(CMD, "give exactly one input FILE (got %d)", argc - optind);
+  if (argc - first != 1) {
+    jam_cli_error(CMD, "give exactly one input FILE (got %d)", argc - first);
     return JAM_EXIT_USAGE;
   }
-  o->input = argv[optind];
+  o->input = argv[first];
   return -1;
 }
 
+/* The input as messages name it: 'FILE', or standard input for "-";
+   into buf of n bytes, which is returned. */
+static const char *input_name(const struct opts *o, char *buf, size_t n) {
+  snprintf(buf, n, strcmp(o->input, "-") == 0 ? "standard input" : "'%s'", o->input);
+  return buf;
+}
+
 /* Column indices: x, y, yerr, group, then the where columns. */
-static int resolve(const jam_table *t, const struct opts *o, int *col) {
+static int resolve(const jam_table *t, const struct opts *o, const char *shown, int *col) {
   const char *names[4 + MAX_WHERE] = {o->x, o->y, o->yerr, o->group};
   for (int k = 0; k < o->nwhere; k++)
     names[4 + k] = o->where_col[k];
   for (int k = 0; k < 4 + o->nwhere; k++) {
     col[k] = names[k] ? jam_table_column(t, names[k]) : -1;
     if (names[k] && col[k] < 0) {
-      jam_cli_error(CMD, "'%s' has no column '%s'", o->input, names[k]);
+      jam_cli_error(CMD, "%s has no column '%s'", shown, names[k]);
       return -1;
     }
   }
@@ -124,44 +137,60 @@ static int keep(const jam_table *t, const struct opts *o, const int *col, long r
   return 1;
 }
 
+/* The fits: the output (-o or standard output) is opened (jam_out) before
+   the input is read, committed after the fits, or removed after a failure
+   or a stop (a signal while reading a slow standard input). */
 static int exec_fit(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
   if (code >= 0)
     return code;
-  FILE *f = fopen(o.input, "r");
-  if (!f) {
-    jam_cli_error(CMD, "cannot read '%s': %s", o.input, strerror(errno));
-    return JAM_EXIT_FAILURE;
-  }
+  char shown[512];
+  input_name(&o, shown, sizeof shown);
+  char *cmdline = jam_cli_cmdline(argc, argv);
+  jam_out *out = cmdline ? jam_out_new(CMD) : NULL;
+  jam_dat *d = NULL;
   jam_table *t = NULL;
+  double *x = NULL, *y = NULL, *e = NULL;
+  char *done = NULL;
+  if (!cmdline)
+    jam_cli_error(CMD, "out of memory");
+  code = out ? jam_out_open(out, o.output, &d) : JAM_EXIT_FAILURE;
+  if (code >= 0)
+    goto out;
+  code = JAM_EXIT_FAILURE;
+  const volatile sig_atomic_t *stop = jam_cli_catch_stop();
+  int from_stdin = strcmp(o.input, "-") == 0;
+  FILE *f = from_stdin ? stdin : fopen(o.input, "r");
+  if (!f) {
+    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(errno));
+    goto out;
+  }
   long line;
   int st = jam_table_read(f, &t, &line);
-  fclose(f);
+  if (!from_stdin)
+    fclose(f);
+  if (*stop) {
+    code = jam_cli_stopped(CMD);
+    goto out;
+  }
   if (st != JAM_OK) {
-    jam_cli_error(CMD, "'%s' line %ld: %s", o.input, line,
+    jam_cli_error(CMD, "%s line %ld: %s", shown, line,
                   st == JAM_EINVAL ? "not a jamlab table (a '# columns:' line, then rows)"
                                    : jam_status_string(st));
-    return JAM_EXIT_FAILURE;
+    goto out;
   }
   int col[4 + MAX_WHERE];
-  double *x = malloc((size_t)(t->nrows + 1) * sizeof *x);
-  double *y = malloc((size_t)(t->nrows + 1) * sizeof *y);
-  double *e = malloc((size_t)(t->nrows + 1) * sizeof *e);
-  char *done = calloc((size_t)t->nrows + 1, 1), *cmdline = jam_cli_cmdline(argc, argv);
-  jam_dat *d = NULL;
-  code = JAM_EXIT_FAILURE;
-  if (!x || !y || !e || !done || !cmdline) {
+  x = malloc((size_t)(t->nrows + 1) * sizeof *x);
+  y = malloc((size_t)(t->nrows + 1) * sizeof *y);
+  e = malloc((size_t)(t->nrows + 1) * sizeof *e);
+  done = calloc((size_t)t->nrows + 1, 1);
+  if (!x || !y || !e || !done) {
     jam_cli_error(CMD, "out of memory");
     goto out;
   }
-  if (resolve(t, &o, col)) {
+  if (resolve(t, &o, shown, col)) {
     code = JAM_EXIT_USAGE;
-    goto out;
-  }
-  st = o.output ? jam_dat_open(&d, o.output) : jam_dat_use_stream(&d, stdout);
-  if (st != JAM_OK) {
-    jam_cli_error(CMD, "cannot write '%s': %s", o.output, strerror(errno));
     goto out;
   }
   jam_dat_provenance(d, PACKAGE_STRING, cmdline, 0);
@@ -173,7 +202,7 @@ static int exec_fit(int argc, char **argv) {
                  o.yerr ? ", weights (y/yerr)^2" : ", unweighted (error from the scatter)");
   jam_dat_columns(d, "group n exponent exponent_err prefactor chi2_dof xmin xmax");
   /* one fit per group value, in the order the groups first appear */
-  for (long r0 = 0; r0 < t->nrows; r0++) {
+  for (long r0 = 0; r0 < t->nrows && !*stop; r0++) {
     if (done[r0] || !keep(t, &o, col, r0))
       continue;
     double g = col[3] >= 0 ? jam_table_get(t, r0, col[3]) : NAN;
@@ -204,18 +233,14 @@ static int exec_fit(int argc, char **argv) {
     jam_gridcli_num(d, hi);
     jam_dat_printf(d, "\n");
   }
-  if (jam_dat_close(d) != JAM_OK) {
-    d = NULL;
-    jam_cli_error(CMD, "cannot write '%s': %s", o.output ? o.output : "standard output",
-                  strerror(errno));
+  if (*stop) {
+    code = jam_cli_stopped(CMD);
     goto out;
   }
-  d = NULL;
-  code = JAM_EXIT_OK;
-  if (!o.output && jam_cli_close_stdout(CMD))
-    code = JAM_EXIT_FAILURE;
+  code = jam_out_commit(out);
+  out = NULL;
 out:
-  jam_dat_discard(d);
+  jam_out_abort(out);
   jam_table_free(t);
   free(x);
   free(y);
