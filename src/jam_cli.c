@@ -315,24 +315,6 @@ int jam_cli_stopped(const char *cmd) {
   return 128 + sig;
 }
 
-int jam_cli_other_option(const char *cmd, int c, char **argv, void (*usage)(void)) {
-  switch (c) {
-  case 'h':
-    if (usage)
-      usage();
-    return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-  case 'V':
-    jam_cli_version();
-    return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
-  case ':':
-    jam_cli_error(cmd, "option '%s' needs a value", argv[optind - 1]);
-    return JAM_EXIT_USAGE;
-  default:
-    jam_cli_error(cmd, "unknown option '%s' (try 'jamlab %s --help')", argv[optind - 1], cmd);
-    return JAM_EXIT_USAGE;
-  }
-}
-
 void jam_cli_version(void) {
   /* the GNU standards' form: the name and version first, then the
      copyright, the licence and the warranty lines */

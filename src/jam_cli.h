@@ -66,13 +66,6 @@ char *jam_cli_cmdline(int argc, char **argv);
    and return -1 (the command then exits 1). */
 int jam_cli_close_stdout(const char *cmd);
 
-/* jam_cli_other_option: the getopt_long cases every command shares, for the
-   value c it returned: 'h' prints usage() (when not NULL) and 'V' the
-   version (exit status 0, or 1 if standard output fails), ':' a missing
-   value and anything else an unknown option (both exit status 2, with the
-   message). Returns the exit status for the command to return. */
-int jam_cli_other_option(const char *cmd, int c, char **argv, void (*usage)(void));
-
 /* jam_cli_getopt_reset: prepare getopt_long for a fresh parse of a new argv
    (several commands may run in one process, as `jamlab figure` does): no
    messages from getopt itself, and its scan state reset. */
