@@ -8,9 +8,12 @@ while IFS='|' read -r what args; do
   [ -n "$what" ] || continue
   checks=$((checks + 1))
   extra="--text bad.txt --dat bad.dat"
-  case $args in *--gnuplot*) extra="--text bad.txt" ;; esac
+  case $args in
+  *--gnuplot*) extra="--text bad.txt" ;;
+  platoon* | fit*) extra="-o bad.dat" ;; # (their one table)
+  esac
   # shellcheck disable=SC2086
-  (cd "$tmp" && "$JAMLAB" $args $extra >out 2>err)
+  (cd "$tmp" && "$JAMLAB" $args $extra >out 2>err </dev/null)
   got=$?
   [ "$got" -eq 2 ] || fail "$what: exit $got, want 2 (jamlab $args)"
   [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "$what: stderr is not one line"
@@ -49,5 +52,19 @@ unknown option|spacetime --frobnicate
 missing value|spacetime --length
 stray argument|spacetime extra
 init-speed unknown|spacetime --init-speed fast
+open vmax inf|open --vmax inf
+open vmax above its limit|open --vmax 2000000
+open vmax trailing garbage|open --vmax 5x
+open unknown injection|open --inject sideways
+open unknown start|open --init full
+open table in the file of the space-time rows|open -o bad.dat
+open stray argument|open extra
+platoon vmax inf|platoon --vmax inf
+platoon vmax trailing garbage|platoon --vmax 5x
+platoon unknown precision|platoon --precision half
+platoon trace beside the table|platoon --trace bad.trace
+fit two input files|fit --x a --y b one.dat two.dat
+fit without --y|fit --x a -
+fit where without =|fit --x a --y b --where L -
 EOF_CASES
 finish

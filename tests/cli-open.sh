@@ -28,6 +28,44 @@ cmp -s v1.dat v3.dat || fail "open --variants differs between 1 and 3 threads"
 [ "$(awk '!/^#/ && $NF == 1' v1.dat | wc -l)" -eq 1 ] || fail "open --variants: not one critical pair"
 rerun_from_header v1.dat
 
+# --vmax: the integer model's syntax; the open road needs a finite limit
+expect_status 2 "vmax inf" -- open --vmax inf
+grep -q -- "--vmax: 'inf' is refused: on the open road entering and forced cars take v = vmax" \
+  "$tmp/err" || fail "vmax inf: $(cat "$tmp/err")"
+expect_status 2 "vmax above the open road's limit" -- open --vmax 1000001
+grep -q -- "--vmax: 1000001 is above the limit 1000000 of the open road" "$tmp/err" ||
+  fail "vmax limit: $(cat "$tmp/err")"
+expect_status 0 "vmax=3" -- open --inject none --forced none --length 60 --jam 30 --steps 40 \
+  --vmax=3 --text v3.txt -o v3.dat
+grep -q '^# param vmax = 3$' v3.dat || fail "vmax=3: not in the table's header"
+grep -v '^#' v3.txt | grep -q '[4-9*]' && fail "vmax=3: a speed above 3 in the diagram"
+
+# '-' is standard output: the table there, beside a diagram to a file
+expect_status 0 "table to standard output" -- open --inject none --forced none --length 100 \
+  --jam 50 --steps 60 --point 75 --measure-from 10 --text o2.txt -o -
+[ "$(grep -v '^# command' "$tmp/out")" = "$(grep -v '^# command' m.dat)" ] ||
+  fail "open -o -: not the table of -o FILE"
+[ -e ./- ] && fail "open -o -: wrote a file called '-'"
+expect_status 0 "variants to standard output" -- open --variants --length 60 --steps 100 \
+  --samples 1 -o -
+grep -q '^# columns: inject forced samples ' "$tmp/out" || fail "open --variants -o -: no table"
+
+# a stop (SIGINT) in a long single run leaves none of its files and exits 130
+checks=$((checks + 1))
+"$JAMLAB" open --length 100000 --steps 100000000 --text /dev/null \
+  -o long.dat --headways long_h.dat 2> err &
+pid=$!
+sleep 0.5
+kill -INT "$pid"
+n=0 # (5 s to stop, then it is killed and fails)
+while kill -0 "$pid" 2>/dev/null && [ "$n" -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+kill -KILL "$pid" 2>/dev/null
+wait "$pid"
+got=$?
+[ "$got" -eq 130 ] || fail "SIGINT to a single run: exit $got, want 130"
+ls | grep -q '^long' && fail "SIGINT to a single run: left $(ls | grep '^long')"
+grep -q "stopped by SIGINT; no output written" err || fail "SIGINT to a single run: $(cat err)"
+
 expect_bad_inputs <<'EOF_CASES'
 unknown injection|open --inject sideways
 unknown forced rule|open --forced always
@@ -41,5 +79,8 @@ density above one|open --init random --density 1.5
 gnuplot without dat|open --gnuplot x.gp
 variants with a diagram file|open --variants --text x.txt
 vmax zero|open --vmax 0
+vmax inf|open --vmax inf
+vmax above its limit|open --vmax 2000000
+the space-time rows and the table in one file|open --dat bad.dat
 EOF_CASES
 finish

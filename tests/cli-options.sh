@@ -10,6 +10,37 @@
 checks=$((checks + 1))
 cmp -s "$tmp/a" "$tmp/b" || fail "--opt=value or an abbreviation changed the diagram"
 
+# the same on platoon, open and fit (their bytes but for the command line)
+nocmd() { grep -v '^# command: '; }
+"$JAMLAB" platoon --cars 20 --transient 200 --steps 2000 --replicas 2 --boot 5 | nocmd > "$tmp/a"
+"$JAMLAB" platoon --car=20 --tran 200 --ste=2000 --rep=2 --bo=5 | nocmd > "$tmp/b"
+checks=$((checks + 1))
+[ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b" ||
+  fail "platoon: --opt=value or an abbreviation changed the table"
+"$JAMLAB" open --length 40 --steps 20 --inject none --forced cell0 | sed 1d > "$tmp/a"
+"$JAMLAB" open --len=40 --ste 20 --inj=none --fo=cell0 | sed 1d > "$tmp/b"
+checks=$((checks + 1))
+[ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b" ||
+  fail "open: --opt=value or an abbreviation changed the diagram"
+# fit: the same, and '-o -' (standard output) and the operand '-' (standard input)
+printf '# columns: a b\n1 3\n2 12\n4 48\n8 192\n16 1\n' > "$tmp/t.dat"
+"$JAMLAB" fit --x a --y b --xmax 10 "$tmp/t.dat" | nocmd > "$tmp/a"
+"$JAMLAB" fit --x=a --y=b --xma=10 "$tmp/t.dat" | nocmd > "$tmp/b"
+checks=$((checks + 1))
+grep -q '^ nan 4 2 ' "$tmp/a" && cmp -s "$tmp/a" "$tmp/b" ||
+  fail "fit: --opt=value or an abbreviation changed the fits: $(cat "$tmp/b")"
+(cd "$tmp" && "$JAMLAB" fit --x a --y b --xmax 10 -o - - < t.dat) | nocmd |
+  sed 's|^# param input = -$|# param input = '"$tmp"'/t.dat|' > "$tmp/c"
+checks=$((checks + 1))
+cmp -s "$tmp/a" "$tmp/c" || fail "fit -o - - < FILE: not the fits of FILE: $(cat "$tmp/c")"
+[ -e "$tmp/-" ] && fail "fit -o -: wrote a file called '-'"
+expect_status 2 "fit: ambiguous abbreviation" -- fit --x a --y b --xm 3 "$tmp/t.dat"
+grep -q "option '--xm' is ambiguous; possibilities: --xmin --xmax" "$tmp/err" ||
+  fail "fit ambiguous: $(cat "$tmp/err")"
+expect_status 2 "open: ambiguous abbreviation" -- open --in none
+grep -q "option '--in' is ambiguous; possibilities: --inject --init" "$tmp/err" ||
+  fail "open ambiguous: $(cat "$tmp/err")"
+
 # an ambiguous abbreviation: exit 2, one line naming the candidates
 expect_status 2 "ambiguous abbreviation" -- spacetime --d 3
 grep -q "option '--d' is ambiguous; possibilities: --density --disturb --dat" "$tmp/err" ||
@@ -34,24 +65,41 @@ grep -q -- "--samples: '1.5' is not an integer" "$tmp/err" || fail "integer: $(c
 expect_status 2 "real below its limit" -- spacetime --density 0
 grep -q -- "--density: 0 is at the limit 0 (allowed: (0, 1])" "$tmp/err" ||
   fail "real: $(cat "$tmp/err")"
-# a choice lists its values; --threads has one cap everywhere
+# a choice lists its values, in one format whether the parser, a library
+# name lookup or a NAME= inside a value refuses it; --threads has one cap
+# everywhere
 expect_status 2 "bad choice" -- flow --init-speed fast
 grep -q -- "--init-speed: 'fast' is not one of 'ring', 'vmax'" "$tmp/err" ||
   fail "choice: $(cat "$tmp/err")"
-for cmd in transient flow bench; do
+expect_status 2 "platoon: bad choice" -- platoon --precision half
+grep -q -- "--precision: 'half' is not one of 'double', 'float'$" "$tmp/err" ||
+  fail "platoon choice: $(cat "$tmp/err")"
+expect_status 2 "platoon: bad --scan name" -- platoon --scan delta=1,2
+grep -q -- "--scan: 'delta' is not one of 'alpha', 'beta', 'gamma', 'vmax', 'v-lead'$" \
+  "$tmp/err" || fail "platoon scan choice: $(cat "$tmp/err")"
+expect_status 2 "open: bad --init" -- open --init full
+grep -q -- "--init: 'full' is not one of 'jam', 'empty', 'random'$" "$tmp/err" ||
+  fail "open init choice: $(cat "$tmp/err")"
+expect_status 2 "open: bad --inject" -- open --inject sideways
+grep -q -- "--inject: 'sideways' is not one of 'none', 'after', 'before', 'gap', 'outside', 'reservoir'$" \
+  "$tmp/err" || fail "open inject choice: $(cat "$tmp/err")"
+expect_status 2 "open: bad --forced" -- open --forced always
+grep -q -- "--forced: 'always' is not one of 'none', 'cell0', 'leftmost', 'entry'$" "$tmp/err" ||
+  fail "open forced choice: $(cat "$tmp/err")"
+for cmd in transient flow bench open platoon; do
   expect_status 2 "$cmd --threads cap" -- $cmd --threads 100000
   grep -q -- "--threads: 100000 is above the limit 1024" "$tmp/err" ||
     fail "$cmd threads: $(cat "$tmp/err")"
 done
 
 # --version and --help in the GNU standards' form, on every level
-for cmd in "" spacetime transient flow figure bench; do
+for cmd in "" spacetime transient flow figure bench open platoon fit; do
   expect_status 0 "$cmd --version" -- $cmd --version
   head -n 1 "$tmp/out" | grep -q '^jamlab [0-9][0-9.]*$' || fail "$cmd --version: first line"
   sed -n 2p "$tmp/out" | grep -q '^Copyright (C) ' || fail "$cmd --version: no copyright line"
   grep -q '^License MIT' "$tmp/out" || fail "$cmd --version: no licence line"
 done
-for cmd in "" spacetime transient flow figure bench; do
+for cmd in "" spacetime transient flow figure bench open platoon fit; do
   expect_status 0 "$cmd --help" -- $cmd --help
   grep -q '^Report bugs to: <.*@.*>$' "$tmp/out" || fail "$cmd --help: no bug-report line"
   grep -q '^jamlab home page: <' "$tmp/out" || fail "$cmd --help: no home page line"

@@ -42,6 +42,40 @@ for pair in "alpha 0.3:a03.dat" "v-lead 4.9:v49.dat"; do
 done
 rerun_from_header scan.dat
 
+# --vmax takes the integer model's syntax (a number or 'inf'); the
+# continuous model needs a finite one, and says so
+expect_status 2 "vmax inf" -- platoon --vmax inf
+grep -q -- "--vmax: 'inf' is refused: the continuous model takes finite parameters only" "$tmp/err" ||
+  fail "vmax inf: $(cat "$tmp/err")"
+expect_status 2 "vmax not a number" -- platoon --vmax fast
+grep -q -- "--vmax: 'fast' is neither 'inf' nor a number in (0, 1e+06\]$" "$tmp/err" ||
+  fail "vmax fast: $(cat "$tmp/err")"
+expect_status 0 "vmax=5.5" -- platoon --cars 20 --steps 50 --vmax=5.5 --trace tv.dat
+grep -q '^# param vmax = 5.5$' tv.dat || fail "vmax=5.5: not in the header"
+# '-' is standard output for every FILE
+expect_status 0 "trace to standard output" -- platoon --cars 20 --steps 50 --trace - --trace-every 5
+[ "$(grep -v '^# command' "$tmp/out")" = "$(grep -v '^# command' tr.dat)" ] ||
+  fail "trace -: not the trace of --trace FILE"
+[ -e ./- ] && fail "trace -: wrote a file called '-'"
+expect_status 0 "histogram -o -" -- $sargs --alpha 0.3 -o -
+[ "$(grep -v '^# command' "$tmp/out")" = "$(grep -v '^# command' a03.dat)" ] ||
+  fail "-o -: not the table of -o FILE"
+
+# a stop (SIGINT) in a long trace leaves no file and exits 130
+checks=$((checks + 1))
+"$JAMLAB" platoon --cars 1900 --steps 20000000 --trace-every 1000000 --trace long.dat 2> err &
+pid=$!
+sleep 0.5
+kill -INT "$pid"
+n=0 # (5 s to stop, then it is killed and fails)
+while kill -0 "$pid" 2>/dev/null && [ "$n" -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+kill -KILL "$pid" 2>/dev/null
+wait "$pid"
+got=$?
+[ "$got" -eq 130 ] || fail "SIGINT to a trace: exit $got, want 130"
+ls | grep -q '^long\.dat' && fail "SIGINT to a trace: left $(ls | grep '^long')"
+grep -q "stopped by SIGINT; no output written" err || fail "SIGINT to a trace: $(cat err)"
+
 expect_bad_inputs <<'EOF_CASES'
 scan of an unknown parameter|platoon --scan delta=1
 scan without a value|platoon --scan alpha=
@@ -61,5 +95,11 @@ trace and chaos|platoon --trace a.dat --chaos b.dat
 cars one|platoon --cars 1
 replicas zero|platoon --replicas 0
 too much work|platoon --cars 1000000 --steps 1000000000 --replicas 1000
+vmax inf|platoon --vmax inf
+vmax zero|platoon --vmax 0
+vmax above its limit|platoon --vmax 2e6
+scan of vmax inf|platoon --scan vmax=inf
+output beside a trace|platoon --cars 20 --steps 50 --trace t.dat
+output beside closed|platoon --cars 20 --steps 50 --closed t.dat
 EOF_CASES
 finish

@@ -28,12 +28,72 @@ flow|-o|flow --length 30 --density 0.3 --samples 2
 open table|-o|open --length 30 --steps 20 --text ../o.txt
 open diagram|--text|open --length 30 --steps 20
 open headways|--headways|open --length 30 --steps 20 --text ../o.txt
+open dat|--dat|open --length 30 --steps 20 --text ../o.txt
+open gnuplot|--gnuplot|open --length 30 --steps 20 --text ../o.txt --dat ../o.dat
 open variants|-o|open --variants --length 30 --steps 40 --samples 1
 platoon|-o|platoon --cars 10 --transient 10 --steps 100 --replicas 1 --boot 2
+platoon scan|-o|platoon --cars 10 --transient 10 --steps 100 --replicas 1 --boot 2 --scan alpha=0.4
 platoon trace|--trace|platoon --cars 10 --steps 10
 platoon chaos|--chaos|platoon --cars 10 --steps 10
 platoon closed|--closed|platoon --cars 10 --steps 10
 fit|-o|fit --x L --y tau_t ../t.dat
 bench|-o|bench --reps 1 --seconds 0.01
+EOF_CASES
+
+# Every output is opened before the work: one in a missing directory fails at
+# once (each of these runs would take minutes; 124 from timeout means that
+# the work ran first) and the other outputs of the run are not left behind.
+run_at_once() {
+  if command -v timeout > /dev/null; then timeout 10 "$@"; else "$@"; fi
+}
+while IFS='|' read -r what args; do
+  [ -n "$what" ] || continue
+  checks=$((checks + 1))
+  # shellcheck disable=SC2086
+  (cd out && run_at_once "$JAMLAB" $args > ../stdout 2> ../err)
+  got=$?
+  [ "$got" -eq 1 ] || fail "$what: exit $got, want 1 at once"
+  grep -q "^jamlab [a-z]*: cannot write 'nodir/x.dat'" err || fail "$what: no message ($(cat err))"
+  [ -z "$(ls out)" ] || fail "$what: left $(ls out)"
+done <<'EOF_CASES'
+platoon histogram|platoon --cars 1900 --replicas 64 --transient 100000 --steps 1000000 -o nodir/x.dat
+platoon scan|platoon --cars 1900 --replicas 64 --transient 100000 --steps 1000000 --scan alpha=0.3,0.5 -o nodir/x.dat
+platoon closed|platoon --cars 1900 --steps 100000000 --closed nodir/x.dat
+open variants|open --variants --length 20000 --steps 200000 --samples 100 -o nodir/x.dat
+open table|open --length 100000 --steps 100000000 --text /dev/null --dat d.dat -o nodir/x.dat
+open headways|open --length 100000 --steps 100000000 --text /dev/null -o m.dat --headways nodir/x.dat
+EOF_CASES
+# fit opens its output before it reads its input (here a standard input that
+# stays silent for 30 seconds)
+if command -v timeout > /dev/null && mkfifo slow 2> /dev/null; then
+  checks=$((checks + 1))
+  sleep 30 > slow &
+  spid=$!
+  timeout 10 "$JAMLAB" fit --x a --y b -o nodir/x.dat - < slow 2> err
+  got=$?
+  kill "$spid" 2> /dev/null
+  [ "$got" -eq 1 ] || fail "fit to a missing directory from a silent standard input: exit $got, want 1"
+  grep -q "^jamlab fit: cannot write 'nodir/x.dat'" err || fail "fit: no message ($(cat err))"
+fi
+
+# Two outputs naming one file (also spelt differently, or both standard
+# output): exit 2 before any work, nothing written.
+while IFS='|' read -r what args; do
+  [ -n "$what" ] || continue
+  checks=$((checks + 1))
+  # shellcheck disable=SC2086
+  (cd out && "$JAMLAB" $args > ../stdout 2> ../err)
+  got=$?
+  [ "$got" -eq 2 ] || fail "$what: exit $got, want 2"
+  grep -q "^jamlab open: '.*' and '.*' are the same file: give each output its own$" err ||
+    fail "$what: no message ($(cat err))"
+  [ "$(wc -l < err)" -eq 1 ] || fail "$what: stderr is not one line"
+  [ -s stdout ] && fail "$what: wrote to standard output"
+  [ -z "$(ls out)" ] || fail "$what: left $(ls out)"
+done <<'EOF_CASES'
+open dat and table|open --length 30 --steps 20 --text o.txt --dat x.dat -o x.dat
+open text and headways, spelt apart|open --length 30 --steps 20 --text ../out/x.dat --headways ./x.dat
+open gnuplot and dat|open --length 30 --steps 20 --dat x.dat --gnuplot x.dat
+open diagram and table on standard output|open --length 30 --steps 20 -o -
 EOF_CASES
 finish
