@@ -184,18 +184,6 @@ int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
   return 0;
 }
 
-int jam_cli_vinit(const char *cmd, const char *opt, const char *arg, enum jam_ring_vinit *out) {
-  if (strcmp(arg, "ring") == 0)
-    *out = JAM_RING_VINIT_RING;
-  else if (strcmp(arg, "vmax") == 0)
-    *out = JAM_RING_VINIT_VMAX;
-  else {
-    jam_cli_error(cmd, "%s: '%s' is neither 'ring' nor 'vmax'", opt, arg);
-    return -1;
-  }
-  return 0;
-}
-
 int jam_cli_rule(const char *cmd, const char *opt, const char *arg, const jam_rule **out) {
   const jam_rule *r = jam_rule_find(arg);
   if (!r) {

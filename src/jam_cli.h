@@ -45,10 +45,6 @@ int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
 int jam_cli_list(const char *cmd, const char *opt, const char *arg, double lo, int lo_open,
                  double hi, int integer, double **out, int *n);
 
-/* jam_cli_vinit: parse an initial-speed choice: "ring" (0..L-1, the
-   paper's) or "vmax" (0..vmax). */
-int jam_cli_vinit(const char *cmd, const char *opt, const char *arg, enum jam_ring_vinit *out);
-
 /* jam_cli_vmax: parse "inf" (no limit, JAM_RING_VMAX_INF) or an integer >= 1. */
 int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
                  int32_t *out);

@@ -158,16 +158,6 @@ int jam_gpscript_figure(const char *path, const char *name, const char *scale,
   return jam_dat_close(g);
 }
 
-int jam_gpscript_spacetime(const char *path, const char *dat, const char *cmdline, int64_t L,
-                           const char *title) {
-  jam_dat *g;
-  int st = jam_dat_open(&g, path);
-  if (st != 0)
-    return st;
-  jam_gpscript_spacetime_write(g, path, dat, cmdline, L, title);
-  return jam_dat_close(g);
-}
-
 void jam_gpscript_spacetime_write(jam_dat *g, const char *path, const char *dat,
                                   const char *cmdline, int64_t L, const char *title) {
   size_t n = strlen(dat);

@@ -7,16 +7,12 @@
 
 #include "jam_dat.h"
 
-/* jam_gpscript_spacetime: write to `path` (atomically) a gnuplot script
-   that draws the space-time file `dat` (columns t car x v) of a road of L
-   cells as an image: `gnuplot path` writes dat's name with .png and .pdf.
-   title is the plot's title, cmdline the command recorded in the header.
-   Returns JAM_OK or JAM_EIO/JAM_ENOMEM (errno set). */
-int jam_gpscript_spacetime(const char *path, const char *dat, const char *cmdline, int64_t L,
-                           const char *title);
-
-/* jam_gpscript_spacetime_write: the same script written to g, an output
-   already open (its name is path); errors are left in g for its close. */
+/* jam_gpscript_spacetime_write: write to g, an output already open (its
+   name is path; jam_out opens it), a gnuplot script that draws the
+   space-time file `dat` (columns t car x v) of a road of L cells as an
+   image: `gnuplot path` writes dat's name with .png and .pdf. title is the
+   plot's title, cmdline the command recorded in the header. Errors are left
+   in g for its close. */
 void jam_gpscript_spacetime_write(jam_dat *g, const char *path, const char *dat,
                                   const char *cmdline, int64_t L, const char *title);
 
