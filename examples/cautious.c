@@ -16,7 +16,8 @@
 /* The speed update: v <- min(v + 1, gap - 1, vmax), never below 0, every car
    from the configuration at the start of the step (parallel update). A
    plain counted loop over the structure of arrays, so it vectorizes. */
-static void cautious_speeds(jam_ring *r, jam_rng *rng) {
+static void cautious_speeds(const jam_rule *rule, jam_ring *r, jam_rng *rng) {
+  (void)rule;
   (void)rng;
   const int32_t N = r->N, L = r->L, cap = jam_ring_vcap(r);
   int32_t *restrict x = r->x, *restrict v = r->v;
@@ -34,8 +35,8 @@ static void cautious_speeds(jam_ring *r, jam_rng *rng) {
   v[N - 1] = w < cap ? w : cap;
 }
 
-static void cautious_step(jam_ring *r, jam_rng *rng) {
-  cautious_speeds(r, rng);
+static void cautious_step(const jam_rule *rule, jam_ring *r, jam_rng *rng) {
+  cautious_speeds(rule, r, rng);
   jam_update_move(r);
 }
 

@@ -6,12 +6,34 @@
 #include "jam_status.h"
 #include "jam_update.h"
 
+/* The built-in rules' functions: the kernels of jam_update.c. */
+static void parallel_step(const jam_rule *u, jam_ring *r, jam_rng *g) {
+  (void)u;
+  jam_update_parallel(r, g);
+}
+static void parallel_speeds(const jam_rule *u, jam_ring *r, jam_rng *g) {
+  (void)u;
+  jam_update_parallel_speeds(r, g);
+}
+static void right_step(const jam_rule *u, jam_ring *r, jam_rng *g) {
+  (void)u;
+  jam_update_right(r, g);
+}
+static int right_disturbed(const jam_rule *u, jam_ring *r, jam_rng *g, int32_t *car) {
+  (void)u;
+  return jam_update_right_disturbed(r, g, car);
+}
+static void left_step(const jam_rule *u, jam_ring *r, jam_rng *g) {
+  (void)u;
+  jam_update_left(r, g);
+}
+
 const jam_rule jam_rule_parallel = {
     .name = "parallel",
     .description = "parallel update: all speeds from one configuration, then all cars move",
     .flags = 0,
-    .step = jam_update_parallel,
-    .speeds = jam_update_parallel_speeds,
+    .step = parallel_step,
+    .speeds = parallel_speeds,
     .damage = JAM_RULE_DAMAGE_BEFORE_MOVE,
     .damage_dv = 1,
     .damage_vmin = 1,
@@ -21,19 +43,19 @@ const jam_rule jam_rule_right = {
     .name = "right",
     .description = "right circular update: cars 0, 1, ..., N-1, each moving after its update",
     .flags = JAM_RULE_PINNED,
-    .step = jam_update_right,
+    .step = right_step,
     .speeds = NULL,
     .damage = JAM_RULE_DAMAGE_BEFORE_MOVE,
     .damage_dv = 1,
     .damage_vmin = 1,
-    .step_disturbed = jam_update_right_disturbed,
+    .step_disturbed = right_disturbed,
 };
 
 const jam_rule jam_rule_left = {
     .name = "left",
     .description = "left circular update: cars 0, N-1, ..., 1, each seeing the moved car ahead",
     .flags = JAM_RULE_PINNED,
-    .step = jam_update_left,
+    .step = left_step,
     .speeds = NULL,
     .damage = JAM_RULE_DAMAGE_AFTER_MOVE,
     .damage_dv = 2,
@@ -51,8 +73,12 @@ const jam_rule *jam_rule_find(const char *name) {
 }
 
 jam_status jam_rule_check(const jam_rule *rule) {
-  if (!rule || !rule->name || !rule->name[0] || !rule->step)
+  if (!rule || !rule->name || !rule->name[0] || !rule->step ||
+      (rule->flags & ~(JAM_RULE_STOCHASTIC | JAM_RULE_PINNED)))
     return JAM_EINVAL;
+  for (const char *c = rule->name; *c; c++)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '-' || *c == '_'))
+      return JAM_EINVAL;
   switch (rule->damage) {
   case JAM_RULE_DAMAGE_NONE: return JAM_OK;
   case JAM_RULE_DAMAGE_BEFORE_MOVE:
@@ -75,19 +101,19 @@ int jam_rule_is_pinned(const jam_rule *rule) {
 
 jam_status jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car) {
   if (rule->step_disturbed)
-    return rule->step_disturbed(r, rng, car);
+    return rule->step_disturbed(rule, r, rng, car);
   switch (rule->damage) {
   case JAM_RULE_DAMAGE_BEFORE_MOVE:
     if (!rule->speeds)
       return JAM_ERULE;
-    rule->speeds(r, rng);
+    rule->speeds(rule, r, rng);
     {
       int status = jam_ring_disturb(r, rng, rule->damage_dv, rule->damage_vmin, car);
       jam_update_move(r);
       return status;
     }
   case JAM_RULE_DAMAGE_AFTER_MOVE:
-    rule->step(r, rng);
+    rule->step(rule, r, rng);
     return jam_ring_disturb(r, rng, rule->damage_dv, rule->damage_vmin, car);
   case JAM_RULE_DAMAGE_NONE: break;
   }

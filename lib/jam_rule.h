@@ -28,34 +28,41 @@ enum jam_rule_damage {
 };
 
 /* A rule: one time step t -> t+1 of the integer model on a ring. A rule is a
-   const object with static storage; the library's three are below, and a
-   user's own rule is a descriptor in the user's program. The step functions
-   are called once per time step, never per car, so a rule pays one
-   indirect call per step.
+   const object; the library's three are below, and a user's own rule is a
+   descriptor in the user's program (static, or built at run time with its
+   own params). The step functions are called once per time step, never
+   per car, so a rule pays one indirect call per step; each gets the rule
+   itself, so that it can read rule->params.
 
    Contract of the step functions: they change r->x and r->v in place,
    keep every cell in 0..L-1, keep the cars in ring order (no overtaking:
    car i+1 stays the car ahead of car i) and every speed in 0..vcap (see
-   jam_ring_vcap), and draw random numbers only from rng (which is NULL
-   for a rule without JAM_RULE_STOCHASTIC). The speed that a car carries
-   after step is the one it moved with in that step. */
-typedef struct jam_rule {
-  const char *name;        /* for --update NAME: lower case, no spaces */
+   jam_ring_vcap), and draw random numbers only from rng (which may be NULL
+   for a rule without JAM_RULE_STOCHASTIC; such a rule must not use it).
+   The speed that a car carries after step is the one it moved with in
+   that step. The ensemble calls them from several threads at once, one
+   ring per thread: they must be reentrant, reading only the ring, rng and
+   the rule (params is shared and read-only) and keeping no mutable static
+   state. */
+typedef struct jam_rule jam_rule;
+struct jam_rule {
+  const char *name;        /* for --update NAME: lower case letters, digits, '-', '_' */
   const char *description; /* one line, for --help and the .dat headers */
   unsigned flags;          /* JAM_RULE_STOCHASTIC, JAM_RULE_PINNED */
+  const void *params;      /* the rule's own read-only parameters, or NULL */
   /* the whole step */
-  void (*step)(jam_ring *r, jam_rng *rng);
+  void (*step)(const jam_rule *rule, jam_ring *r, jam_rng *rng);
   /* The speed update alone, every car moving later by its new v cells at
      once (what JAM_RULE_DAMAGE_BEFORE_MOVE needs); NULL if the rule has no
      such split. */
-  void (*speeds)(jam_ring *r, jam_rng *rng);
+  void (*speeds)(const jam_rule *rule, jam_ring *r, jam_rng *rng);
   enum jam_rule_damage damage;
   int32_t damage_dv, damage_vmin; /* cells/step: 1 <= damage_dv <= damage_vmin */
   /* A step carrying the damage perturbation, when the generic one built
      from step, speeds and damage (jam_rule_step_disturbed) is not right for
      the rule; else NULL. Returns as jam_rule_step_disturbed. */
-  int (*step_disturbed)(jam_ring *r, jam_rng *rng, int32_t *car);
-} jam_rule;
+  int (*step_disturbed)(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car);
+};
 
 /* The three update schemes of the paper (section 2). Every sweep starts at
    car 0: the "update demon" travels with car 0 (DESIGN.md). */
@@ -70,8 +77,9 @@ extern const jam_rule *const jam_rule_builtin[];
 /* jam_rule_find: the built-in rule called name, or NULL. */
 const jam_rule *jam_rule_find(const char *name);
 
-/* jam_rule_check: JAM_OK if rule is usable (a name, a step function, a
-   consistent damage description), else JAM_EINVAL. */
+/* jam_rule_check: JAM_OK if rule is usable (a name of lower-case letters,
+   digits, '-' and '_', a step function, no unknown flag bits, a consistent
+   damage description), else JAM_EINVAL. */
 jam_status jam_rule_check(const jam_rule *rule);
 
 /* jam_rule_is_deterministic: 1 unless the rule has JAM_RULE_STOCHASTIC. */
@@ -83,7 +91,7 @@ int jam_rule_is_pinned(const jam_rule *rule);
 /* jam_rule_step: one time step of r under rule (rng may be NULL for a
    deterministic rule). */
 static inline void jam_rule_step(const jam_rule *rule, jam_ring *r, jam_rng *rng) {
-  rule->step(r, rng);
+  rule->step(rule, r, rng);
 }
 
 /* jam_rule_step_disturbed: one step carrying the rule's damage perturbation

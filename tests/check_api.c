@@ -24,7 +24,8 @@ END_TEST
 
 /* A rule that keeps every car where it is: every start is a steady state
    at once, tau_t = 0, flow 0. */
-static void park(jam_ring *r, jam_rng *rng) {
+static void park(const jam_rule *u, jam_ring *r, jam_rng *rng) {
+  (void)u;
   (void)rng;
   memset(r->v, 0, (size_t)r->N * sizeof *r->v);
 }

@@ -13,9 +13,20 @@
 #include "jam_transient.h"
 #include "jam_update.h"
 
+/* The kernels of the built-in schemes as step functions of test rules. */
+static void par_step(const jam_rule *u, jam_ring *r, jam_rng *g) {
+  (void)u;
+  jam_update_parallel(r, g);
+}
+static void left_step(const jam_rule *u, jam_ring *r, jam_rng *g) {
+  (void)u;
+  jam_update_left(r, g);
+}
+
 /* The paper's parallel rule written again the textbook way, as a user
    would: every speed from the old cells, then every car moves. */
-static void textbook_speeds(jam_ring *r, jam_rng *rng) {
+static void textbook_speeds(const jam_rule *u, jam_ring *r, jam_rng *rng) {
+  (void)u;
   (void)rng;
   const int32_t N = r->N, L = r->L, cap = jam_ring_vcap(r);
   for (int32_t i = 0; i < N; i++) {
@@ -28,8 +39,8 @@ static void textbook_speeds(jam_ring *r, jam_rng *rng) {
   }
 }
 
-static void textbook_step(jam_ring *r, jam_rng *rng) {
-  textbook_speeds(r, rng);
+static void textbook_step(const jam_rule *u, jam_ring *r, jam_rng *rng) {
+  textbook_speeds(u, r, rng);
   jam_update_move(r);
 }
 
@@ -76,7 +87,8 @@ END_TEST
 
 /* A cautious driver keeps one more empty cell: v <- min(v+1, gap-1, vmax),
    never below 0, parallel update. */
-static void cautious_step(jam_ring *r, jam_rng *rng) {
+static void cautious_step(const jam_rule *u, jam_ring *r, jam_rng *rng) {
+  (void)u;
   (void)rng;
   const int32_t N = r->N, L = r->L, cap = jam_ring_vcap(r);
   for (int32_t i = 0; i < N; i++) {
@@ -129,7 +141,60 @@ START_TEST(cautious_rule_flow) {
 }
 END_TEST
 
-static void noisy_step(jam_ring *r, jam_rng *rng) {
+/* A rule with a parameter: keep `spare` more empty cells than the paper's
+   rule, v <- min(v+1, gap - spare, vmax) (never below 0), parallel. */
+struct spare_params {
+  int32_t spare;
+};
+
+static void spare_step(const jam_rule *u, jam_ring *r, jam_rng *rng) {
+  (void)rng;
+  const int32_t k = ((const struct spare_params *)u->params)->spare;
+  const int32_t N = r->N, L = r->L, cap = jam_ring_vcap(r);
+  for (int32_t i = 0; i < N; i++) {
+    int32_t g = N == 1 ? L - 1 : r->x[(i + 1) % N] - r->x[i] - 1;
+    if (g < 0)
+      g += L;
+    int32_t w = r->v[i] + 1, room = g > k ? g - k : 0;
+    w = w < room ? w : room;
+    r->v[i] = w < cap ? w : cap;
+  }
+  jam_update_move(r);
+}
+
+START_TEST(rule_params) {
+  /* descriptors made at run time, one per parameter value, each reading its
+     own params: spare = 0 is the paper's parallel rule (the same tau_t, bit
+     for bit, on 50 random starts); spare = 2 has the steady flow law
+     min(vmax rho, 1 - 3 rho) on 60 cells, vmax 4 */
+  struct spare_params p0 = {0}, p2 = {2};
+  jam_rule r0 = {.name = "spare0", .params = &p0, .step = spare_step};
+  jam_rule r2 = {.name = "spare2", .params = &p2, .step = spare_step};
+  ck_assert_int_eq(jam_rule_check(&r2), JAM_OK);
+  for (int i = 0; i < 50; i++) {
+    jam_measure_spec spec = {.rule = &jam_rule_parallel, .L = 80, .N = 5 + i, .vmax = 4,
+                             .vinit = JAM_RING_VINIT_RING, .max_steps = 100000, .seed = 8};
+    jam_measure_result a, b;
+    ck_assert_int_eq(jam_measure_sample(&spec, i, &a), JAM_OK);
+    spec.rule = &r0;
+    ck_assert_int_eq(jam_measure_sample(&spec, i, &b), JAM_OK);
+    ck_assert_int_eq(a.tau_t, b.tau_t);
+    ck_assert_int_eq(a.period, b.period);
+  }
+  for (int32_t N = 1; N <= 20; N++) {
+    jam_measure_spec spec = {.rule = &r2, .L = 60, .N = N, .vmax = 4,
+                             .vinit = JAM_RING_VINIT_VMAX, .max_steps = 100000, .seed = 3};
+    jam_measure_result res;
+    ck_assert_int_eq(jam_measure_sample(&spec, 0, &res), JAM_OK);
+    ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
+    double rho = N / 60.0, law = 4 * rho < 1 - 3 * rho ? 4 * rho : 1 - 3 * rho;
+    ck_assert_double_eq_tol(res.flow, law, 1e-12);
+  }
+}
+END_TEST
+
+static void noisy_step(const jam_rule *u, jam_ring *r, jam_rng *rng) {
+  (void)u;
   jam_update_parallel(r, NULL);
   if (r->v[0] > 0 && jam_rng_below(rng, 2) == 0)
     r->v[0]--;
@@ -152,7 +217,8 @@ START_TEST(stochastic_rule_refused) {
 END_TEST
 
 /* Breaks the contract: car 0 jumps over the car ahead whenever it can. */
-static void overtaking_step(jam_ring *r, jam_rng *rng) {
+static void overtaking_step(const jam_rule *u, jam_ring *r, jam_rng *rng) {
+  (void)u;
   jam_update_parallel(r, rng);
   if (r->N >= 3) {
     int32_t y = r->x[1] + 1;
@@ -187,11 +253,11 @@ START_TEST(damage_paths) {
      car keeps v = 2. Generic AFTER_MOVE (dv 2, vmin 2): all move to 2, 5, 8
      and then one car loses 2. A rule without damage: JAM_ERULE, unchanged. */
   static const jam_rule after = {.name = "after",
-                                 .step = jam_update_parallel,
+                                 .step = par_step,
                                  .damage = JAM_RULE_DAMAGE_AFTER_MOVE,
                                  .damage_dv = 2,
                                  .damage_vmin = 2};
-  static const jam_rule none = {.name = "none", .step = jam_update_parallel};
+  static const jam_rule none = {.name = "none", .step = par_step};
   jam_ring *r;
   jam_rng rng;
   jam_rng_init(&rng, 3, 0);
@@ -214,14 +280,14 @@ END_TEST
 
 START_TEST(rule_check) {
   static const jam_rule no_step = {.name = "x"};
-  static const jam_rule no_name = {.step = jam_update_parallel};
+  static const jam_rule no_name = {.step = par_step};
   static const jam_rule bad_dv = {.name = "x",
-                                  .step = jam_update_left,
+                                  .step = left_step,
                                   .damage = JAM_RULE_DAMAGE_AFTER_MOVE,
                                   .damage_dv = 3,
                                   .damage_vmin = 2};
   static const jam_rule no_split = {.name = "x",
-                                    .step = jam_update_left,
+                                    .step = left_step,
                                     .damage = JAM_RULE_DAMAGE_BEFORE_MOVE,
                                     .damage_dv = 1,
                                     .damage_vmin = 1};
@@ -231,6 +297,10 @@ START_TEST(rule_check) {
   ck_assert_int_eq(jam_rule_check(&bad_dv), JAM_EINVAL);
   ck_assert_int_eq(jam_rule_check(&no_split), JAM_EINVAL);
   ck_assert_int_eq(jam_rule_check(&cautious), JAM_OK);
+  static const jam_rule spaced = {.name = "my rule", .step = par_step};
+  static const jam_rule flagged = {.name = "x", .flags = 8, .step = par_step};
+  ck_assert_int_eq(jam_rule_check(&spaced), JAM_EINVAL);
+  ck_assert_int_eq(jam_rule_check(&flagged), JAM_EINVAL);
   jam_transient *t;
   ck_assert_int_eq(jam_transient_alloc(&t, 5, &no_step), JAM_EINVAL);
 }
@@ -242,6 +312,7 @@ static Suite *make_rule_suite(void) {
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, user_rule_matches_builtin);
   tcase_add_test(tc, cautious_rule_flow);
+  tcase_add_test(tc, rule_params);
   tcase_add_test(tc, stochastic_rule_refused);
   tcase_add_test(tc, overtaking_rule_refused);
   tcase_add_test(tc, damage_paths);
