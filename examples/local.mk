@@ -19,7 +19,8 @@ examples_ensemble_LDADD = lib/libjamlab.la $(LIBS)
 check_PROGRAMS += tests/check_api
 TESTS += tests/check_api
 tests_check_api_SOURCES = tests/check_api.c tests/check_main.h
-tests_check_api_CPPFLAGS = -I$(top_builddir)/api/jamlab -I$(top_srcdir)/tests
+tests_check_api_CPPFLAGS = -I$(top_builddir)/api/jamlab -I$(top_srcdir)/tests \
+	-DJAM_TEST_VERSION='"$(PACKAGE_VERSION)"'
 tests_check_api_CFLAGS = $(AM_CFLAGS)
 tests_check_api_LDADD = lib/libjamlab.la $(CHECK_LIBS) $(LIBS)
 

@@ -19,7 +19,11 @@ typedef struct jam_cont_params {
   double v_lead; /* the leading car's speed is held at v_lead once reached */
 } jam_cont_params;
 
+#ifdef __cplusplus /* a compound literal is C only */
+#define JAM_CONT_PARAMS_PAPER (jam_cont_params{0.5, 3.0, 0.1, 5.0, 4.99999})
+#else
 #define JAM_CONT_PARAMS_PAPER ((jam_cont_params){0.5, 3.0, 0.1, 5.0, 4.99999})
+#endif
 
 /* jam_cont_check: JAM_OK if the parameters keep the model finite and
    meaningful: 0 < alpha < 1, beta > alpha, gamma > 0, vmax > 0 and

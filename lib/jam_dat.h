@@ -38,7 +38,7 @@ FILE *jam_dat_stream(jam_dat *d);
 void jam_dat_printf(jam_dat *d, const char *fmt, ...)
     JAM_PRINTF(2, 3);
 
-/* jam_dat_provenance: the header contract of DESIGN.md: "# <package>
+/* jam_dat_provenance: the header every .dat starts with: "# <package>
    <version>", "# command: <cmdline>", "# seed: <seed>". Parameters follow
    with jam_dat_param, and the column line with jam_dat_columns. */
 void jam_dat_provenance(jam_dat *d, const char *package_version,

@@ -14,7 +14,8 @@
 
 int jam_ensemble_threads(int requested) {
 #ifdef _OPENMP
-  return requested >= 1 ? requested : omp_get_max_threads();
+  int n = requested >= 1 ? requested : omp_get_max_threads();
+  return n < JAM_ENSEMBLE_THREADS_MAX ? n : JAM_ENSEMBLE_THREADS_MAX;
 #else
   (void)requested;
   return 1;
@@ -32,6 +33,8 @@ jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn
                                void *results, size_t result_size,
                                jam_ensemble_progress progress, void *progress_arg,
                                const volatile sig_atomic_t *stop) {
+  if (n < 0 || !fn || (n > 0 && result_size > 0 && !results))
+    return JAM_EINVAL;
   int64_t done = 0, first_failed = n;
   int failed_status = JAM_OK;
   char *slots = results;

@@ -22,15 +22,19 @@ typedef int (*jam_ensemble_fn)(void *ctx, int64_t i, void *result);
    thread only (the first), after each of its samples. */
 typedef void (*jam_ensemble_progress)(void *arg, int64_t done, int64_t total);
 
+/* The most threads a run uses. */
+#define JAM_ENSEMBLE_THREADS_MAX 1024
+
 /* jam_ensemble_threads: the thread count a run with `requested` threads
    uses: requested if >= 1, else OpenMP's default (OMP_NUM_THREADS or the
-   cores); always 1 without OpenMP. */
+   cores), at most JAM_ENSEMBLE_THREADS_MAX; always 1 without OpenMP. */
 int jam_ensemble_threads(int requested);
 
 /* jam_ensemble_run: run samples 0..n-1 over `threads` threads (see
    jam_ensemble_threads), result i going to results + i * result_size.
    Samples are handed out dynamically, one parallel region for the whole
-   run, never one per time step. progress may be NULL. Returns JAM_OK, or the
+   run, never one per time step. progress may be NULL. Returns JAM_OK,
+   JAM_EINVAL (n < 0, no fn, or no results for result_size > 0), or the
    status of the lowest-numbered sample that failed (the others still run). */
 jam_status jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
                      void *results, size_t result_size,

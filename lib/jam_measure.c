@@ -14,6 +14,9 @@ jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measu
   jam_ring *r = NULL;
   jam_transient *det = NULL;
   *res = (jam_measure_result){JAM_STEADY_CENSORED, JAM_MEASURE_DAMAGE_SKIPPED, -1, 0, -1, NAN, 0};
+  if (!spec->rule || spec->max_steps < 1 ||
+      (spec->vinit != JAM_RING_VINIT_RING && spec->vinit != JAM_RING_VINIT_VMAX))
+    return JAM_EINVAL;
   int status = jam_ring_alloc(&r, spec->L, spec->N, spec->vmax);
   if (status == JAM_OK)
     status = jam_transient_alloc(&det, spec->N, spec->rule);

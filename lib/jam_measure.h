@@ -57,7 +57,10 @@ uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i);
    or cycle (jam_transient_run), its flow, then, if asked and settled, the
    rule's disturbance (jam_rule_step_disturbed) and the damage run. Returns
    JAM_OK, JAM_EINVAL, JAM_ERULE (a stochastic rule, or damage asked of a
-   rule without a perturbation), JAM_ECANCELED or JAM_ENOMEM. */
+   rule without a perturbation), JAM_ECANCELED or JAM_ENOMEM. On failure
+   *res holds the placeholder of a censored run, which jam_measure_summarize
+   would count as censored: check the status (jam_ensemble_run returns that
+   of the lowest-numbered failed sample) before summarizing. */
 jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res);
 
 /* The reduction of one grid point's samples, in sample order. Means and

@@ -51,7 +51,11 @@ typedef struct jam_platoon_brakes {
   int64_t last_end; /* the last braking step seen, -1 before the first */
 } jam_platoon_brakes;
 
+#ifdef __cplusplus /* a compound literal is C only */
+#define JAM_PLATOON_BRAKES_ZERO (jam_platoon_brakes{0, -1})
+#else
 #define JAM_PLATOON_BRAKES_ZERO ((jam_platoon_brakes){0, -1})
+#endif
 
 /* jam_platoon_brakes_observe: step t (increasing) had braking flag b. Returns the
    interval that ends with it (a braking step after at least one step

@@ -65,7 +65,8 @@ struct jam_rule {
 };
 
 /* The three update schemes of the paper (section 2). Every sweep starts at
-   car 0: the "update demon" travels with car 0 (DESIGN.md). */
+   car 0: the "update demon" travels with car 0 (the README, "The model and
+   its conventions"). */
 extern const jam_rule jam_rule_parallel; /* all speeds from one configuration, then all move */
 extern const jam_rule jam_rule_right;    /* cars 0, 1, ..., N-1, each moving after its update */
 extern const jam_rule jam_rule_left;     /* cars 0, N-1, ..., 1: each sees the moved car ahead */

@@ -18,7 +18,11 @@ typedef struct jam_stats_moments {
   double m2;
 } jam_stats_moments;
 
+#ifdef __cplusplus /* a compound literal is C only */
+#define JAM_STATS_MOMENTS_ZERO (jam_stats_moments{0, 0.0, 0.0})
+#else
 #define JAM_STATS_MOMENTS_ZERO ((jam_stats_moments){0, 0.0, 0.0})
+#endif
 
 /* jam_stats_moments_add: include the value x. */
 void jam_stats_moments_add(jam_stats_moments *m, double x);

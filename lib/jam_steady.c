@@ -16,6 +16,7 @@ struct jam_steady {
   uint64_t fp_prev, fp_snap;   /* their fingerprints */
   int32_t *fail;               /* KMP failure table */
   int64_t t, since_snap, power, period;
+  int broken;                  /* the cars were seen out of ring order */
   int32_t *x0, *v0; /* C(0), for the onset replay */
 };
 
@@ -86,6 +87,7 @@ jam_status jam_steady_start(jam_steady *s, const jam_ring *r) {
   s->since_snap = 0;
   s->power = 1;
   s->period = 0;
+  s->broken = 0;
   memcpy(s->x0, r->x, (size_t)s->N * sizeof *s->x0);
   memcpy(s->v0, r->v, (size_t)s->N * sizeof *s->v0);
   return JAM_OK;
@@ -95,6 +97,14 @@ enum jam_steady_event jam_steady_observe(jam_steady *s, const jam_ring *r) {
   enum jam_steady_event ev = JAM_STEADY_EVENT_NONE;
   s->t++;
   keys_of(r, s->cur);
+  /* ring order <=> the gaps (high words of the keys) add up to L - N */
+  int64_t gaps = 0;
+  for (int32_t i = 0; i < s->N; i++)
+    gaps += (int64_t)(s->cur[i] >> 32);
+  if (s->broken || (s->N > 1 && gaps != (int64_t)r->L - r->N)) {
+    s->broken = 1;
+    return JAM_STEADY_EVENT_BROKEN;
+  }
   uint64_t fp = fingerprint(s->cur, s->N, s->pinned);
   if (fp == s->fp_prev && keys_equal(s->prev, s->cur, s->N, s->pinned, s->fail)) {
     ev = JAM_STEADY_EVENT_FIXED;

@@ -17,13 +17,16 @@ extern "C" {
 /* Two configurations are equivalent (~) when one is a translation of the
    other: their cyclic sequences of (gap, v) pairs agree up to a rotation
    (label-free, parallel scheme) or exactly from car 0 on (pinned: the
-   circular schemes, whose demon marks car 0). See DESIGN.md. */
+   circular schemes, whose demon marks car 0). See the README, "The model and
+   its conventions". */
 
 /* What observing one more configuration found. */
 enum jam_steady_event {
   JAM_STEADY_EVENT_NONE = 0,  /* nothing yet */
   JAM_STEADY_EVENT_FIXED = 1, /* C(t) ~ C(t-1): a steady state */
-  JAM_STEADY_EVENT_CYCLE = 2  /* C(t) ~ C(t-p) for the period p > 1 */
+  JAM_STEADY_EVENT_CYCLE = 2, /* C(t) ~ C(t-p) for the period p > 1 */
+  JAM_STEADY_EVENT_BROKEN = 3 /* the cars are out of ring order: the rule broke the
+                                 contract, and nothing is detected */
 };
 
 /* How a run from an initial condition ended. */
@@ -63,7 +66,9 @@ jam_status jam_steady_start(jam_steady *s, const jam_ring *r);
    it with C(t-1) and with the Brent snapshot (Brent's cycle detection finds
    the least period of a cycle of any length, within about two periods of
    entering it). Returns the event; for JAM_STEADY_EVENT_CYCLE the period is
-   jam_steady_period(s). */
+   jam_steady_period(s); JAM_STEADY_EVENT_BROKEN when the gaps of C(t) do
+   not add up to L - N (cars that overtook or share a cell), and then for
+   every later configuration. */
 enum jam_steady_event jam_steady_observe(jam_steady *s, const jam_ring *r);
 
 /* jam_steady_period: the period found by the last JAM_STEADY_EVENT_CYCLE

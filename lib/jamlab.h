@@ -18,6 +18,7 @@
 #include "jam_rng.h"
 #include "jam_rule.h"
 #include "jam_stats.h"
+#include "jam_version.h"
 #include "jam_status.h"
 #include "jam_steady.h"
 #include "jam_table.h"

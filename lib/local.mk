@@ -7,7 +7,7 @@ lib_LTLIBRARIES = lib/libjamlab.la
 # umbrella jamlab.h beside them (jamlab.pc adds -I$(includedir)/jamlab, so
 # a user writes #include <jamlab.h>). They need no config.h.
 JAM_PUBLIC_H = \
-	lib/jamlab.h lib/jam_status.h lib/jam_rng.h lib/jam_ring.h lib/jam_rule.h lib/jam_update.h \
+	lib/jamlab.h lib/jam_version.h lib/jam_status.h lib/jam_rng.h lib/jam_ring.h lib/jam_rule.h lib/jam_update.h \
 	lib/jam_steady.h lib/jam_transient.h lib/jam_diagram.h lib/jam_dat.h lib/jam_stats.h \
 	lib/jam_ensemble.h lib/jam_measure.h lib/jam_table.h lib/jam_open.h \
 	lib/jam_cont.h lib/jam_platoon.h lib/jam_openrun.h lib/jam_chaos.h
@@ -17,7 +17,7 @@ jamlabinclude_HEADERS = $(JAM_PUBLIC_H)
 # Internal headers: the target_clones marker (needs config.h) and the
 # float/double template of the continuous model; never installed.
 lib_libjamlab_la_SOURCES = \
-	lib/jam_status.c lib/jam_rng.c lib/jam_ring.c lib/jam_rule.c lib/jam_update.c \
+	lib/jam_version.c lib/jam_status.c lib/jam_rng.c lib/jam_ring.c lib/jam_rule.c lib/jam_update.c \
 	lib/jam_steady.c lib/jam_transient.c lib/jam_keys_impl.h lib/jam_diagram.c lib/jam_dat.c lib/jam_stats.c \
 	lib/jam_ensemble.c lib/jam_measure.c lib/jam_table.c lib/jam_open.c \
 	lib/jam_cont.c lib/jam_cont_impl.h lib/jam_platoon.c lib/jam_openrun.c \

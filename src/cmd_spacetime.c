@@ -201,6 +201,8 @@ static int draw_until_steady(struct run *s, jam_steady *det, const char *what) {
             what, (long long)(k - 1), (long long)s->t, (long long)(s->t - 1));
       return 0;
     }
+    if (ev == JAM_STEADY_EVENT_BROKEN)
+      return -JAM_ERULE;
     if (ev == JAM_STEADY_EVENT_CYCLE) {
       int64_t p = jam_steady_period(det), onset = 0;
       int st = jam_steady_onset(det, s->ring, p, &onset);

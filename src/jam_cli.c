@@ -56,10 +56,15 @@ int jam_cli_u64(const char *cmd, const char *opt, const char *arg,
   char *end;
   errno = 0;
   unsigned long long n = strtoull(arg, &end, 10);
-  if (end == arg || *end != '\0' || errno == ERANGE || arg[0] == '-' ||
-      arg[0] == '+' || isspace((unsigned char)arg[0])) {
-    jam_cli_error(cmd, "%s: '%s' is not %s (allowed: 0..18446744073709551615)", opt, arg,
-                  errno == ERANGE ? "below the limit 18446744073709551615" : "a whole number");
+  int digits = end != arg && *end == '\0' && !isspace((unsigned char)arg[0]) && arg[0] != '+';
+  if (!digits) {
+    jam_cli_error(cmd, "%s: '%s' is not a whole number (allowed: 0..18446744073709551615)", opt,
+                  arg);
+    return -1;
+  }
+  if (arg[0] == '-' || errno == ERANGE) { /* a whole number out of range: name the limit */
+    jam_cli_error(cmd, "%s: %s is %s (allowed: 0..18446744073709551615)", opt, arg,
+                  arg[0] == '-' ? "below the limit 0" : "above the limit 18446744073709551615");
     return -1;
   }
   *out = n;

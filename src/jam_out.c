@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "jam_cli.h"
 #include "jam_out.h"
@@ -69,6 +70,10 @@ static char *canonical(const char *path) {
 int jam_out_open(jam_out *o, const char *path, jam_dat **d) {
   if (path && strcmp(path, "-") == 0)
     path = NULL;
+  if (path && !*path) {
+    jam_cli_error(o->cmd, "an empty file name (use '-' for standard output)");
+    return JAM_EXIT_USAGE;
+  }
   if (o->n == MAX_OUTPUTS) {
     jam_cli_error(o->cmd, "too many outputs");
     return JAM_EXIT_USAGE;
@@ -76,22 +81,20 @@ int jam_out_open(jam_out *o, const char *path, jam_dat **d) {
   int k = o->n;
   struct stat st;
   o->out[k].path = path;
-  if (path) {
-    o->out[k].exists = stat(path, &st) == 0;
-    if (o->out[k].exists) {
-      o->out[k].dev = st.st_dev;
-      o->out[k].ino = st.st_ino;
-    }
-    o->out[k].key = canonical(path);
+  /* the identity of an existing regular file (standard output's too, when
+     it is redirected to one): two outputs writing one file lose one */
+  o->out[k].exists = (path ? stat(path, &st) : fstat(STDOUT_FILENO, &st)) == 0 && S_ISREG(st.st_mode);
+  if (o->out[k].exists) {
+    o->out[k].dev = st.st_dev;
+    o->out[k].ino = st.st_ino;
   }
+  if (path)
+    o->out[k].key = canonical(path);
   for (int j = 0; j < k; j++) {
-    int same =
-        !path ? !o->out[j].path
-        : !o->out[j].path
-            ? 0
-            : (o->out[k].exists && o->out[j].exists && o->out[j].dev == o->out[k].dev &&
-               o->out[j].ino == o->out[k].ino) ||
-                  (o->out[k].key && o->out[j].key && strcmp(o->out[k].key, o->out[j].key) == 0);
+    int same = (!path && !o->out[j].path) ||
+               (o->out[k].exists && o->out[j].exists && o->out[j].dev == o->out[k].dev &&
+                o->out[j].ino == o->out[k].ino) ||
+               (o->out[k].key && o->out[j].key && strcmp(o->out[k].key, o->out[j].key) == 0);
     if (same) {
       jam_cli_error(o->cmd, "'%s' and '%s' are the same file: give each output its own",
                     o->out[j].path ? o->out[j].path : "-", path ? path : "-");

@@ -25,7 +25,7 @@ typedef struct jam_progress {
    `unit` (static strings the caller keeps), base 0, the given total (0:
    each run's own). Returns the callback to give the library with p as
    its argument: jam_progress_show when stderr is a terminal, else NULL
-   (no display, as DESIGN.md asks of runs whose stderr is a file). */
+   (no display when stderr is a file). */
 jam_ensemble_progress jam_progress_start(jam_progress *p, const char *cmd, const char *unit,
                                          int64_t total);
 

@@ -55,6 +55,12 @@ START_TEST(user_rule_through_the_public_api) {
 }
 END_TEST
 
+START_TEST(version_string) {
+  /* the library loaded is the one these tests were built with */
+  ck_assert_str_eq(jam_version_string(), JAM_TEST_VERSION);
+}
+END_TEST
+
 START_TEST(builtin_rules_visible) {
   ck_assert_ptr_eq(jam_rule_find("parallel"), &jam_rule_parallel);
   ck_assert_ptr_eq(jam_rule_find("right"), &jam_rule_right);
@@ -69,6 +75,7 @@ static Suite *make_api_suite(void) {
   tcase_add_test(tc, status_strings);
   tcase_add_test(tc, user_rule_through_the_public_api);
   tcase_add_test(tc, builtin_rules_visible);
+  tcase_add_test(tc, version_string);
   suite_add_tcase(s, tc);
   return s;
 }

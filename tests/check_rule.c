@@ -244,6 +244,22 @@ START_TEST(overtaking_rule_refused) {
   jam_steady_result res;
   ck_assert_int_eq(jam_transient_run(t, r, 10000, &res), JAM_ERULE);
   jam_transient_free(t);
+  /* the per-step detector says so too, from the first broken step on */
+  jam_steady *s;
+  jam_ring_random(r, &rng, JAM_RING_VINIT_VMAX);
+  ck_assert_int_eq(jam_steady_alloc(&s, 40, &overtaking), JAM_OK);
+  ck_assert_int_eq(jam_steady_start(s, r), JAM_OK);
+  int broken = 0;
+  for (int k = 0; k < 100 && !broken; k++) {
+    jam_rule_step(&overtaking, r, NULL);
+    enum jam_steady_event ev = jam_steady_observe(s, r);
+    ck_assert_int_ne(ev, JAM_STEADY_EVENT_FIXED);
+    broken = ev == JAM_STEADY_EVENT_BROKEN;
+  }
+  ck_assert(broken);
+  jam_rule_step(&jam_rule_parallel, r, NULL);
+  ck_assert_int_eq(jam_steady_observe(s, r), JAM_STEADY_EVENT_BROKEN);
+  jam_steady_free(s);
   jam_ring_free(r);
 }
 END_TEST
