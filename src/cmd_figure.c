@@ -15,6 +15,7 @@
 #include "jam_cmd.h"
 #include "jam_figure.h"
 #include "jam_opt.h"
+#include "jam_paths.h"
 #include "jam_gpscript.h"
 #include "jam_status.h"
 
