@@ -18,12 +18,16 @@
 #include "jam_progress.h"
 #include "jam_status.h"
 
-void jam_gridcli_usage(int default_samples) {
+void jam_gridcli_usage(int default_samples, const char *default_lengths,
+                       const char *default_densities) {
   printf(
       "  -u, --update=SCHEME    parallel (default), right or left (circular)\n"
       "      --vmax=K|inf       speed limit in cells/step (default inf)\n"
       "  -L, --length=LIST      ring sizes in cells, e.g. 100,200,400 or 100:400:100\n"
+      "                         (default %s)\n"
       "  -r, --density=LIST     densities R (N = round(R*L)), a list or a range a:b:step\n"
+      "                         (default %s; two densities that round to one N\n"
+      "                         give that grid point twice)\n"
       "  -N, --cars=LIST        or car numbers, instead of --density\n"
       "  -n, --samples=S        random initial conditions per grid point (default %d)\n"
       "  -s, --seed=S           seed; sample i of point (L, N) draws from its own stream\n"
@@ -35,7 +39,7 @@ void jam_gridcli_usage(int default_samples) {
       "  -o, --output=FILE      write the table to FILE (default: standard output)\n"
       "  -h, --help             show this help and exit\n"
       "  -V, --version          show the version and exit\n",
-      default_samples);
+      default_lengths, default_densities, default_samples);
 }
 
 int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli_opts *o,
@@ -65,7 +69,7 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
   int code = jam_opt_parse(cmd, argc, argv, options, o, NULL, NULL);
   if (code == JAM_OPT_HELP) {
     cmd_usage();
-    jam_gridcli_usage((int)default_samples);
+    jam_gridcli_usage((int)default_samples, default_lengths, default_densities);
     jam_opt_help_footer();
     return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
   }

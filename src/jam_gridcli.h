@@ -19,8 +19,10 @@ struct jam_gridcli_opts {
   const char *arg_lengths, *arg_densities, *arg_cars; /* the lists as given, or NULL */
 };
 
-/* jam_gridcli_usage: print the option lines common to the grid commands. */
-void jam_gridcli_usage(int default_samples);
+/* jam_gridcli_usage: print the option lines common to the grid commands,
+   with their defaults. */
+void jam_gridcli_usage(int default_samples, const char *default_lengths,
+                       const char *default_densities);
 
 /* jam_gridcli_parse: parse argv of command cmd into *o (defaults first;
    default_lengths and default_densities are option strings). Prints
