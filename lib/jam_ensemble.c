@@ -39,6 +39,8 @@ jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn
   int failed_status = JAM_OK;
   char *slots = results;
   threads = jam_ensemble_threads(threads);
+  if (n > 0 && threads > n) /* no idle threads: the results do not depend on it */
+    threads = (int)n;
   (void)threads;
   JAM_OMP(omp parallel for schedule(dynamic, 1) num_threads(threads))
   for (int64_t i = 0; i < n; i++) {

@@ -34,6 +34,7 @@ struct opts {
   int threads;
   uint64_t seed;
   const char *output;
+  const volatile sig_atomic_t *stop; /* SIGINT/SIGTERM: every loop ends at its next check */
 };
 
 static void usage(void) {
@@ -101,11 +102,15 @@ static int cmp_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-/* Median seconds of `reps` timed runs of w on `threads` threads. */
-static double median_time(struct work *w, int threads, int64_t reps) {
+/* Median seconds of `reps` timed runs of w on `threads` threads (1, at
+   once, after a stop: the callers' loops then end). */
+static double median_time(struct work *w, int threads, int64_t reps,
+                          const volatile sig_atomic_t *stop) {
   double t[1000];
   char dummy[1];
   for (int64_t r = 0; r < reps; r++) {
+    if (*stop)
+      return 1.0;
     double t0 = now_seconds();
     jam_ensemble_run(w->nrings, threads, step_ring, w, dummy, 0, NULL, NULL);
     t[r] = now_seconds() - t0;
@@ -145,10 +150,14 @@ static void kernel_rows(jam_dat *d, const struct opts *o, const char *workload, 
       struct work w = {rings, per_thread ? threads : 64, jam_rule_builtin[k], 1};
       double cars = (double)w.nrings * rings[0]->N;
       /* calibrate: double the steps until a run takes a tenth of the target */
-      while (median_time(&w, threads, 1) < 0.1 * o->seconds && w.steps < (INT64_C(1) << 40))
+      if (*o->stop)
+        return;
+      while (median_time(&w, threads, 1, o->stop) < 0.1 * o->seconds &&
+             w.steps < (INT64_C(1) << 40))
         w.steps *= 2;
-      w.steps = (int64_t)ceil((double)w.steps * o->seconds / (median_time(&w, threads, 1) + 1e-9));
-      double sec = median_time(&w, threads, o->reps);
+      w.steps = (int64_t)ceil((double)w.steps * o->seconds /
+                              (median_time(&w, threads, 1, o->stop) + 1e-9));
+      double sec = median_time(&w, threads, o->reps, o->stop);
       row(d, jam_rule_builtin[k]->name, workload, threads, o->reps, cars * (double)w.steps, sec,
           NAN);
     }
@@ -202,6 +211,8 @@ static void steady_row(jam_dat *d, const struct opts *o, const jam_rule *sch, in
   char dummy[1];
   double td[1000], tp[1000], total = 0;
   for (int64_t r = 0; r < o->reps; r++) {
+    if (*o->stop)
+      return;
     struct steady_work w = {sch, L, N, o->seed + (uint64_t)r, 1, steps};
     double t0 = now_seconds();
     jam_ensemble_run(n, 1, steady_ring, &w, dummy, 0, NULL, NULL);
@@ -258,16 +269,18 @@ static void cont_rows(jam_dat *d, const struct opts *o, int all) {
       for (;;) {
         double t0 = now_seconds();
         jam_ensemble_run(16, counts[k], step_platoon, &w, dummy, 0, NULL, NULL);
-        if (now_seconds() - t0 > 0.1 * o->seconds || w.steps > (INT64_C(1) << 30))
+        if (*o->stop || now_seconds() - t0 > 0.1 * o->seconds || w.steps > (INT64_C(1) << 30))
           break;
         w.steps *= 2;
       }
       w.steps = (int64_t)((double)w.steps * 10);
-      for (int64_t r = 0; r < o->reps; r++) {
+      for (int64_t r = 0; r < o->reps && !*o->stop; r++) {
         double t0 = now_seconds();
         jam_ensemble_run(16, counts[k], step_platoon, &w, dummy, 0, NULL, NULL);
         t[r] = now_seconds() - t0;
       }
+      if (*o->stop)
+        break;
       qsort(t, (size_t)o->reps, sizeof t[0], cmp_double);
       double sec = t[o->reps / 2];
       row(d, prec ? "continuous-float" : "continuous-double", "platoons16-N1900", counts[k],
@@ -284,6 +297,7 @@ static int exec_bench(int argc, char **argv) {
   if (code >= 0)
     return code;
   int all = jam_ensemble_threads(o.threads);
+  o.stop = jam_cli_catch_stop();
   jam_ring *small[64] = {NULL}, **big = calloc((size_t)all, sizeof *big);
   char *cmdline = jam_cli_cmdline(argc, argv);
   jam_dat *d = NULL;
@@ -314,6 +328,10 @@ static int exec_bench(int argc, char **argv) {
   kernel_rows(d, &o, "ring1e6", big, 1, 1000000, all);
   steady_rows(d, &o);
   cont_rows(d, &o, all);
+  if (*o.stop) { /* the temporary file goes with jam_out_abort below */
+    code = jam_cli_stopped(CMD);
+    goto done;
+  }
   code = jam_out_commit(out);
   out = NULL;
 done:

@@ -49,7 +49,11 @@ struct run {
   FILE *out;      /* the text diagram: stdout or text_file */
   jam_dat *text_file, *dat;
   int64_t t;      /* steps made so far */
+  const volatile sig_atomic_t *stop; /* set by SIGINT/SIGTERM: stop at the next step */
 };
+
+/* 1 once a stop was asked for (the drawing loops end at the next step). */
+static int stopped(const struct run *s) { return *s->stop != 0; }
 
 static void usage(void) {
   printf(
@@ -193,6 +197,8 @@ static void draw_step(struct run *s, int disturbed, int *status, int32_t *car) {
 static int draw_until_steady(struct run *s, jam_steady *det, const char *what) {
   jam_steady_start(det, s->ring);
   for (int64_t k = 1; k <= s->o->max_steps; k++) {
+    if (stopped(s))
+      return -JAM_ECANCELED;
     draw_step(s, 0, NULL, NULL);
     enum jam_steady_event ev = jam_steady_observe(det, s->ring);
     if (ev == JAM_STEADY_EVENT_FIXED) {
@@ -260,7 +266,7 @@ static void write_gnuplot(const struct opts *o, const char *cmdline, jam_dat *g)
 }
 
 static int run(const struct opts *o, const char *cmdline) {
-  struct run s = {.o = o, .out = stdout};
+  struct run s = {.o = o, .out = stdout, .stop = jam_cli_catch_stop()};
   jam_steady *det = NULL;
   int st = jam_ring_alloc(&s.ring, (int32_t)o->L, (int32_t)o->N, o->vmax);
   if (st == JAM_OK && o->until_steady)
@@ -292,11 +298,11 @@ static int run(const struct opts *o, const char *cmdline) {
     jam_ring_random(s.ring, &s.rng, (enum jam_ring_vinit)o->vinit);
     write_header(&s, cmdline);
     if (!o->until_steady) {
-      for (int64_t k = 0; k < o->steps; k++)
+      for (int64_t k = 0; k < o->steps && !stopped(&s); k++)
         draw_step(&s, 0, NULL, NULL);
     } else {
       int res = draw_until_steady(&s, det, "tau_t");
-      for (int64_t k = 0; res == 0 && k < o->after; k++)
+      for (int64_t k = 0; res == 0 && k < o->after && !stopped(&s); k++)
         draw_step(&s, 0, NULL, NULL);
       if (res == 0 && o->disturb) {
         int dst = JAM_OK;
@@ -317,17 +323,22 @@ static int run(const struct opts *o, const char *cmdline) {
           res = -dst;
         if (res == 0)
           res = draw_until_steady(&s, det, "tau_d");
-        for (int64_t k = 0; res == 0 && k < o->after; k++)
+        for (int64_t k = 0; res == 0 && k < o->after && !stopped(&s); k++)
           draw_step(&s, 0, NULL, NULL);
       }
       if (res < 0)
         st = -res;
     }
   }
+  if (st == JAM_OK && stopped(&s))
+    st = JAM_ECANCELED;
   if (st == JAM_OK && gp)
     write_gnuplot(o, cmdline, gp);
   if (st == JAM_OK) {
     code = jam_out_commit(out);
+  } else if (st == JAM_ECANCELED) { /* every temporary file removed */
+    jam_out_abort(out);
+    code = jam_cli_stopped(CMD);
   } else {
     jam_cli_error(CMD, "%s", jam_status_string(st));
     jam_out_abort(out);
