@@ -28,11 +28,9 @@ static void left_step(const jam_rule *u, jam_ring *r, jam_rng *g) {
 static void textbook_speeds(const jam_rule *u, jam_ring *r, jam_rng *rng) {
   (void)u;
   (void)rng;
-  const int32_t N = r->N, L = r->L, cap = jam_ring_vcap(r);
+  const int32_t N = r->N, cap = jam_ring_vcap(r);
   for (int32_t i = 0; i < N; i++) {
-    int32_t g = N == 1 ? L - 1 : r->x[(i + 1) % N] - r->x[i] - 1;
-    if (g < 0)
-      g += L;
+    int32_t g = jam_ring_gap(r, i);
     int32_t w = r->v[i] + 1;
     w = w < g ? w : g;
     r->v[i] = w < cap ? w : cap;
@@ -90,11 +88,9 @@ END_TEST
 static void cautious_step(const jam_rule *u, jam_ring *r, jam_rng *rng) {
   (void)u;
   (void)rng;
-  const int32_t N = r->N, L = r->L, cap = jam_ring_vcap(r);
+  const int32_t N = r->N, cap = jam_ring_vcap(r);
   for (int32_t i = 0; i < N; i++) {
-    int32_t g = N == 1 ? L - 1 : r->x[(i + 1) % N] - r->x[i] - 1;
-    if (g < 0)
-      g += L;
+    int32_t g = jam_ring_gap(r, i);
     int32_t w = r->v[i] + 1, room = g > 0 ? g - 1 : 0;
     w = w < room ? w : room;
     r->v[i] = w < cap ? w : cap;
@@ -150,11 +146,9 @@ struct spare_params {
 static void spare_step(const jam_rule *u, jam_ring *r, jam_rng *rng) {
   (void)rng;
   const int32_t k = ((const struct spare_params *)u->params)->spare;
-  const int32_t N = r->N, L = r->L, cap = jam_ring_vcap(r);
+  const int32_t N = r->N, cap = jam_ring_vcap(r);
   for (int32_t i = 0; i < N; i++) {
-    int32_t g = N == 1 ? L - 1 : r->x[(i + 1) % N] - r->x[i] - 1;
-    if (g < 0)
-      g += L;
+    int32_t g = jam_ring_gap(r, i);
     int32_t w = r->v[i] + 1, room = g > k ? g - k : 0;
     w = w < room ? w : room;
     r->v[i] = w < cap ? w : cap;

@@ -19,6 +19,31 @@ expect_status() {
   [ "$got" -eq "$want" ] || fail "$what: exit $got, want $want (jamlab $*)"
 }
 
+# expect_stop WHAT PREFIX MAXMS -- ARGS...: start jamlab ARGS in the
+# background (in the current directory), send SIGINT after half a second;
+# it must exit 130 (killed after 5 s otherwise), leave no file whose name
+# starts with PREFIX, print the one-line stop message and, if MAXMS > 0,
+# stop within MAXMS milliseconds.
+expect_stop() {
+  what=$1 prefix=$2 maxms=$3; shift 4
+  checks=$((checks + 1))
+  "$JAMLAB" "$@" 2> err &
+  pid=$!
+  sleep 0.5
+  t0=$(date +%s%N)
+  kill -INT "$pid"
+  n=0
+  while kill -0 "$pid" 2>/dev/null && [ "$n" -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+  kill -KILL "$pid" 2>/dev/null
+  wait "$pid"
+  got=$?
+  ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+  [ "$got" -eq 130 ] || fail "SIGINT to $what: exit $got, want 130"
+  [ "$maxms" -eq 0 ] || [ "$ms" -le "$maxms" ] || fail "SIGINT to $what: took $ms ms to stop"
+  ls | grep -q "^$prefix" && fail "SIGINT to $what: left $(ls | grep "^$prefix")"
+  grep -q "stopped by SIGINT; no output written" err || fail "SIGINT to $what: $(cat err)"
+}
+
 # expect_bad_inputs: read "description|arguments" lines on stdin; each run
 # `jamlab ARGS -o bad.dat` must exit 2 with one line on stderr and no file.
 expect_bad_inputs() {

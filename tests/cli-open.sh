@@ -51,20 +51,8 @@ expect_status 0 "variants to standard output" -- open --variants --length 60 --s
 grep -q '^# columns: inject forced samples ' "$tmp/out" || fail "open --variants -o -: no table"
 
 # a stop (SIGINT) in a long single run leaves none of its files and exits 130
-checks=$((checks + 1))
-"$JAMLAB" open --length 100000 --steps 100000000 --text /dev/null \
-  -o long.dat --headways long_h.dat 2> err &
-pid=$!
-sleep 0.5
-kill -INT "$pid"
-n=0 # (5 s to stop, then it is killed and fails)
-while kill -0 "$pid" 2>/dev/null && [ "$n" -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
-kill -KILL "$pid" 2>/dev/null
-wait "$pid"
-got=$?
-[ "$got" -eq 130 ] || fail "SIGINT to a single run: exit $got, want 130"
-ls | grep -q '^long' && fail "SIGINT to a single run: left $(ls | grep '^long')"
-grep -q "stopped by SIGINT; no output written" err || fail "SIGINT to a single run: $(cat err)"
+expect_stop "a single run" long 0 -- open --length 100000 --steps 100000000 --text /dev/null \
+  -o long.dat --headways long_h.dat
 
 expect_bad_inputs <<'EOF_CASES'
 unknown injection|open --inject sideways

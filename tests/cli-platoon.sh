@@ -62,19 +62,8 @@ expect_status 0 "histogram -o -" -- $sargs --alpha 0.3 -o -
   fail "-o -: not the table of -o FILE"
 
 # a stop (SIGINT) in a long trace leaves no file and exits 130
-checks=$((checks + 1))
-"$JAMLAB" platoon --cars 1900 --steps 20000000 --trace-every 1000000 --trace long.dat 2> err &
-pid=$!
-sleep 0.5
-kill -INT "$pid"
-n=0 # (5 s to stop, then it is killed and fails)
-while kill -0 "$pid" 2>/dev/null && [ "$n" -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
-kill -KILL "$pid" 2>/dev/null
-wait "$pid"
-got=$?
-[ "$got" -eq 130 ] || fail "SIGINT to a trace: exit $got, want 130"
-ls | grep -q '^long\.dat' && fail "SIGINT to a trace: left $(ls | grep '^long')"
-grep -q "stopped by SIGINT; no output written" err || fail "SIGINT to a trace: $(cat err)"
+expect_stop "a trace" 'long\.dat' 0 -- platoon --cars 1900 --steps 20000000 --trace-every 1000000 \
+  --trace long.dat
 
 expect_bad_inputs <<'EOF_CASES'
 scan of an unknown parameter|platoon --scan delta=1

@@ -30,23 +30,9 @@ stop_run INT 130 -- open --variants --length 20000 --steps 200000 --samples 100
 
 # A space-time diagram and the benchmark stop too, leaving no file (their
 # outputs are opened before the work, as temporary files).
-for what in "spacetime --length 300 --steps 1000000000 --dat out.dat --text out.txt" \
-            "bench --reps 20 -o out.dat"; do
-  checks=$((checks + 1))
-  # shellcheck disable=SC2086
-  "$JAMLAB" $what 2> err &
-  pid=$!
-  sleep 0.5
-  t0=$(date +%s%N)
-  kill -INT "$pid"
-  wait "$pid"
-  got=$?
-  ms=$(( ($(date +%s%N) - t0) / 1000000 ))
-  [ "$got" -eq 130 ] || fail "INT to jamlab $what: exit $got, want 130"
-  [ "$ms" -le 2000 ] || fail "INT to jamlab $what: took $ms ms to stop"
-  ls | grep -q '^out\.' && fail "INT to jamlab $what: left $(ls | grep '^out\.')"
-  grep -q "stopped by SIGINT; no output written" err || fail "INT to jamlab $what: no message"
-done
+expect_stop spacetime 'out\.' 2000 -- spacetime --length 300 --steps 1000000000 \
+  --dat out.dat --text out.txt
+expect_stop bench 'out\.' 2000 -- bench --reps 20 -o out.dat
 
 # A figure stopped in one of its runs removes the files it had written.
 checks=$((checks + 1))
