@@ -58,6 +58,8 @@ static const struct jam_figure figures[] = {
       FIT("--x density --y tau_t --yerr tau_t_err --group L --xmin 0.2", "fig03_fit_th.dat",
           "fig03.dat"),
       FIT("--x density --y tau_d --yerr tau_d_err --group L --xmin 0.2", "fig03_fit_dh.dat",
+          "fig03.dat"),
+      FIT("--x density --y tau_d --yerr tau_d_err --group L --xmin 0.5", "fig03_fit_dv.dat",
           "fig03.dat")}},
     {"fig04", "Fig. 4",
      "The same for the left circular update, with the paper's formulas (L-N) - L/(N+1) and "

@@ -24,7 +24,7 @@
 #define EXP_ABS 0.05   /* ... or EXP_ABS of the paper's value */
 #define EXACT_TOL 1e-9 /* an exact law: every point within this */
 #define RATIO_PCT 5    /* row 5: the spread of the ratio at the largest L, percent */
-#define TAUD_NSE 4     /* row 6: standard errors from 3 - 1/N */
+#define CHI2_P 0.01    /* row 6: the chi-square test of 3 - 1/N passes at p >= CHI2_P */
 #define PEAK_TOL 0.01  /* row 7: the peak's density from 1/6 */
 #define FLOW_TOL 0.01  /* row 12: right against parallel flow */
 #define HEADWAY 6      /* row 13: the headway of the critical state, cells */
@@ -575,20 +575,22 @@ static void ring_sizes(struct sb *m, const struct file *f, int cl) {
     sb_printf(m, "L = %.10g–%.10g", lo, hi);
 }
 
-/* "LAB G: b ± e" for every row of a fit table, joined by "; ". */
-static void fit_rows(struct ctx *c, struct file *f, const char *lab, struct sb *m) {
-  int cg = col(c, f, "group"), cb = col(c, f, "exponent"), ce = col(c, f, "exponent_err");
-  for (long r = 0; r < nrows(f); r++)
-    sb_printf(m, "%s%s %.10g: %.3f ± %.3f", r ? "; " : "", lab, get(f, r, cg), get(f, r, cb),
-              get(f, r, ce));
+/* " (chi²/dof X)" after a least-squares exponent whose error was scaled by
+   sqrt(chi²/dof) because that is above 1 (nothing otherwise). */
+static void chi2_note(struct sb *m, double chi2_dof) {
+  if (chi2_dof > 1)
+    sb_printf(m, " (chi²/dof %.3g)", chi2_dof);
 }
 
-/* Whether some row of the fit table agrees with p. */
-static int any_fit_agrees(struct ctx *c, struct file *f, double p) {
-  int cb = col(c, f, "exponent"), ce = col(c, f, "exponent_err"), y = 0;
-  for (long r = 0; r < nrows(f); r++)
-    y |= exponent_agrees(get(f, r, cb), get(f, r, ce), p);
-  return y;
+/* "LAB G: b ± e (chi²/dof X)" for every row of a fit table, joined by "; ". */
+static void fit_rows(struct ctx *c, struct file *f, const char *lab, struct sb *m) {
+  int cg = col(c, f, "group"), cb = col(c, f, "exponent"), ce = col(c, f, "exponent_err"),
+      cq = col(c, f, "chi2_dof");
+  for (long r = 0; r < nrows(f); r++) {
+    sb_printf(m, "%s%s %.10g: %.3f ± %.3f", r ? "; " : "", lab, get(f, r, cg), get(f, r, cb),
+              get(f, r, ce));
+    chi2_note(m, get(f, r, cq));
+  }
 }
 
 /* ---- the rows ---- */
@@ -650,24 +652,54 @@ static void m_tau_t_inf(struct ctx *c, struct sb *m, struct sb *v) {
     sb_printf(v, "no row");
 }
 
+/* The row of fit table f with the largest group (the largest L). */
+static long largest_group(struct ctx *c, struct file *f) {
+  int cg = col(c, f, "group");
+  long best = -1;
+  for (long r = 0; r < nrows(f); r++)
+    if (best < 0 || get(f, r, cg) > get(f, best, cg))
+      best = r;
+  return best;
+}
+
 static void m_tau_d_inf(struct ctx *c, struct sb *m, struct sb *v) {
   struct file *fd = tab(c, "fig03_fit_d.dat"), *fdh = tab(c, "fig03_fit_dh.dat"),
-              *fth = tab(c, "fig03_fit_th.dat");
-  int cb = col(c, fd, "exponent"), ce = col(c, fd, "exponent_err");
-  long last = nrows(fd) - 1;
-  int ok = exponent_agrees(get(fd, last, cb), get(fd, last, ce), -1);
-  sb_printf(m, "fitted exponent (rho ≤ 0.2): ");
-  fit_rows(c, fd, "L", m);
-  sb_printf(m, ". Fitted over 0.2 ≤ rho ≤ 0.9 instead: ");
-  fit_rows(c, fdh, "L", m);
-  sb_printf(m, " (tau_t there: ");
+              *fdv = tab(c, "fig03_fit_dv.dat"), *fth = tab(c, "fig03_fit_th.dat");
+  struct file *win[3] = {fd, fdh, fdv};
+  const char *range[3] = {"rho ≤ 0.2", "0.2 ≤ rho ≤ 0.9", "0.5 ≤ rho ≤ 0.9"};
+  int ok[3];
+  double b[3], e[3], L[3];
+  for (int k = 0; k < 3; k++) {
+    int cb = col(c, win[k], "exponent"), ce = col(c, win[k], "exponent_err"),
+        cg = col(c, win[k], "group");
+    long r = largest_group(c, win[k]);
+    b[k] = r >= 0 ? get(win[k], r, cb) : NAN;
+    e[k] = r >= 0 ? get(win[k], r, ce) : NAN;
+    L[k] = r >= 0 ? get(win[k], r, cg) : NAN;
+    ok[k] = exponent_agrees(b[k], e[k], -1);
+    sb_printf(m, "%s exponent (%s): ", k ? ". Fitted" : "fitted", range[k]);
+    fit_rows(c, win[k], "L", m);
+  }
+  sb_printf(m, " (tau_t over 0.2 ≤ rho ≤ 0.9: ");
   fit_rows(c, fth, "L", m);
-  sb_printf(m, ")");
-  int any = any_fit_agrees(c, fd, -1) | any_fit_agrees(c, fdh, -1);
-  sb_printf(v, "%s: %s", agrees(ok),
-            !any ? "no range of densities or sizes measured gives -1"
-            : ok ? "the fit at the largest L is -1 within its error"
-                 : "the fit at the largest L is not -1, though another fit of the two does");
+  sb_printf(m, "); errors scaled by sqrt(chi²/dof) where that exceeds 1");
+  /* where it holds: the windows whose fit at the largest L is -1 */
+  int any = ok[0] || ok[1] || ok[2];
+  sb_printf(v, "%s", agrees(ok[0]));
+  sb_printf(v, ": at low density (rho ≤ 0.2, the paper's limit rho → 0) the exponent at L = %.0f "
+               "is %.2f ± %.2f%s",
+            whole(L[0]), b[0], e[0], ok[0] ? ", -1 within the rule" : ", not -1");
+  if (any && !ok[0]) {
+    sb_printf(v, "; it holds at ");
+    for (int k = 1, n = 0; k < 3; k++)
+      if (ok[k])
+        sb_printf(v, "%s%s (%.2f ± %.2f)", n++ ? " and " : "", range[k], b[k], e[k]);
+  } else if (!any) {
+    int near = fabs(b[2] + 1) < fabs(b[1] + 1) ? 2 : 1;
+    sb_printf(v, "; closest to -1 at %s: %.2f ± %.2f at L = %.0f, but not -1 within the rule "
+                 "either",
+              range[near], b[near], e[near], whole(L[near]));
+  }
 }
 
 static void m_cluster_li(struct ctx *c, struct sb *m, struct sb *v) {
@@ -741,15 +773,48 @@ static void m_tau_t_li(struct ctx *c, struct sb *m, struct sb *v) {
   free(hi);
 }
 
+/* The regularized upper incomplete gamma Q(a, x): the chi-square survival
+   function P(X > x) for k = 2a degrees of freedom (series for x < a + 1,
+   Lentz's continued fraction otherwise; relative error about 1e-12). */
+static double gamma_q(double a, double x) {
+  if (!(x > 0))
+    return 1;
+  double lead = exp(-x + a * log(x) - lgamma(a));
+  if (x < a + 1) {
+    double term = 1 / a, sum = term;
+    for (int n = 1; n < 10000 && fabs(term) > 1e-15 * fabs(sum); n++) {
+      term *= x / (a + n);
+      sum += term;
+    }
+    return fmax(0, 1 - sum * lead);
+  }
+  double b = x + 1 - a, cc = 1e300, d = 1 / b, h = d;
+  for (int i = 1; i < 10000; i++) {
+    double an = -i * (i - a);
+    b += 2;
+    d = an * d + b;
+    d = fabs(d) < 1e-300 ? 1e-300 : d;
+    cc = b + an / cc;
+    cc = fabs(cc) < 1e-300 ? 1e-300 : cc;
+    d = 1 / d;
+    double del = d * cc;
+    h *= del;
+    if (fabs(del - 1) < 1e-15)
+      break;
+  }
+  return h * lead;
+}
+
 static void m_tau_d_li(struct ctx *c, struct sb *m, struct sb *v) {
   struct file *f = tab(c, "fig04.dat");
   int cn = col(c, f, "cars"), cd = col(c, f, "tau_d"), ce = col(c, f, "tau_d_err");
-  double mz = 0, m0 = 0;
+  double mz = 0, m0 = 0, chi2 = 0;
   long n = 0, n0 = 0;
   for (long r = 0; r < nrows(f); r++) {
     double dev = fabs(get(f, r, cd) - (3 - 1 / get(f, r, cn))), e = get(f, r, ce);
     if (e > 0) {
       n++;
+      chi2 += (dev / e) * (dev / e);
       if (dev / e > mz)
         mz = dev / e;
     } else if (e == 0) {
@@ -758,14 +823,16 @@ static void m_tau_d_li(struct ctx *c, struct sb *m, struct sb *v) {
         m0 = dev;
     }
   }
+  double p = n ? gamma_q(0.5 * (double)n, 0.5 * chi2) : NAN;
   sb_printf(m,
-            "%ld grid points: largest deviation %.2f standard errors (%ld points without "
-            "spread, largest deviation %.3g). Per run, tau_d is 2 when the leading car (car 0) "
-            "is hit and 3 otherwise (tests/check_steady.c, 500 rings), which is what gives "
-            "3 - 1/N; the paper's '1 for the leading car' would give 3 - 2/N",
-            n + n0, mz, n0, m0);
+            "%ld grid points: chi² = %.1f over the %ld points with a spread (p = %.2g), largest "
+            "deviation %.2f standard errors (%ld points without spread, largest deviation "
+            "%.3g). Per run, tau_d is 2 when the leading car (car 0) is hit and 3 otherwise "
+            "(tests/check_steady.c, 500 rings), which is what gives 3 - 1/N; the paper's '1 for "
+            "the leading car' would give 3 - 2/N",
+            n + n0, chi2, n, p, mz, n0, m0);
   sb_printf(v, "%s; the text's value 1 differs",
-            mz <= TAUD_NSE ? "agrees with the formula" : "differs");
+            n && p >= CHI2_P ? "agrees with the formula" : "differs");
 }
 
 static void m_peak(struct ctx *c, struct sb *m, struct sb *v) {
@@ -808,26 +875,30 @@ static void m_peak(struct ctx *c, struct sb *m, struct sb *v) {
 
 static void m_fss_t(struct ctx *c, struct sb *m, struct sb *v) {
   struct file *ff = tab(c, "fss_fit_t.dat"), *f = tab(c, "fss.dat");
-  int cb = col(c, ff, "exponent"), ce = col(c, ff, "exponent_err"), cx = col(c, ff, "xmin");
+  int cb = col(c, ff, "exponent"), ce = col(c, ff, "exponent_err"), cx = col(c, ff, "xmin"),
+      cq = col(c, ff, "chi2_dof");
   int cl = col(c, f, "L"), ct = col(c, f, "tau_t"), cte = col(c, f, "tau_t_err");
   double b = get(ff, 0, cb), e = get(ff, 0, ce);
   long last = nrows(f) - 1;
   double L = get(f, last, cl), t = get(f, last, ct);
-  sb_printf(m, "exponent %.4f ± %.4f (fit for L ≥ %.10g); tau_t(L = %.0f) = %.1f ± %.1f = %.4f L",
-            b, e, get(ff, 0, cx), whole(L), t, get(f, last, cte), t / L);
+  sb_printf(m, "exponent %.4f ± %.4f", b, e);
+  chi2_note(m, get(ff, 0, cq));
+  sb_printf(m, " (fit for L ≥ %.10g); tau_t(L = %.0f) = %.1f ± %.1f = %.4f L", get(ff, 0, cx),
+            whole(L), t, get(f, last, cte), t / L);
   sb_printf(v, "%s", agrees(exponent_agrees(b, e, 1)));
 }
 
 static void m_fss_d(struct ctx *c, struct sb *m, struct sb *v) {
   struct file *ff = tab(c, "fss_fit_d.dat"), *f = tab(c, "fss.dat");
-  int cb = col(c, ff, "exponent"), ce = col(c, ff, "exponent_err");
+  int cb = col(c, ff, "exponent"), ce = col(c, ff, "exponent_err"), cq = col(c, ff, "chi2_dof");
   int cd = col(c, f, "tau_d"), cn = col(c, f, "cars"), cs = col(c, f, "tau_d_sd");
   double b = get(ff, 0, cb), e = get(ff, 0, ce);
   long k = 0;
   for (long r = 0; r < nrows(f); r++)
     k += get(f, r, cd) == get(f, r, cn) && get(f, r, cs) == 0;
-  sb_printf(m, "exponent %.4f ± %.4f; tau_d = N = L/6 exactly in every sample for %ld of %ld sizes",
-            b, e, k, nrows(f));
+  sb_printf(m, "exponent %.4f ± %.4f", b, e);
+  chi2_note(m, get(ff, 0, cq));
+  sb_printf(m, "; tau_d = N = L/6 exactly in every sample for %ld of %ld sizes", k, nrows(f));
   sb_printf(v, "%s", agrees(exponent_agrees(b, e, 1)));
 }
 
@@ -857,7 +928,7 @@ static void m_flow_p5(struct ctx *c, struct sb *m, struct sb *v) {
 static void m_left5(struct ctx *c, struct sb *m, struct sb *v) {
   struct file *f = tab(c, "left5_fit.dat");
   int cg = col(c, f, "group"), cb = col(c, f, "exponent"), ce = col(c, f, "exponent_err"),
-      cx = col(c, f, "xmin"), cX = col(c, f, "xmax");
+      cx = col(c, f, "xmin"), cX = col(c, f, "xmax"), cq = col(c, f, "chi2_dof");
   double lo = HUGE_VAL, hi = -HUGE_VAL;
   for (long r = 0; r < nrows(f); r++) {
     lo = fmin(lo, get(f, r, cx));
@@ -868,6 +939,7 @@ static void m_left5(struct ctx *c, struct sb *m, struct sb *v) {
   for (long r = 0; r < nrows(f); r++) {
     double b = get(f, r, cb), e = get(f, r, ce);
     sb_printf(m, "%srho = %.10g: %.3f ± %.3f", r ? "; " : "", get(f, r, cg), b, e);
+    chi2_note(m, get(f, r, cq));
     bad |= !exponent_agrees(b, e, 0);
   }
   sb_printf(v, "%s", agrees(!bad));
@@ -1116,6 +1188,34 @@ static void m_robust(struct ctx *c, struct sb *m, struct sb *v) {
     sb_printf(v, "agrees (every exponent in %g–%g)", elo, ehi);
 }
 
+static void m_left5_vmax(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "flow_l5.dat");
+  int cl = col(c, f, "L"), cs = col(c, f, "speed"), ce = col(c, f, "speed_err"),
+      cc = col(c, f, "censored"), cy = col(c, f, "cycles"), cd = col(c, f, "density");
+  double lo = HUGE_VAL, hi = -HUGE_VAL, emax = 0, bad = 0, dlo = HUGE_VAL, dhi = -HUGE_VAL;
+  for (long r = 0; r < nrows(f); r++) {
+    lo = fmin(lo, get(f, r, cs));
+    hi = fmax(hi, get(f, r, cs));
+    emax = fmax(emax, get(f, r, ce));
+    bad += get(f, r, cc) + get(f, r, cy);
+    dlo = fmin(dlo, get(f, r, cd));
+    dhi = fmax(dhi, get(f, r, cd));
+  }
+  sb_printf(m, "%ld densities %.3g–%.3g, ", nrows(f), dlo, dhi);
+  ring_sizes(m, f, cl);
+  if (lo == hi)
+    sb_printf(m, ": steady mean speed %.10g at every density", lo);
+  else
+    sb_printf(m, ": steady mean speed %.10g–%.10g", lo, hi);
+  sb_printf(m, " (largest standard error %.2g over the samples); %.0f runs censored or ending in "
+               "a cycle",
+            emax, whole(bad));
+  int ok = nrows(f) > 0 && lo == 5 && hi == 5 && bad == 0;
+  sb_printf(v, "%s", ok ? "agrees: the mean speed is exactly 5, so every car moves at v_max in "
+                          "every sample"
+                        : agrees(0));
+}
+
 /* "10^5" for a power of ten from 1000 on, else the number as written. */
 static void steps_text(struct sb *m, const char *s) {
   double x = atof(s);
@@ -1159,7 +1259,7 @@ static void m_closed(struct ctx *c, struct sb *m, struct sb *v) {
 }
 
 /* clang-format off */
-/* The 22 claims, in the report's order. */
+/* The claims, in the report's order. */
 #define EXPONENT_RULE "within " STR(EXP_NSE) " standard errors or " STR(EXP_ABS) " of "
 static const struct claim claims[] = {
     {1, "parallel, v_max = inf: steady mean speed <v> = (L-N)/N",
@@ -1170,16 +1270,19 @@ static const struct claim claims[] = {
      "agrees when the exponent of the last fit (the largest L) is " EXPONENT_RULE
      "-1; the comment says how the exponent changes over the fits, in the table's order",
      "fig03", "fig03L.dat",
-     {{"fig03_fit_t.dat", "group exponent exponent_err", NULL},
+     {{"fig03_fit_t.dat", "group exponent exponent_err chi2_dof", NULL},
       {"fig03L.dat", "L density tau_t", NULL}},
      m_tau_t_inf},
     {3, "parallel, v_max = inf: tau_d ~ rho^-1",
-     "agrees when the exponent of the last fit of fig03_fit_d.dat is " EXPONENT_RULE
-     "-1; the comment says whether any fit of fig03_fit_d.dat or fig03_fit_dh.dat is",
+     "agrees when the exponent at the largest L over rho ≤ 0.2 (fig03_fit_d.dat, the paper's "
+     "limit rho → 0) is " EXPONENT_RULE "-1; the comment names the density windows "
+     "(0.2 ≤ rho ≤ 0.9: fig03_fit_dh.dat, 0.5 ≤ rho ≤ 0.9: fig03_fit_dv.dat) where the fit at "
+     "the largest L is -1 by the same rule, or the closest one",
      "fig03", "fig03L.dat, fig03.dat",
-     {{"fig03_fit_d.dat", "group exponent exponent_err", NULL},
-      {"fig03_fit_dh.dat", "group exponent exponent_err", NULL},
-      {"fig03_fit_th.dat", "group exponent exponent_err", NULL}},
+     {{"fig03_fit_d.dat", "group exponent exponent_err chi2_dof", NULL},
+      {"fig03_fit_dh.dat", "group exponent exponent_err chi2_dof", NULL},
+      {"fig03_fit_dv.dat", "group exponent exponent_err chi2_dof", NULL},
+      {"fig03_fit_th.dat", "group exponent exponent_err chi2_dof", NULL}},
      m_tau_d_inf},
     {4, "left circular, v_max = inf: one cluster of all cars moving at L-N",
      "agrees when at every density flow is within " STR(EXACT_TOL)
@@ -1193,8 +1296,9 @@ static const struct claim claims[] = {
      "fig04", "fig04.dat", {{"fig04.dat", "L cars tau_t", NULL}}, m_tau_t_li},
     {6, "left circular, v_max = inf: <tau_d> = 3 - 1/N (tau_d = 1 if the leading car is hit, "
         "else 3)",
-     "agrees with the formula when every grid point with tau_d_err > 0 is within " STR(TAUD_NSE)
-     " standard errors of 3 - 1/N; points without spread are shown, not judged",
+     "agrees with the formula when the chi-square of the grid points with tau_d_err > 0 "
+     "against 3 - 1/N (one degree of freedom per point) has p ≥ " STR(CHI2_P)
+     "; points without spread are shown, not judged",
      "fig04", "fig04.dat", {{"fig04.dat", "cars tau_d tau_d_err", NULL}}, m_tau_d_li},
     {7, "parallel, v_max = 5: tau_t peaks at rho_c = 1/6",
      "agrees when, for every L, the density of the largest tau_t is within " STR(PEAK_TOL)
@@ -1202,14 +1306,14 @@ static const struct claim claims[] = {
      "fig06", "fig06.dat", {{"fig06.dat", "L density tau_t", NULL}}, m_peak},
     {8, "parallel, v_max = 5: tau_t(rho_c) ∝ L",
      "agrees when the fitted exponent is " EXPONENT_RULE "1", "fss", "fss.dat",
-     {{"fss_fit_t.dat", "exponent exponent_err xmin", NULL},
+     {{"fss_fit_t.dat", "exponent exponent_err xmin chi2_dof", NULL},
       {"fss.dat", "L tau_t tau_t_err", NULL}},
      m_fss_t},
     {9, "parallel, v_max = 5: tau_d(rho_c) ∝ L",
      "agrees when the fitted exponent is " EXPONENT_RULE
      "1; the count of sizes with tau_d = N in every sample is shown, not judged",
      "fss", "fss.dat",
-     {{"fss_fit_d.dat", "exponent exponent_err", NULL}, {"fss.dat", "cars tau_d tau_d_sd", NULL}},
+     {{"fss_fit_d.dat", "exponent exponent_err chi2_dof", NULL}, {"fss.dat", "cars tau_d tau_d_sd", NULL}},
      m_fss_d},
     {10, "parallel, v_max = 5: j = min(5 rho, 1 - rho), maximum at rho_c",
      "agrees when at every density flow is within " STR(EXACT_TOL)
@@ -1217,7 +1321,7 @@ static const struct claim claims[] = {
      "flow", "flow_p5.dat", {{"flow_p5.dat", "L density flow flow_paper", NULL}}, m_flow_p5},
     {11, "left circular, v_max = 5: tau_t independent of L (L → ∞)",
      "agrees when the exponent at every density is " EXPONENT_RULE "0", "left5", "left5.dat",
-     {{"left5_fit.dat", "group exponent exponent_err xmin xmax", NULL}}, m_left5},
+     {{"left5_fit.dat", "group exponent exponent_err xmin xmax chi2_dof", NULL}}, m_left5},
     {12, "right circular ≈ parallel for large systems",
      "agrees for the flow when at every density of flow_r5.dat its flow is within " STR(FLOW_TOL)
      " of flow_p5.dat's (rows matched by density); the runs ending in a cycle are a comment",
@@ -1290,6 +1394,12 @@ static const struct claim claims[] = {
                                     "param:perturb"},
       {"closed_400.dat", "spread", "fit:settled_at param:length"}},
      m_closed},
+    {23, "left circular, v_max = 5: clusters moving at maximum velocity at every density",
+     "agrees when at every density the steady mean speed (speed = flow / density) is exactly 5 "
+     "(speeds are at most 5, so every car moves at v_max) and no run is censored or ends in a "
+     "cycle",
+     "flow", "flow_l5.dat",
+     {{"flow_l5.dat", "L density speed speed_err censored cycles", NULL}}, m_left5_vmax},
 };
 #define NCLAIMS (sizeof claims / sizeof claims[0])
 
@@ -1314,12 +1424,14 @@ static const char *const command_tables[] = {
 /* The verdict thresholds, for the header: every one the rows use. */
 static const char *const thresholds[] = {
     "an exponent (rows 2, 3, 8, 9, 11) *agrees* when it is within " STR(EXP_NSE)
-    " standard errors or " STR(EXP_ABS) " of the paper's value",
+    " standard errors or " STR(EXP_ABS) " of the paper's value; the standard error of a "
+    "least-squares exponent is scaled by sqrt(chi²/dof) when chi²/dof exceeds 1 (the fit "
+    "tables' exponent_err), and the row shows chi²/dof then",
     "an exact law (rows 1, 4, 10) *agrees* when every measured point matches it to "
     STR(EXACT_TOL) " (rows 1 and 4: and no run is censored or unsettled)",
     "row 5: the ratio varies by at most " STR(RATIO_PCT) "% at the largest L",
-    "row 6: every point with a spread within " STR(TAUD_NSE)
-    " standard errors (not 3) of 3 - 1/N; points without spread are not judged",
+    "row 6: the chi-square of the points with a spread against 3 - 1/N at p ≥ " STR(CHI2_P)
+    " (points without spread are not judged)",
     "row 7: the peak within " STR(PEAK_TOL) " of 1/6 at every L",
     "row 12: the flows within " STR(FLOW_TOL) " of each other at every density",
     "row 13: every headway exactly " STR(HEADWAY) " cells",
@@ -1334,7 +1446,8 @@ static const char *const thresholds[] = {
     "row 21: every exponent in " STR(EXP_LO) "–" STR(EXP_HI) ", leaders slower than v_lead = "
     STR(SLOW_LEAD) " judged apart",
     "row 22: a ring settles when its speeds stay within 1e-9 of each other (the table's "
-    "settled_at)"};
+    "settled_at)",
+    "row 23: the mean speed exactly 5 at every density"};
 
 /* clang-format on */
 

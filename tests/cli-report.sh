@@ -25,11 +25,11 @@ awk -F ' [|] ' '
     if ($4 !~ /^(agrees|differs|the 2[.]2 is|neither reading)/) printf "row %d: no verdict (%s)\n", n, $4 }
   rules && /^[|] [0-9]/ { r++; sub(/^[|] /, "");
     if ($1 != r || NF != 3 || length($2) < 20 || $3 !~ /`[a-z_0-9]+[.]dat`/) printf "claims table row %d: %s\n", r, $0 }
-  END { if (n != 22) printf "%d claim rows, want 22\n", n; if (r != 22) printf "%d claims-table rows, want 22\n", r }
+  END { if (n != 23) printf "%d claim rows, want 23\n", n; if (r != 23) printf "%d claims-table rows, want 23\n", r }
 ' orig/REPORT.md > rows.bad
 [ -s rows.bad ] && fail "report rows: $(cat rows.bad)"
 grep -q '^| [0-9]* | .*\(nan\|inf\) ' orig/REPORT.md && fail "report: a claim row shows nan or inf"
-grep -q '4 standard errors' orig/REPORT.md || fail "report header: the 4-sigma rule of row 6 is not stated"
+grep -q 'row 6: the chi-square' orig/REPORT.md || fail "report header: the chi-square rule of row 6 is not stated"
 "$JAMLAB" report orig/data | cmp -s - orig/REPORT.md || fail "report: standard output and -o differ"
 
 # (b) Swapping two columns of a table (in the "# columns:" line and in every
