@@ -32,11 +32,13 @@
 #define MLE_PAPER 2.2  /* rows 17-19: the paper's exponent ... */
 #define MLE_TOL 0.1    /* ... and its error */
 #define MLE_NSE 2      /* rows 17, 18: standard errors of the MLE added to MLE_TOL */
+#define PL_P 0.1       /* rows 17, 18, 21: a power law is rejected below this goodness-of-fit p
+                          (Clauset, Shalizi and Newman 2009); an alternative with R < 0 at a
+                          p below it is named as the better fit */
+#define SAME_NSE 2     /* row 21: a scan exponent within SAME_NSE combined errors of the base */
 #define READ_NSE 3     /* row 19: standard errors of the slope added to MLE_TOL */
 #define NEAR_32 0.5    /* row 19: "near 3.2" */
 #define FACTOR 1.5     /* row 20: times and rates agree within this factor */
-#define EXP_LO 1.5     /* row 21: the range of a power-law exponent */
-#define EXP_HI 3
 #define SLOW_LEAD 4.99 /* row 21: leaders below this are judged apart */
 
 /* One table a row reads, with the columns and header lines it reads. */
@@ -501,20 +503,6 @@ static void fit(struct ctx *c, struct file *f, const char *name, struct fitline 
     p += n;
   }
   out->text = p;
-}
-
-/* The word after key in text, up to a space or a comma ("" on failure). */
-static void fit_word(struct ctx *c, struct file *f, const char *name, const char *text,
-                     const char *key, char *buf, size_t size) {
-  const char *p = strstr(text, key);
-  size_t n = p ? strcspn(p + strlen(key), " ,)") : 0;
-  buf[0] = '\0';
-  if (!n || n >= size) {
-    fail(c, JAM_EINVAL, "%s: the '# fit %s' line gives no '%s'", f ? f->path : "?", name, key);
-    return;
-  }
-  memcpy(buf, p + strlen(key), n);
-  buf[n] = '\0';
 }
 
 /* The names of the open-road rules: "# inject K = NAME" (kind inject or forced). */
@@ -1058,33 +1046,89 @@ static void m_waves(struct ctx *c, struct sb *m, struct sb *v) {
   sb_printf(v, "%s", agrees(w < 0 && g > 0));
 }
 
-/* Rows 17, 18: the fits of one platoon table. */
+/* The likelihood-ratio comparisons of a power-law fit, as text: "R = r (p = q)" for the
+   cutoff and the log-normal; *worse gets the names of the alternatives that fit
+   significantly better (R < 0 at p < PL_P). */
+static void lr_text(struct sb *m, double rc, double pc, double rl, double pl, struct sb *worse) {
+  sb_printf(m, "log-likelihood ratio against a power law with exponential cutoff R = %.3g "
+               "(p = %.2g), against a log-normal R = %.3g (p = %.2g)",
+            rc, pc, rl, pl);
+  int n = 0;
+  if (rc < 0 && pc < PL_P)
+    sb_printf(worse, "%sa power law with exponential cutoff", n++ ? " and " : "");
+  if (rl < 0 && pl < PL_P)
+    sb_printf(worse, "%sa log-normal", n++ ? " and " : "");
+}
+
+/* Rows 17, 18: the fits of one platoon table; judged unless judge is 0 (then the
+   verdict says why not and what it would be). */
 static void platoon_fits(struct ctx *c, struct sb *m, struct sb *v, const char *name,
-                         const char *note) {
+                         int judge, const char *why) {
   struct file *f = tab(c, name);
-  struct fitline mle, ls;
-  char xmin[32], p[32];
+  struct fitline mle, ls, xm, gof, bound, used, rtail, lrc, lrl;
   fit(c, f, "mle", &mle);
+  fit(c, f, "mle_xmin", &xm);
+  fit(c, f, "mle_gof", &gof);
+  fit(c, f, "mle_bound", &bound);
+  fit(c, f, "replicas_used", &used);
+  fit(c, f, "replica_tail", &rtail);
+  fit(c, f, "lr_cutoff", &lrc);
+  fit(c, f, "lr_lognormal", &lrl);
   fit(c, f, "ls_n_tau", &ls);
-  fit_word(c, f, "mle", mle.text, "xmin ", xmin, sizeof xmin);
-  fit_word(c, f, "mle", mle.text, "p-value ", p, sizeof p);
-  const char *R = param(c, f, "replicas"), *T0 = param(c, f, "transient"),
-             *T = param(c, f, "steps");
+  const char *T0 = param(c, f, "transient"), *T = param(c, f, "steps");
+  double a = mle.v[0], e = mle.v[1], d = fabs(a - MLE_PAPER);
   sb_printf(m,
-            "maximum likelihood alpha = %.3f ± %.3f (xmin %s, KS p-value %s); least squares of "
-            "n(tau) over 3..3000: %.2f ± %.2f; %s replicas × (%s + %s) steps",
-            mle.v[0], mle.v[1], xmin, p, ls.v[0], ls.v[1], R, T0, T);
-  sb_printf(v, "%s%s", agrees(fabs(mle.v[0] - MLE_PAPER) <= MLE_TOL + MLE_NSE * mle.v[1]), note);
+            "maximum likelihood alpha = %.3f ± %.3f (bootstrap over whole replicas, xmin "
+            "re-fitted in each), xmin %.0f with %.0f intervals ≥ xmin; goodness of fit p = %.2g "
+            "(KS distance %.3g, xmin re-fitted in every synthetic set); ",
+            a, e, whole(xm.v[0]), whole(xm.v[1]), gof.v[0], gof.v[1]);
+  struct sb worse = {0};
+  lr_text(m, lrc.v[0], lrc.v[1], lrl.v[0], lrl.v[1], &worse);
+  sb_printf(m,
+            "; %.0f of %.0f replicas have intervals ≥ xmin, %.0f–%.0f each; %s + %s steps per "
+            "replica; least squares of n(tau) over 3..3000: %.2f ± %.2f",
+            whole(used.v[0]), whole(used.v[1]), whole(rtail.v[0]), whole(rtail.v[1]), T0, T,
+            ls.v[0], ls.v[1]);
+  int rejected = !(gof.v[0] >= PL_P), at_bound = bound.v[0] != 0 || bound.v[1] != 0;
+  int near = d <= MLE_TOL + MLE_NSE * e;
+  struct sb w = {0};
+  if (at_bound)
+    sb_printf(&w, "differs: %s at its search bound, not a measurement",
+              bound.v[0] != 0 ? "alpha" : "xmin");
+  else if (rejected)
+    sb_printf(&w, "differs: the power law is rejected (p = %.2g < %g)", gof.v[0], PL_P);
+  else if (!near)
+    sb_printf(&w, "differs: a power law is not rejected (p = %.2g), but alpha = %.2f ± %.2f is "
+                  "not 2.2 ± 0.1",
+              gof.v[0], a, e);
+  else
+    sb_printf(&w, "agrees%s: a power law is not rejected (p = %.2g) and |alpha - 2.2| = %.2f, %.1f "
+                  "bootstrap errors",
+              d > MLE_NSE * e ? ", loosely (within the paper's ± 0.1, not within 2 errors)" : "",
+              gof.v[0], d, e > 0 ? d / e : NAN);
+  if (worse.len)
+    sb_printf(&w, "; %s fits better", sb_str(&worse));
+  if (judge)
+    sb_printf(v, "%s", sb_str(&w));
+  else
+    sb_printf(v, "not judged: %s; at this scale it would read: %s", why, sb_str(&w));
+  m->oom |= worse.oom | w.oom;
+  free(worse.s);
+  free(w.s);
 }
 
 static void m_fig12_190(struct ctx *c, struct sb *m, struct sb *v) {
-  platoon_fits(c, m, v, "fig12_190.dat",
-               " (the KS p-value is the power-law test: below 0.1 the law is rejected at these "
-               "statistics)");
+  platoon_fits(c, m, v, "fig12_190.dat", 1, "");
 }
 
 static void m_fig12_1900(struct ctx *c, struct sb *m, struct sb *v) {
-  platoon_fits(c, m, v, "fig12_1900.dat", "");
+  struct file *g = load(c, "fig12.gp");
+  const char *scale = g && declared(c, "fig12.gp", 1, "scale") ? header_line(g, "# scale: ") : "";
+  if (g && !scale)
+    fail(c, JAM_EINVAL, "%s: no '# scale:' line", g->path);
+  int paper = scale && strcmp(scale, "paper") == 0;
+  platoon_fits(c, m, v, "fig12_1900.dat", paper,
+               "the verdict rests on the paper-scale run (make figures SCALE=paper)");
 }
 
 static void m_axis(struct ctx *c, struct sb *m, struct sb *v) {
@@ -1150,42 +1194,66 @@ static void m_chaos(struct ctx *c, struct sb *m, struct sb *v) {
 static void m_robust(struct ctx *c, struct sb *m, struct sb *v) {
   struct file *f = tab(c, "robust.dat");
   int cp = col(c, f, "parameter"), cv = col(c, f, "value"), ca = col(c, f, "mle_alpha"),
-      ce = col(c, f, "mle_err");
+      ce = col(c, f, "mle_err"), cpv = col(c, f, "p_value"), cxb = col(c, f, "xmin_at_bound"),
+      cab = col(c, f, "alpha_at_bound"), cx = col(c, f, "xmin");
   const char *N = param(c, f, "cars");
-  double lo = HUGE_VAL, hi = -HUGE_VAL;
-  int off = 0, nslow = 0;
-  struct sb slow = {0};
+  /* the base case: the row of each parameter at its value in the params */
+  const char *names[4] = {"alpha", "beta", "gamma", "v-lead"},
+             *pnames[4] = {"alpha", "beta", "gamma", "v_lead"};
+  double base[4];
+  for (int k = 0; k < 4; k++)
+    base[k] = param_num(c, f, pnames[k]);
+  long b = -1;
+  for (long r = 0; r < nrows(f) && b < 0; r++)
+    for (int k = 0; k < 4; k++)
+      if (strcmp(word(f, get(f, r, cp)), names[k]) == 0 && get(f, r, cv) == base[k])
+        b = r;
+  if (c->status != JAM_OK)
+    return;
+  if (b < 0) {
+    fail(c, JAM_EINVAL, "%s: no row at the base parameters", f->path);
+    return;
+  }
+  double ab = get(f, b, ca), eb = get(f, b, ce);
+  sb_printf(m,
+            "N = %s, one parameter changed at a time; base case (alpha %g, beta %g, gamma %g, "
+            "v_lead %g): maximum-likelihood exponent %.2f ± %.2f, goodness-of-fit p = %.2g. ",
+            N, base[0], base[1], base[2], base[3], ab, eb, get(f, b, cpv));
+  struct sb bad = {0}, badslow = {0};
+  int nbad = 0, nslow = 0;
   for (long r = 0; r < nrows(f); r++) {
-    double x = get(f, r, cv), a = get(f, r, ca);
-    if (strcmp(word(f, get(f, r, cp)), "v-lead") == 0 && x < SLOW_LEAD) {
-      sb_printf(&slow, "%sv_lead = %.10g: %.2f ± %.2f", nslow++ ? "; " : "", x, a, get(f, r, ce));
-      off |= a > EXP_HI || a < EXP_LO;
-    } else {
-      lo = fmin(lo, a);
-      hi = fmax(hi, a);
+    const char *name = word(f, get(f, r, cp));
+    double x = get(f, r, cv), a = get(f, r, ca), e = get(f, r, ce), p = get(f, r, cpv);
+    int atb = get(f, r, cxb) != 0 || get(f, r, cab) != 0;
+    int same = fabs(a - ab) <= SAME_NSE * sqrt(e * e + eb * eb);
+    int slow = strcmp(name, "v-lead") == 0 && x < SLOW_LEAD;
+    sb_printf(m, "%s%s = %.10g: ", r ? "; " : "", name, x);
+    if (get(f, r, cab) != 0)
+      sb_printf(m, "alpha at the search bound (%.3g), no measurement", a);
+    else
+      sb_printf(m, "%.2f ± %.2f", a, e);
+    sb_printf(m, ", p = %.2g", p);
+    if (get(f, r, cxb) != 0)
+      sb_printf(m, ", xmin %.0f at its bound", whole(get(f, r, cx)));
+    if (atb || !(p >= PL_P) || !same) {
+      struct sb *t = slow ? &badslow : &bad;
+      sb_printf(t, "%s%s = %.10g (%s)", (slow ? nslow++ : nbad++) ? ", " : "", name, x,
+                atb             ? "a parameter at its bound"
+                : !(p >= PL_P) ? "the power law rejected"
+                               : "exponent not within errors of the base case");
     }
   }
-  int abg = lo >= EXP_LO && hi <= EXP_HI;
-  sb_printf(m,
-            "maximum-likelihood exponent %.2f–%.2f over the alpha, beta and gamma ranges "
-            "(N = %s, one parameter changed at a time)",
-            lo, hi, N);
-  if (nslow)
-    sb_printf(m, "; but %s", sb_str(&slow));
-  m->oom |= slow.oom;
-  free(slow.s);
-  double elo = EXP_LO, ehi = EXP_HI;
-  if (!abg)
-    sb_printf(v, "differs: over the alpha, beta and gamma ranges the exponent leaves %g–%g", elo,
-              ehi);
-  else if (off)
-    sb_printf(v,
-              "agrees for alpha, beta, gamma (a power law with exponent in %g–%g); differs for "
-              "the slower leaders listed (an exponent outside %g–%g, or at the fit's bound 8: "
-              "no power law)",
-              elo, ehi, elo, ehi);
+  if (nbad)
+    sb_printf(v, "differs for %s", sb_str(&bad));
   else
-    sb_printf(v, "agrees (every exponent in %g–%g)", elo, ehi);
+    sb_printf(v, "agrees for alpha, beta, gamma and v_lead ≥ %g (the law not rejected, the "
+                 "exponent within %d errors of the base case)",
+              SLOW_LEAD, SAME_NSE);
+  if (nslow)
+    sb_printf(v, "; the slower leaders differ: %s", sb_str(&badslow));
+  m->oom |= bad.oom | badslow.oom;
+  free(bad.s);
+  free(badslow.s);
 }
 
 static void m_left5_vmax(struct ctx *c, struct sb *m, struct sb *v) {
@@ -1351,17 +1419,26 @@ static const struct claim claims[] = {
      {{"fig09_m.dat", "wave_speed gap_speed", NULL}}, m_waves},
     {17, "continuous platoon, N = 190: n(tau) ∝ tau^-alpha, alpha = 2.2 ± 0.1 (the paper writes "
          "-2.2)",
-     "agrees when the maximum-likelihood alpha is within " STR(MLE_TOL) " + " STR(MLE_NSE)
-     " standard errors of " STR(MLE_PAPER) "; the KS p-value and the least-squares fit are "
-     "shown, not judged",
+     "agrees when the discrete power law is not rejected (goodness-of-fit p ≥ " STR(PL_P)
+     ", Clauset, Shalizi and Newman 2009: xmin and alpha re-fitted in every synthetic set), "
+     "neither alpha nor xmin is at its search bound, and the maximum-likelihood alpha is "
+     "within " STR(MLE_TOL) " + " STR(MLE_NSE) " bootstrap standard errors (whole replicas "
+     "resampled) of " STR(MLE_PAPER) "; 'loosely' when only the " STR(MLE_TOL) " makes it; an "
+     "alternative (exponential cutoff, log-normal) with log-likelihood ratio R < 0 at p < "
+     STR(PL_P) " is named; the least-squares fit is shown, not judged",
      "fig12", "fig12_190.dat",
-     {{"fig12_190.dat", NULL, "fit:mle fit:ls_n_tau param:replicas param:transient param:steps"}},
+     {{"fig12_190.dat", NULL,
+       "fit:mle fit:mle_xmin fit:mle_gof fit:mle_bound fit:replicas_used fit:replica_tail "
+       "fit:lr_cutoff fit:lr_lognormal fit:ls_n_tau param:transient param:steps"}},
      m_fig12_190},
     {18, "continuous platoon, N = 1900: the same law",
-     "as row 17: the maximum-likelihood alpha within " STR(MLE_TOL) " + " STR(MLE_NSE)
-     " standard errors of " STR(MLE_PAPER),
+     "as row 17, judged only at the paper scale (the fig12.gp script's '# scale:'); at another "
+     "scale the row says what it would read",
      "fig12", "fig12_1900.dat",
-     {{"fig12_1900.dat", NULL, "fit:mle fit:ls_n_tau param:replicas param:transient param:steps"}},
+     {{"fig12_1900.dat", NULL,
+       "fit:mle fit:mle_xmin fit:mle_gof fit:mle_bound fit:replicas_used fit:replica_tail "
+       "fit:lr_cutoff fit:lr_lognormal fit:ls_n_tau param:transient param:steps"},
+      {"fig12.gp", NULL, "scale"}},
      m_fig12_1900},
     {19, "Fig. 12's y axis is ∝ tau n(tau) (logarithmic bins)",
      "the slope s of the count per logarithmic bin decides: within " STR(READ_NSE)
@@ -1381,11 +1458,16 @@ static const struct claim claims[] = {
      m_chaos},
     {21, "the behaviour is the same for 0.1 ≤ alpha ≤ 0.6, 2 ≤ beta ≤ 5, 0.08 ≤ gamma ≤ 0.12, "
          "4.5 ≤ v_lead ≤ 4.99999",
-     "agrees when every maximum-likelihood exponent except those of leaders slower than "
-     STR(SLOW_LEAD) " lies in " STR(EXP_LO) "–" STR(EXP_HI) "; the slower leaders are judged "
-     "apart (outside " STR(EXP_LO) "–" STR(EXP_HI) ": differs for them)",
+     "'the same behaviour' is: in every scan row the discrete power law is not rejected "
+     "(goodness-of-fit p ≥ " STR(PL_P) "), neither alpha nor xmin is at its search bound, and "
+     "the maximum-likelihood exponent is within " STR(SAME_NSE) " combined standard errors of "
+     "the base case's (the row at the parameters of the header); agrees when every row does, "
+     "else differs for the rows named; leaders slower than " STR(SLOW_LEAD) " are judged apart",
      "robust", "robust.dat",
-     {{"robust.dat", "parameter value mle_alpha mle_err", "param:cars"}}, m_robust},
+     {{"robust.dat",
+       "parameter value mle_alpha mle_err p_value xmin_at_bound alpha_at_bound xmin",
+       "param:cars param:alpha param:beta param:gamma param:v_lead"}},
+     m_robust},
     {22, "closed systems without a slow car settle to an 'imitate your leader' state",
      "agrees when both rings settle (settled_at ≥ 0: every speed within 1e-9 of the others "
      "from then on), agrees only for one when one does, differs when neither does",
@@ -1438,13 +1520,16 @@ static const char *const thresholds[] = {
     "row 14: every exit flow without forced acceleration at most " STR(PLAIN_MAX),
     "row 15: the table's own critical test (exit flow 5/6 and density 1/6 to 1e-3, headway 6)",
     "row 16: the signs of the two speeds",
-    "rows 17, 18: the maximum-likelihood exponent within " STR(MLE_TOL) " + " STR(MLE_NSE)
-    " standard errors of " STR(MLE_PAPER) " (the KS p-value is not judged)",
+    "rows 17, 18: the power law not rejected (goodness-of-fit p ≥ " STR(PL_P) "), no "
+    "parameter at its search bound, and the maximum-likelihood exponent within " STR(MLE_TOL)
+    " + " STR(MLE_NSE) " bootstrap standard errors of " STR(MLE_PAPER) "; row 18 only at the "
+    "paper scale",
     "row 19: the slope within " STR(READ_NSE) " standard errors + " STR(MLE_TOL)
     " of a reading's value; the MLE is near 3.2 within " STR(NEAR_32),
     "row 20: times, and rates, within a factor " STR(FACTOR) " of each other",
-    "row 21: every exponent in " STR(EXP_LO) "–" STR(EXP_HI) ", leaders slower than v_lead = "
-    STR(SLOW_LEAD) " judged apart",
+    "row 21: in every scan row the law not rejected (p ≥ " STR(PL_P) "), no parameter at its "
+    "bound, and the exponent within " STR(SAME_NSE) " combined standard errors of the base "
+    "case; leaders slower than v_lead = " STR(SLOW_LEAD) " judged apart",
     "row 22: a ring settles when its speeds stay within 1e-9 of each other (the table's "
     "settled_at)",
     "row 23: the mean speed exactly 5 at every density"};

@@ -22,7 +22,7 @@ awk -F ' [|] ' '
     if ($1 != n) printf "row %d is numbered %s\n", n, $1
     if (NF != 6) printf "row %d: %d fields, want 6\n", n, NF
     if ($3 !~ /[0-9]/) printf "row %d: no measured value\n", n
-    if ($4 !~ /^(agrees|differs|the 2[.]2 is|neither reading)/) printf "row %d: no verdict (%s)\n", n, $4 }
+    if ($4 !~ /^(agrees|differs|not judged|the 2[.]2 is|neither reading)/) printf "row %d: no verdict (%s)\n", n, $4 }
   rules && /^[|] [0-9]/ { r++; sub(/^[|] /, "");
     if ($1 != r || NF != 3 || length($2) < 20 || $3 !~ /`[a-z_0-9]+[.]dat`/) printf "claims table row %d: %s\n", r, $0 }
   END { if (n != 23) printf "%d claim rows, want 23\n", n; if (r != 23) printf "%d claims-table rows, want 23\n", r }
