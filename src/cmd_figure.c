@@ -31,11 +31,12 @@ struct opts {
 
 static void usage(void) {
   printf("Usage: jamlab figure [OPTION]... NAME...\n"
-         "Make the figures NAME (fig01..fig12 or 1..12 for the paper's, fss, left5, flow,\n"
-         "chaos, robust; 'all' for every one): run the jamlab commands behind each, writing\n"
-         "its .dat files into the output directory, then write NAME.gp there, a standalone\n"
-         "gnuplot script: 'cd DIR && gnuplot NAME.gp' draws NAME.png and NAME.pdf. The\n"
-         "scripts are built into the program, so an installed copy needs nothing else.\n\n"
+         "Make the figures NAME (fig01..fig12 or 1..12 for the paper's, fss, left5,\n"
+         "flow, chaos, robust; 'all' for every one): run the jamlab commands behind each,\n"
+         "writing its .dat files into the output directory, then write NAME.gp there, a\n"
+         "standalone gnuplot script: 'cd DIR && gnuplot NAME.gp' draws NAME.png and\n"
+         "NAME.pdf. The scripts are built into the program, so an installed copy needs\n"
+         "nothing else.\n\n"
          "      --scale=S          smoke (seconds), default, or paper (the paper's\n"
          "                         statistics where it states them: Fig. 12)\n"
          "  -d, --outdir=DIR       where the files go (default: the current directory;\n"

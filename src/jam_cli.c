@@ -91,7 +91,8 @@ int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
   return 0;
 }
 
-/* One number of a list item: the whole of [s, e) must be a finite number. */
+/* One number of a list item: the whole of [s, e) must be a finite number,
+   or a fraction P/Q of two (Q not 0), such as 1/6. */
 static int list_number(const char *s, const char *e, double *x) {
   char buf[64], *end;
   size_t n = (size_t)(e - s);
@@ -99,9 +100,20 @@ static int list_number(const char *s, const char *e, double *x) {
     return -1;
   memcpy(buf, s, n);
   buf[n] = '\0';
+  char *slash = strchr(buf, '/');
+  if (slash)
+    *slash = '\0';
   errno = 0;
   *x = strtod(buf, &end);
-  return end == buf || *end != '\0' || errno == ERANGE || !isfinite(*x) ? -1 : 0;
+  if (end == buf || *end != '\0' || errno == ERANGE || !isfinite(*x))
+    return -1;
+  if (slash) {
+    double q = strtod(slash + 1, &end);
+    if (end == slash + 1 || *end != '\0' || errno == ERANGE || !isfinite(q) || q == 0)
+      return -1;
+    *x /= q;
+  }
+  return isfinite(*x) ? 0 : -1;
 }
 
 int jam_cli_list(const char *cmd, const char *opt, const char *arg, double lo, int lo_open,
@@ -119,7 +131,7 @@ int jam_cli_list(const char *cmd, const char *opt, const char *arg, double lo, i
     double a, b = 0, step = 0;
     if (!c1) {
       if (list_number(p, end, &a))
-        why = "not a number";
+        why = "not a number (or a fraction P/Q)";
       b = a;
       step = 1;
     } else {
@@ -214,6 +226,14 @@ static int shell_safe(const char *s) {
   return 1;
 }
 
+/* Whether s holds a control character (a newline would break a header line). */
+static int has_control(const char *s) {
+  for (; *s; s++)
+    if ((unsigned char)*s < 0x20 || *s == 0x7f)
+      return 1;
+  return 0;
+}
+
 char *jam_cli_cmdline(int argc, char **argv) {
   size_t n = sizeof "jamlab";
   for (int i = 0; i < argc; i++)
@@ -226,6 +246,23 @@ char *jam_cli_cmdline(int argc, char **argv) {
     *p++ = ' ';
     if (shell_safe(argv[i])) {
       p += sprintf(p, "%s", argv[i]);
+      continue;
+    }
+    if (has_control(argv[i])) { /* $'...' keeps the header one line (POSIX 2024, bash) */
+      p += sprintf(p, "$'");
+      for (const unsigned char *c = (const unsigned char *)argv[i]; *c; c++) {
+        if (*c == '\\' || *c == '\'')
+          p += sprintf(p, "\\%c", *c);
+        else if (*c == '\n')
+          p += sprintf(p, "\\n");
+        else if (*c == '\t')
+          p += sprintf(p, "\\t");
+        else if (*c < 0x20 || *c == 0x7f)
+          p += sprintf(p, "\\x%02x", *c);
+        else
+          *p++ = (char)*c;
+      }
+      *p++ = '\'';
       continue;
     }
     *p++ = '\'';

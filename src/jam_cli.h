@@ -36,8 +36,8 @@ int jam_cli_u64(const char *cmd, const char *opt, const char *arg,
 int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
                  int lo_open, double hi, double *out);
 
-/* jam_cli_list: parse a comma-separated list whose items are numbers or
-   ranges a:b:step (a, a+step, ... up to b, b included within rounding),
+/* jam_cli_list: parse a comma-separated list whose items are numbers
+   (a fraction P/Q such as 1/6 is a number) or ranges a:b:step (a, a+step, ... up to b, b included within rounding),
    every value in [lo, hi] ((lo, hi] when lo_open) and, when `integer`, a
    whole number. At most JAM_CLI_LIST_MAX values. Stores a malloc'ed array
    (the caller frees it) in *out and its length in *n. */
@@ -54,7 +54,9 @@ int jam_cli_vmax(const char *cmd, const char *opt, const char *arg,
 int jam_cli_rule(const char *cmd, const char *opt, const char *arg, const jam_rule **out);
 
 /* jam_cli_cmdline: the command line "jamlab <argv...>" with shell quoting
-   where needed, so that it can be pasted to re-run. Returns a malloc'ed
+   where needed, so that it can be pasted to re-run: '...' for most words,
+   $'...' (with \n, \t, \xHH, \\ and \') for a word holding a control
+   character, so the line stays one line. Returns a malloc'ed
    string the caller frees, or NULL when out of memory. */
 char *jam_cli_cmdline(int argc, char **argv);
 

@@ -25,12 +25,16 @@ void jam_gridcli_usage(int default_samples, const char *default_lengths,
       "      --vmax=K|inf       speed limit in cells/step (default inf)\n"
       "  -L, --length=LIST      ring sizes in cells, e.g. 100,200,400 or 100:400:100\n"
       "                         (default %s)\n"
-      "  -r, --density=LIST     densities R (N = round(R*L)), a list or a range a:b:step\n"
-      "                         (default %s; two densities that round to one N\n"
-      "                         give that grid point twice)\n"
+      "  -r, --density=LIST     densities R, N = round(R*L) cars: a list, a range\n"
+      "                         a:b:step, a value may be a fraction such as 1/6\n"
+      "                         (default %s; two densities that round\n"
+      "                         to one N give that grid point twice)\n"
+      "      --skip-empty       leave out the grid points with no car (N = 0), with a\n"
+      "                         count in the header, instead of failing\n"
       "  -N, --cars=LIST        or car numbers, instead of --density\n"
       "  -n, --samples=S        random initial conditions per grid point (default %d)\n"
-      "  -s, --seed=S           seed; sample i of point (L, N) draws from its own stream\n"
+      "  -s, --seed=S           seed; sample i of point (L, N) draws from its own\n"
+      "                         stream\n"
       "      --max-steps=T      step cap of each run (default 1000000); runs that do\n"
       "                         not settle are counted as censored\n"
       "      --init-speed=WHICH initial speeds in 0..L-1 ('ring', default) or 0..vmax\n"
@@ -60,6 +64,7 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
       {.name = "max-steps", .type = JAM_OPT_INT, .field = offsetof(G, base.max_steps), .lo = 1,
        .hi = (double)(INT64_C(1) << 40)},
       JAM_OPT_INIT_SPEED(G, base.vinit),
+      {.name = "skip-empty", .type = JAM_OPT_FLAG, .field = offsetof(G, skip_empty)},
       JAM_OPT_THREADS_OPT(G, threads),
       JAM_OPT_OUTPUT(G, output),
       JAM_OPT_END};
@@ -93,12 +98,19 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
     for (int b = 0; b < (cars ? o->ncars : o->ndensities); b++) {
       double L = o->lengths[a];
       double N = cars ? o->cars[b] : (double)llround(o->densities[b] * L);
-      if (N < 1 || N > L) {
-        jam_cli_error(cmd, "%s %g on --length %g gives %g cars (need 1..L)",
-                      cars ? "--cars" : "--density", cars ? o->cars[b] : o->densities[b], L, N);
+      if (N < 1 && !cars && o->skip_empty) {
+        o->nskipped++;
+      } else if (N < 1 || N > L) {
+        jam_cli_error(cmd, "%s %g on --length %g gives %g cars (need 1..L%s)",
+                      cars ? "--cars" : "--density", cars ? o->cars[b] : o->densities[b], L, N,
+                      cars ? "" : "; --skip-empty leaves such points out");
         return JAM_EXIT_USAGE;
       }
     }
+  if (o->nskipped == o->nlengths * (cars ? o->ncars : o->ndensities)) {
+    jam_cli_error(cmd, "--skip-empty: every grid point has no car, nothing to run");
+    return JAM_EXIT_USAGE;
+  }
   if ((double)o->samples * (o->nlengths * (double)(cars ? o->ncars : o->ndensities)) > 1e9) {
     jam_cli_error(cmd, "--samples: %lld samples on %d grid points is more than 10^9 runs",
                   (long long)o->samples, o->nlengths * (cars ? o->ncars : o->ndensities));
@@ -126,7 +138,7 @@ static int grid_task(void *ctx, int64_t k, void *result) {
 
 int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damage,
                     jam_measure_summary **out, int *n) {
-  int np = o->nlengths * (o->cars ? o->ncars : o->ndensities);
+  int np = o->nlengths * (o->cars ? o->ncars : o->ndensities) - o->nskipped;
   jam_measure_spec *specs = malloc((size_t)np * sizeof *specs);
   jam_measure_result *res = malloc((size_t)np * (size_t)o->samples * sizeof *res);
   jam_measure_summary *sum = malloc((size_t)np * sizeof *sum);
@@ -139,11 +151,14 @@ int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damag
   }
   int k = 0;
   for (int a = 0; a < o->nlengths; a++)
-    for (int b = 0; b < (o->cars ? o->ncars : o->ndensities); b++, k++) {
+    for (int b = 0; b < (o->cars ? o->ncars : o->ndensities); b++) {
+      int32_t N = (int32_t)(o->cars ? o->cars[b] : llround(o->densities[b] * o->lengths[a]));
+      if (N < 1)
+        continue; /* --skip-empty */
       specs[k] = o->base;
       specs[k].damage = damage;
       specs[k].L = (int32_t)o->lengths[a];
-      specs[k].N = (int32_t)(o->cars ? o->cars[b] : llround(o->densities[b] * o->lengths[a]));
+      specs[k++].N = N;
     }
   const volatile sig_atomic_t *stop = jam_cli_catch_stop();
   for (k = 0; k < np; k++)
@@ -187,6 +202,9 @@ static void write_header(const struct jam_gridcli_opts *o, const char *cmdline, 
   jam_dat_param(*d, "max_steps", "%lld", (long long)b->max_steps);
   jam_dat_printf(*d, "# streams: sample i of grid point (L, N) draws from stream "
                      "mix(L << 32 | N) + i of the seed\n");
+  if (o->nskipped)
+    jam_dat_printf(*d, "# skipped: %d grid point(s) with no car (N = round(R*L) = 0)\n",
+                   o->nskipped);
 }
 
 int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default_lengths,

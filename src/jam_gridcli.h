@@ -17,6 +17,8 @@ struct jam_gridcli_opts {
   int threads; /* 0: OpenMP's default */
   const char *output;
   const char *arg_lengths, *arg_densities, *arg_cars; /* the lists as given, or NULL */
+  int skip_empty; /* --skip-empty: leave out the grid points with no car */
+  int nskipped;   /* the grid points left out */
 };
 
 /* jam_gridcli_usage: print the option lines common to the grid commands,

@@ -9,13 +9,40 @@
 #include "jam_cmd.h"
 #include "jam_opt.h"
 
+/* One line of the command list, "  NAME  SUMMARY", the summary wrapped at
+   spaces (not inside a parenthesis or a `quote`) to fit 80 columns under itself. */
+static void print_summary(const char *name, const char *summary) {
+  enum { INDENT = 15, WIDTH = 80 };
+  printf("  %-12s ", name);
+  const char *p = summary;
+  int col = INDENT;
+  while (*p) {
+    size_t n = strcspn(p, " ");
+    const char *close = *p == '(' ? strchr(p, ')') : *p == '`' ? strchr(p + 1, '`') : NULL;
+    if (close) /* a parenthesis or a `quote` stays on one line */
+      n = (size_t)(close - p) + strcspn(close, " ");
+    if (col > INDENT && col + 1 + (int)n > WIDTH) {
+      printf("\n%*s", INDENT, "");
+      col = INDENT;
+    } else if (col > INDENT) {
+      putchar(' ');
+      col++;
+    }
+    printf("%.*s", (int)n, p);
+    col += (int)n;
+    p += n;
+    p += strspn(p, " ");
+  }
+  putchar('\n');
+}
+
 static void usage(void) {
   printf("Usage: jamlab COMMAND [OPTION]...\n"
          "       jamlab --help | --version\n"
          "Deterministic traffic-jam models (Nagel and Herrmann, 1993).\n\n"
          "Commands:\n");
   for (size_t i = 0; jam_cmd_table[i]; i++)
-    printf("  %-12s %s\n", jam_cmd_table[i]->name, jam_cmd_table[i]->summary);
+    print_summary(jam_cmd_table[i]->name, jam_cmd_table[i]->summary);
   printf("\n'jamlab COMMAND --help' describes the options of COMMAND.\n");
   jam_opt_help_footer();
 }

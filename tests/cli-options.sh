@@ -105,5 +105,35 @@ for cmd in "" spacetime transient flow figure bench open platoon fit; do
   grep -q '^jamlab home page: <' "$tmp/out" || fail "$cmd --help: no home page line"
 done
 
+# --help fits 80 columns on every level
+for cmd in "" transient flow figure bench fit report; do
+  expect_status 0 "$cmd --help" -- $cmd --help
+  awk -v c="$cmd" 'length($0) > 80 { printf "%s --help line %d: %d columns\n", c, NR, length($0) }' \
+    "$tmp/out" > "$tmp/wide"
+  [ -s "$tmp/wide" ] && fail "$(cat "$tmp/wide")"
+done
+
+# A density may be a fraction: 1/6 is the double nearest 1/6, the same rows
+for cmd in transient flow; do
+  expect_status 0 "$cmd --density 1/6" -- $cmd --length 60,120 --density 1/6,1/3 --samples 3
+  grep -v '^#' "$tmp/out" > "$tmp/frac"
+  expect_status 0 "$cmd --density decimal" -- $cmd --length 60,120 \
+    --density 0.16666666666666666,0.3333333333333333 --samples 3
+  grep -v '^#' "$tmp/out" | cmp -s - "$tmp/frac" || fail "$cmd: --density 1/6 differs from 0.1666..."
+done
+expect_status 2 "transient --density 1/0" -- transient --density 1/0
+grep -q "^jamlab transient: --density: '1/0': not a number (or a fraction P/Q)" "$tmp/err" ||
+  fail "--density 1/0: $(cat "$tmp/err")"
+
+# --skip-empty leaves out the grid points with no car, and counts them
+expect_status 2 "transient: a grid point with no car" -- transient --length 10,100 --density 0.02,0.1
+grep -q -- "--skip-empty leaves such points out" "$tmp/err" || fail "no car: $(cat "$tmp/err")"
+expect_status 0 "transient --skip-empty" -- transient --length 10,100 --density 0.02,0.1 \
+  --samples 2 --skip-empty
+[ "$(grep -vc '^#' "$tmp/out")" -eq 3 ] || fail "--skip-empty: want 3 rows"
+grep -q '^# skipped: 1 grid point(s) with no car' "$tmp/out" || fail "--skip-empty: no count"
+expect_status 2 "transient --skip-empty, no point left" -- transient --length 10 --density 0.02 \
+  --skip-empty
+
 [ "$failures" -eq 0 ] || exit 1
 echo "cli-options: $checks checks passed"

@@ -96,4 +96,24 @@ open text and headways, spelt apart|open --length 30 --steps 20 --text ../out/x.
 open gnuplot and dat|open --length 30 --steps 20 --dat x.dat --gnuplot x.dat
 open diagram and table on standard output|open --length 30 --steps 20 -o -
 EOF_CASES
+# A file name with a newline or a tab keeps the '# command:' header one line
+# ($'...' quoting), and the header re-runs to the same bytes.
+checks=$((checks + 1))
+nl='a
+b	c'
+(cd out && "$JAMLAB" spacetime --length 20 --density 0.2 --steps 3 --seed 2 --dat "$nl" --text /dev/null) ||
+  fail "spacetime to a file name with a newline: exit $?"
+line=$(sed -n 2p "out/$nl")
+case $line in
+  "# command: jamlab spacetime --length 20 --density 0.2 --steps 3 --seed 2 --dat \$'a\\nb\\tc' --text /dev/null") ;;
+  *) fail "header of a file name with a newline: '$line'" ;;
+esac
+[ "$(grep -c '^# command:' "out/$nl")" -eq 1 ] || fail "the command header is not one line"
+if command -v bash > /dev/null; then
+  mv "out/$nl" first.dat
+  rest=${line#"# command: jamlab "}
+  (cd out && bash -c "\"\$0\" $rest" "$JAMLAB") || fail "the header does not re-run under bash"
+  cmp -s first.dat "out/$nl" || fail "the header re-run under bash wrote other bytes"
+  rm -f "out/$nl"
+fi
 finish
