@@ -21,7 +21,8 @@ BUILT_SOURCES =
 man_MANS = jamlab.1
 CLEANFILES += jamlab.1
 jamlab.1: jamlab$(EXEEXT) $(srcdir)/doc/mkman.sh
-	$(AM_V_GEN)$(SHELL) $(srcdir)/doc/mkman.sh ./jamlab$(EXEEXT) > $@-t && mv -f $@-t $@
+	$(AM_V_GEN)$(SHELL) $(srcdir)/doc/mkman.sh ./jamlab$(EXEEXT) '$(pkgdatadir)' > $@-t && \
+	  mv -f $@-t $@
 
 # After 'make install': the installed program runs, with its page and
 # scripts, and makes a figure on its own (then every figure at smoke scale).
@@ -66,3 +67,9 @@ include src/local.mk
 include tests/local.mk
 include examples/local.mk
 include plots/local.mk
+
+# `make uninstall` also removes the directories that only jamlab fills (the
+# scripts and the headers); rmdir leaves a directory that still holds files.
+uninstall-hook:
+	-rmdir "$(DESTDIR)$(pkgdatadir)" "$(DESTDIR)$(jamlabincludedir)" "$(DESTDIR)$(docdir)" \
+	  2> /dev/null

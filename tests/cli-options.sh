@@ -135,5 +135,19 @@ grep -q '^# skipped: 1 grid point(s) with no car' "$tmp/out" || fail "--skip-emp
 expect_status 2 "transient --skip-empty, no point left" -- transient --length 10 --density 0.02 \
   --skip-empty
 
+# The man page (made in the build tree): the GNU sections, one section per
+# command of the command list (none for a wrapped line), the data directory
+if [ -f jamlab.1 ]; then
+  checks=$((checks + 1))
+  for sec in NAME SYNOPSIS DESCRIPTION COMMANDS FILES EXAMPLES AUTHORS COPYRIGHT '"SEE ALSO"'; do
+    grep -q "^\.SH $sec\$" jamlab.1 || fail "jamlab.1: no section $sec"
+  done
+  ncmd=$("$JAMLAB" --help | sed -n '/^Commands:/,/^$/p' | grep -c '^  [a-z]')
+  [ "$(grep -c '^\.SH "JAMLAB ' jamlab.1)" -eq "$ncmd" ] || fail "jamlab.1: not one section per command"
+  grep -q '^\.SH "JAMLAB (' jamlab.1 && fail "jamlab.1: a wrapped summary line became a section"
+  dir=$(sed -n 's/^#define PKGDATADIR "\(.*\)"$/\1/p' src/jam_paths.h)
+  grep -q "^\.IR $dir \.\$" jamlab.1 || fail "jamlab.1: FILES does not name $dir"
+fi
+
 [ "$failures" -eq 0 ] || exit 1
 echo "cli-options: $checks checks passed"
