@@ -2,6 +2,8 @@
 /* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -113,6 +115,29 @@ void jam_dat_param(jam_dat *d, const char *name, const char *fmt, ...) {
     note_error(d);
   va_end(ap);
   jam_dat_printf(d, "\n");
+}
+
+char *jam_dat_num(char *buf, double x) {
+  if (isnan(x))
+    return strcpy(buf, "nan");
+  if (isinf(x))
+    return strcpy(buf, x > 0 ? "inf" : "-inf");
+  for (int prec = 1; prec <= 17; prec++) {
+    snprintf(buf, JAM_DAT_NUM_SIZE, "%.*g", prec, x);
+    if (strtod(buf, NULL) == x)
+      break;
+  }
+  if (strchr(buf, 'e') && x == floor(x) && fabs(x) < 1e15) { /* 76000, not 7.6e+04 */
+    char whole[JAM_DAT_NUM_SIZE];
+    if (snprintf(whole, sizeof whole, "%.0f", x) <= (int)strlen(buf))
+      strcpy(buf, whole);
+  }
+  return buf;
+}
+
+void jam_dat_param_num(jam_dat *d, const char *name, double x) {
+  char buf[JAM_DAT_NUM_SIZE];
+  jam_dat_printf(d, "# param %s = %s\n", name, jam_dat_num(buf, x));
 }
 
 void jam_dat_columns(jam_dat *d, const char *names) {

@@ -48,6 +48,17 @@ void jam_dat_provenance(jam_dat *d, const char *package_version,
 void jam_dat_param(jam_dat *d, const char *name, const char *fmt, ...)
     JAM_PRINTF(3, 4);
 
+/* jam_dat_num: x in the shortest %g form that reads back (strtod) as the
+   same double ("0.1", not "0.10000000000000001"; at most 17 digits), and
+   "nan", "inf" or "-inf" for those (one spelling: no "-nan"); a whole
+   number without an exponent when that is no longer ("76000"). buf needs
+   JAM_DAT_NUM_SIZE chars. Returns buf. */
+#define JAM_DAT_NUM_SIZE 32
+char *jam_dat_num(char *buf, double x);
+
+/* jam_dat_param_num: "# param <name> = <x>" with x as jam_dat_num writes it. */
+void jam_dat_param_num(jam_dat *d, const char *name, double x);
+
 /* jam_dat_columns: the "# columns: ..." line naming every column. */
 void jam_dat_columns(jam_dat *d, const char *names);
 

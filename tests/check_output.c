@@ -4,6 +4,8 @@
 #include <check.h>
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -88,12 +90,41 @@ START_TEST(dat_errors) {
 }
 END_TEST
 
+/* jam_dat_num: the shortest form that reads back; one spelling of the specials. */
+START_TEST(dat_num_shortest_round_trip) {
+  char b[JAM_DAT_NUM_SIZE];
+  ck_assert_str_eq(jam_dat_num(b, 0.1), "0.1");
+  ck_assert_str_eq(jam_dat_num(b, 4.99999), "4.99999");
+  ck_assert_str_eq(jam_dat_num(b, 1.0 / 6), "0.16666666666666666");
+  ck_assert_str_eq(jam_dat_num(b, 76000), "76000");
+  ck_assert_str_eq(jam_dat_num(b, 1e-300), "1e-300");
+  ck_assert_str_eq(jam_dat_num(b, -0.5), "-0.5");
+  ck_assert_str_eq(jam_dat_num(b, NAN), "nan");
+  ck_assert_str_eq(jam_dat_num(b, -NAN), "nan");
+  ck_assert_str_eq(jam_dat_num(b, -INFINITY), "-inf");
+  /* many random doubles (all bit patterns): the text reads back exactly */
+  uint64_t z = 12345;
+  for (int i = 0; i < 20000; i++) {
+    z = z * 6364136223846793005u + 1442695040888963407u;
+    uint64_t bits = z;
+    double x;
+    memcpy(&x, &bits, sizeof x);
+    if (!isfinite(x))
+      continue;
+    jam_dat_num(b, x);
+    ck_assert(strtod(b, NULL) == x);
+    ck_assert_uint_le(strlen(b), 24); /* "-d.dddddddddddddddde-308" at most */
+  }
+}
+END_TEST
+
 static Suite *make_output_suite(void) {
   Suite *s = suite_create("output");
   TCase *tc = tcase_create("core");
   tcase_add_test(tc, diagram_line_hand_worked);
   tcase_add_test(tc, dat_written_atomically);
   tcase_add_test(tc, dat_errors);
+  tcase_add_test(tc, dat_num_shortest_round_trip);
   suite_add_tcase(s, tc);
   return s;
 }
