@@ -22,38 +22,99 @@ static int parse_names(jam_table *t, char *s) {
   return t->ncols > 0 ? JAM_OK : JAM_EINVAL;
 }
 
-/* Parse one row of exactly ncols numbers into row. */
-static int parse_row(const jam_table *t, char *s, double *row) {
+/* Parse one row of exactly ncols numbers into row; *why says what is wrong. */
+static int parse_row(const jam_table *t, char *s, double *row, const char **why) {
   char *p = s, *end;
   for (int c = 0; c < t->ncols; c++) {
+    p += strspn(p, " \t\r\n");
+    if (!*p) {
+      *why = "a short row (fewer fields than the '# columns:' line names)";
+      return JAM_EINVAL;
+    }
     errno = 0;
     row[c] = strtod(p, &end);
-    if (end == p || (*end && !strchr(" \t\r\n", *end)))
+    if (end == p || (*end && !strchr(" \t\r\n", *end))) {
+      *why = "a field that is not a number";
       return JAM_EINVAL;
+    }
     p = end;
   }
   p += strspn(p, " \t\r\n");
-  return *p ? JAM_EINVAL : JAM_OK;
+  if (*p) {
+    *why = "an extra field (more fields than the '# columns:' line names)";
+    return JAM_EINVAL;
+  }
+  return JAM_OK;
+}
+
+/* Read one line (with its newline, if any) into *buf, at most max bytes.
+   Returns 1 for a line, 0 at the end of the file, or -1 with *why set (a
+   line too long, a NUL byte, out of memory: then *st is JAM_ENOMEM). */
+static int read_line(FILE *f, char **buf, size_t *cap, size_t max, const char **why, int *st) {
+  size_t n = 0;
+  int ch;
+  while ((ch = getc(f)) != EOF) {
+    if (ch == '\0') {
+      *why = "a NUL byte";
+      return -1;
+    }
+    if (n + 2 > *cap) {
+      if (n >= max) {
+        *why = "a line longer than " JAM_TABLE_LINE_MAX_TEXT;
+        return -1;
+      }
+      size_t c = *cap ? 2 * *cap : 256;
+      char *b = realloc(*buf, c);
+      if (!b) {
+        *why = "out of memory";
+        *st = JAM_ENOMEM;
+        return -1;
+      }
+      *buf = b;
+      *cap = c;
+    }
+    (*buf)[n++] = (char)ch;
+    if (ch == '\n')
+      break;
+  }
+  if (n == 0)
+    return 0;
+  (*buf)[n] = '\0';
+  return 1;
 }
 
 jam_status jam_table_read(FILE *f, jam_table **out, long *line) {
+  const char *why;
+  return jam_table_read_why(f, out, line, &why);
+}
+
+jam_status jam_table_read_why(FILE *f, jam_table **out, long *line, const char **why) {
   jam_table *t = calloc(1, sizeof *t);
   char *buf = NULL;
   size_t cap = 0, rows_cap = 0;
-  int status = t ? JAM_OK : JAM_ENOMEM;
+  int status = t ? JAM_OK : JAM_ENOMEM, got;
   *out = NULL;
   *line = 0;
-  while (status == JAM_OK && getline(&buf, &cap, f) >= 0) {
+  *why = t ? "" : "out of memory";
+  while (status == JAM_OK && (got = read_line(f, &buf, &cap, JAM_TABLE_LINE_MAX, why, &status)) != 0) {
     ++*line;
+    if (got < 0) {
+      status = status == JAM_OK ? JAM_EINVAL : status;
+      break;
+    }
     char *s = buf + strspn(buf, " \t");
     if (*s == '#') {
-      if (strncmp(s, "# columns:", 10) == 0 && t->ncols == 0)
+      if (strncmp(s, "# columns:", 10) == 0 && t->ncols == 0) {
         status = parse_names(t, s + 10);
+        if (status == JAM_EINVAL)
+          *why = "a '# columns:' line without names";
+      }
       continue;
     }
     if (strspn(s, " \t\r\n") == strlen(s))
       continue;
     if (t->ncols == 0) {
+      *why = "a row before any '# columns:' line";
       status = JAM_EINVAL;
       break;
     }
@@ -61,19 +122,24 @@ jam_status jam_table_read(FILE *f, jam_table **out, long *line) {
       rows_cap = rows_cap ? 2 * rows_cap : 64;
       double *c = realloc(t->cells, rows_cap * (size_t)t->ncols * sizeof *c);
       if (!c) {
+        *why = "out of memory";
         status = JAM_ENOMEM;
         break;
       }
       t->cells = c;
     }
-    status = parse_row(t, s, t->cells + (size_t)t->nrows * (size_t)t->ncols);
+    status = parse_row(t, s, t->cells + (size_t)t->nrows * (size_t)t->ncols, why);
     if (status == JAM_OK)
       t->nrows++;
   }
-  if (status == JAM_OK && ferror(f))
+  if (status == JAM_OK && ferror(f)) {
+    *why = "a read error";
     status = JAM_EIO;
-  if (status == JAM_OK && t->ncols == 0)
+  }
+  if (status == JAM_OK && t->ncols == 0) {
+    *why = "no '# columns:' line";
     status = JAM_EINVAL;
+  }
   free(buf);
   if (status != JAM_OK) {
     jam_table_free(t);

@@ -400,13 +400,14 @@ static struct file *tab(struct ctx *c, const char *name) {
       return NULL;
   FILE *in = *text ? fmemopen(text, strlen(text), "r") : NULL;
   long line = 0;
-  int st = in ? jam_table_read(in, &f->t, &line) : *text ? JAM_ENOMEM : JAM_EINVAL;
+  const char *why = "no rows";
+  int st = in ? jam_table_read_why(in, &f->t, &line, &why) : *text ? JAM_ENOMEM : JAM_EINVAL;
   if (in)
     fclose(in);
   if (text != f->text)
     free(text);
   if (st == JAM_EINVAL)
-    fail(c, st, "%s line %ld: not a jamlab table (a '# columns:' line, then rows)", f->path, line);
+    fail(c, st, "%s line %ld: not a jamlab table: %s", f->path, line, why);
   else if (st != JAM_OK)
     fail(c, st, "%s: %s", f->path, jam_status_string(st));
   else if (f->t->nrows == 0)

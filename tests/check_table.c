@@ -4,6 +4,7 @@
 #include <check.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "jam_status.h"
@@ -50,11 +51,68 @@ START_TEST(rejects_malformed) {
 }
 END_TEST
 
+/* What is wrong with a row, said; a line without end stops at the cap. */
+static const char *why_of(const char *text, size_t n, long *line) {
+  FILE *f = fmemopen((void *)text, n, "r");
+  jam_table *t = NULL;
+  const char *why = NULL;
+  int st = jam_table_read_why(f, &t, line, &why);
+  fclose(f);
+  ck_assert_int_eq(st, JAM_EINVAL);
+  ck_assert_ptr_null(t);
+  return why;
+}
+
+START_TEST(says_what_is_wrong) {
+  long line;
+  const char *h = "# columns: a b\n1 2\n";
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s3\n", h);
+  ck_assert_ptr_nonnull(strstr(why_of(buf, strlen(buf), &line), "short row"));
+  ck_assert_int_eq(line, 3);
+  snprintf(buf, sizeof buf, "%s3 4 5\n", h);
+  ck_assert_ptr_nonnull(strstr(why_of(buf, strlen(buf), &line), "extra field"));
+  snprintf(buf, sizeof buf, "%s3 four\n", h);
+  ck_assert_ptr_nonnull(strstr(why_of(buf, strlen(buf), &line), "not a number"));
+  static const char nul[] = "# columns: a\n1\n2\0003\n";
+  ck_assert_ptr_nonnull(strstr(why_of(nul, sizeof nul - 1, &line), "NUL byte"));
+  ck_assert_int_eq(line, 3);
+  ck_assert_ptr_nonnull(strstr(why_of("1 2\n", 4, &line), "before any '# columns:'"));
+  ck_assert_ptr_nonnull(strstr(why_of("# x\n", 4, &line), "no '# columns:' line"));
+  /* 3 MiB of zeros without a newline (as from /dev/zero): stops at 1 MiB */
+  size_t big = 3u << 20;
+  char *z = malloc(big);
+  ck_assert_ptr_nonnull(z);
+  memset(z, '0', big);
+  ck_assert_ptr_nonnull(strstr(why_of(z, big, &line), "longer than 1 MiB"));
+  ck_assert_int_eq(line, 1);
+  free(z);
+  /* a line just below the cap is fine */
+  size_t ok = (size_t)JAM_TABLE_LINE_MAX - 8;
+  char *y = malloc(ok + 32);
+  ck_assert_ptr_nonnull(y);
+  int k = sprintf(y, "# columns: a\n");
+  memset(y + k, ' ', ok);
+  memcpy(y + k + ok - 3, "7\n", 2);
+  FILE *f = fmemopen(y, (size_t)k + ok - 1, "r");
+  jam_table *t = NULL;
+  const char *why;
+  ck_assert_int_eq(jam_table_read_why(f, &t, &line, &why), JAM_OK);
+  ck_assert_str_eq(why, "");
+  ck_assert_int_eq(t->nrows, 1);
+  ck_assert(jam_table_get(t, 0, 0) == 7);
+  jam_table_free(t);
+  fclose(f);
+  free(y);
+}
+END_TEST
+
 static Suite *make_table_suite(void) {
   Suite *s = suite_create("table");
   TCase *tc = tcase_create("core");
   tcase_add_test(tc, reads_header_contract);
   tcase_add_test(tc, rejects_malformed);
+  tcase_add_test(tc, says_what_is_wrong);
   suite_add_tcase(s, tc);
   return s;
 }
