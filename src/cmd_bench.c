@@ -21,6 +21,7 @@
 #include "jam_status.h"
 #include "jam_opt.h"
 #include "jam_out.h"
+#include "jam_progress.h"
 #include "jam_rule.h"
 #include "jam_transient.h"
 
@@ -35,6 +36,9 @@ struct opts {
   uint64_t seed;
   const char *output;
   const volatile sig_atomic_t *stop; /* SIGINT/SIGTERM: every loop ends at its next check */
+  jam_progress *prog;                /* the rows done, on a terminal */
+  jam_ensemble_progress show;        /* jam_progress_show, or NULL off a terminal */
+  int64_t *rows_done, rows_total;
 };
 
 static void usage(void) {
@@ -119,12 +123,15 @@ static double median_time(struct work *w, int threads, int64_t reps,
   return reps % 2 ? t[reps / 2] : 0.5 * (t[reps / 2 - 1] + t[reps / 2]);
 }
 
-static void row(jam_dat *d, const char *kernel, const char *workload, int threads, int64_t reps,
-                double updates, double seconds, double overhead) {
+static void row(jam_dat *d, const struct opts *o, const char *kernel, const char *workload,
+                int threads, int64_t reps, double updates, double seconds, double overhead) {
   jam_dat_printf(d, "%s %s %d %lld %.4g %.4g", kernel, workload, threads, (long long)reps,
                  updates / seconds, seconds);
   jam_gridcli_num(d, overhead);
   jam_dat_printf(d, "\n");
+  ++*o->rows_done;
+  if (o->show)
+    o->show(o->prog, *o->rows_done, o->rows_total);
 }
 
 /* Rings of L cells at density 0.2, vmax 5, random start from the seed. */
@@ -158,7 +165,7 @@ static void kernel_rows(jam_dat *d, const struct opts *o, const char *workload, 
       w.steps = (int64_t)ceil((double)w.steps * o->seconds /
                               (median_time(&w, threads, 1, o->stop) + 1e-9));
       double sec = median_time(&w, threads, o->reps, o->stop);
-      row(d, jam_rule_builtin[k]->name, workload, threads, o->reps, cars * (double)w.steps, sec,
+      row(d, o, jam_rule_builtin[k]->name, workload, threads, o->reps, cars * (double)w.steps, sec,
           NAN);
     }
   }
@@ -230,7 +237,7 @@ static void steady_row(jam_dat *d, const struct opts *o, const jam_rule *sch, in
   double sd = td[o->reps / 2], sp = tp[o->reps / 2];
   char name[32];
   snprintf(name, sizeof name, "%s-steady", sch->name);
-  row(d, name, workload, 1, o->reps, total, sd, sd / sp - 1);
+  row(d, o, name, workload, 1, o->reps, total, sd, sd / sp - 1);
 }
 
 static void steady_rows(jam_dat *d, const struct opts *o) {
@@ -283,7 +290,7 @@ static void cont_rows(jam_dat *d, const struct opts *o, int all) {
         break;
       qsort(t, (size_t)o->reps, sizeof t[0], cmp_double);
       double sec = t[o->reps / 2];
-      row(d, prec ? "continuous-float" : "continuous-double", "platoons16-N1900", counts[k],
+      row(d, o, prec ? "continuous-float" : "continuous-double", "platoons16-N1900", counts[k],
           o->reps, 16.0 * 1900 * (double)w.steps, sec, NAN);
     }
     for (int i = 0; i < 16; i++)
@@ -298,6 +305,16 @@ static int exec_bench(int argc, char **argv) {
     return code;
   int all = jam_ensemble_threads(o.threads);
   o.stop = jam_cli_catch_stop();
+  int nrules = 0;
+  while (jam_rule_builtin[nrules])
+    nrules++;
+  int ncfg = all > 1 ? 2 : 1;
+  jam_progress prog;
+  int64_t rows_done = 0;
+  o.prog = &prog;
+  o.rows_done = &rows_done;
+  o.rows_total = 2 * nrules * ncfg + 3 + 2 * ncfg; /* kernel_rows twice, steady_rows, cont_rows */
+  o.show = jam_progress_start(&prog, CMD, "rows", o.rows_total);
   jam_ring *small[64] = {NULL}, **big = calloc((size_t)all, sizeof *big);
   char *cmdline = jam_cli_cmdline(argc, argv);
   jam_dat *d = NULL;
@@ -328,6 +345,7 @@ static int exec_bench(int argc, char **argv) {
   kernel_rows(d, &o, "ring1e6", big, 1, 1000000, all);
   steady_rows(d, &o);
   cont_rows(d, &o, all);
+  jam_progress_finish(&prog);
   if (*o.stop) { /* the temporary file goes with jam_out_abort below */
     code = jam_cli_stopped(CMD);
     goto done;

@@ -135,9 +135,14 @@ static void remove_outputs(const struct jam_figure *f, const struct opts *o) {
   }
 }
 
+/* Where a run of several figures is: runs done and in all (shown on a terminal). */
+struct runs {
+  int done, total, tty;
+};
+
 /* Run every command of figure f, then write its script; an exit status. */
 static int make_figure(const struct jam_figure *f, const struct opts *o,
-                       const volatile sig_atomic_t *stop) {
+                       const volatile sig_atomic_t *stop, struct runs *r) {
   char *header = NULL;
   size_t hsize = 0;
   FILE *h = open_memstream(&header, &hsize);
@@ -167,6 +172,9 @@ static int make_figure(const struct jam_figure *f, const struct opts *o,
     } else {
       fprintf(h, "  %s\n", line);
       if (!o->script_only) {
+        if (r->tty) /* the run's own progress line follows, on the next line */
+          fprintf(stderr, "jamlab figure: run %d/%d, %s: %s\n", ++r->done, r->total, f->name,
+                  v[0]);
         const struct jam_cmd *c = jam_cmd_find(v[0]);
         code = c ? c->exec(n, v) : JAM_EXIT_FAILURE;
         if (code == JAM_EXIT_OK && *stop)
@@ -221,8 +229,12 @@ static int run_figures(const struct opts *o) {
     return JAM_EXIT_FAILURE;
   }
   const volatile sig_atomic_t *stop = jam_cli_catch_stop();
+  struct runs r = {0, 0, !o->print && !o->script_only && isatty(STDERR_FILENO)};
+  for (int i = 0; i < o->nfigs; i++)
+    for (int k = 0; jam_figure_run(o->figs[i], k, o->scale); k++)
+      r.total++;
   for (int i = 0; i < o->nfigs; i++) {
-    int code = make_figure(o->figs[i], o, stop);
+    int code = make_figure(o->figs[i], o, stop, &r);
     if (code != JAM_EXIT_OK)
       return code;
   }

@@ -8,17 +8,24 @@
 #include "jam_ensemble.h"
 
 /* The state of one command's display: "\rjamlab <cmd>: D/T <unit>, R/s,
-   S s left", redrawn at most five times a second. A command made of
-   several ensemble runs (platoon --scan) counts them as one: before run k
-   it sets `base` to the items of the runs before and `total` to the items
-   of all runs. */
+   S s left", redrawn at most five times a second over the previous line
+   (what it does not cover is blanked); R is the rate over the last
+   JAM_PROGRESS_WINDOW redraws (a moving window, about 6 s), so the time
+   left follows a rate that changes. A command made of several runs
+   (platoon --scan, figure) counts them as one: before run k it sets `base`
+   to the items of the runs before and `total` to the items of all runs. */
+#define JAM_PROGRESS_WINDOW 32
 typedef struct jam_progress {
   const char *cmd;  /* the command's name */
   const char *unit; /* what is counted: "samples", "replicas" */
   double start, last;
-  int64_t base;  /* items finished before the current ensemble run */
+  int64_t base;  /* items finished before the current run */
   int64_t total; /* items of all the runs; 0: the current run's total */
   int shown;     /* a line is on the terminal without its newline */
+  int width;     /* the length of that line */
+  double win_t[JAM_PROGRESS_WINDOW]; /* the moving window: times ... */
+  int64_t win_done[JAM_PROGRESS_WINDOW]; /* ... and items done then */
+  int nwin, next;
 } jam_progress;
 
 /* jam_progress_start: start the clock of *p for command cmd counting
