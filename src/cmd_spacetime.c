@@ -45,6 +45,7 @@ struct run {
   jam_ring *ring;
   jam_rng rng;
   int32_t *x_old; /* cells at the start of the current step */
+  int32_t *v_moved; /* the speeds the cars moved with in a disturbed step */
   char *line;
   FILE *out;      /* the text diagram: stdout or text_file */
   jam_dat *text_file, *dat;
@@ -78,7 +79,11 @@ static void usage(void) {
       "                         disturbance (parallel, right: one car with v>=1 loses 1\n"
       "                         before moving; left: one car with v>=2 loses 2 after\n"
       "                         moving), draw until steady again and K more steps;\n"
-      "                         implies --until-steady\n"
+      "                         implies --until-steady. A run that ends in a cycle\n"
+      "                         is not disturbed (a '#' line and a note on stderr\n"
+      "                         say so). In the step of a disturbance after moving,\n"
+      "                         the line and the --dat rows show the speed the car\n"
+      "                         moved with; it starts the next step 2 slower\n"
       "  -s, --seed=S           seed of the random initial condition (default 1)\n"
       "      --text=FILE        write the diagram to FILE instead of standard output\n"
       "      --dat=FILE         write one row per car and step: t car x v\n"
@@ -173,28 +178,40 @@ static void event(struct run *s, const char *fmt, ...) {
 
 /* One step, drawn: the line shows the cells at the start of the step and
    the speeds taken in it. With `disturbed` the step carries the paper's
-   disturbance; its outcome goes to *status and the car to *car. */
+   disturbance; its outcome goes to *status and the car to *car. A
+   disturbance after the motion (left circular) lowers the speed the car
+   carries into the next step, not the one it moved with: the line and the
+   .dat rows of that step show the speeds the cars moved with, the cells
+   they advanced ((x_new - x_old) mod L, which is v for an undisturbed step,
+   as v <= L - 1). */
 static void draw_step(struct run *s, int disturbed, int *status, int32_t *car) {
   jam_ring *r = s->ring;
+  const int32_t *v = r->v;
   memcpy(s->x_old, r->x, (size_t)r->N * sizeof *r->x);
-  if (disturbed)
+  if (disturbed) {
     *status = jam_rule_step_disturbed(s->o->rule, r, &s->rng, car);
-  else
+    for (int32_t i = 0; i < r->N; i++) {
+      int32_t d = r->x[i] - s->x_old[i];
+      s->v_moved[i] = d < 0 ? d + r->L : d;
+    }
+    v = s->v_moved;
+  } else {
     jam_rule_step(s->o->rule, r, &s->rng);
+  }
   s->t++;
-  jam_diagram_line(s->line, r->L, r->N, s->x_old, r->v);
+  jam_diagram_line(s->line, r->L, r->N, s->x_old, v);
   fprintf(s->out, "%s\n", s->line);
   if (s->dat) {
     FILE *f = jam_dat_stream(s->dat);
     for (int32_t i = 0; i < r->N; i++)
-      fprintf(f, "%lld %d %d %d\n", (long long)s->t, i, s->x_old[i], r->v[i]);
+      fprintf(f, "%lld %d %d %d\n", (long long)s->t, i, s->x_old[i], v[i]);
   }
 }
 
 /* Draw until the configuration repeats (up to translation); report it with
-   an event line. Returns 0 when settled or cycling, 1 when censored, or a
-   negative library status. */
-static int draw_until_steady(struct run *s, jam_steady *det, const char *what) {
+   an event line. Returns 0 when settled, 2 when cycling (the period to
+   *period when not NULL), 1 when censored, or a negative library status. */
+static int draw_until_steady(struct run *s, jam_steady *det, const char *what, int64_t *period) {
   jam_steady_start(det, s->ring);
   for (int64_t k = 1; k <= s->o->max_steps; k++) {
     if (stopped(s))
@@ -216,7 +233,9 @@ static int draw_until_steady(struct run *s, jam_steady *det, const char *what) {
         return -st;
       event(s, "cycle of period %lld entered %lld steps after the start of this "
                "phase (no steady state)", (long long)p, (long long)onset);
-      return 0;
+      if (period)
+        *period = p;
+      return 2;
     }
   }
   event(s, "not settled within %lld steps (censored)", (long long)s->o->max_steps);
@@ -272,8 +291,9 @@ static int run(const struct opts *o, const char *cmdline) {
   if (st == JAM_OK && o->until_steady)
     st = jam_steady_alloc(&det, (int32_t)o->N, o->rule);
   s.x_old = malloc((size_t)o->N * sizeof *s.x_old);
+  s.v_moved = malloc((size_t)o->N * sizeof *s.v_moved);
   s.line = malloc((size_t)o->L + 1);
-  if (st == JAM_OK && (!s.x_old || !s.line))
+  if (st == JAM_OK && (!s.x_old || !s.v_moved || !s.line))
     st = JAM_ENOMEM;
   /* every output opened before the work (jam_out), committed after it */
   jam_out *out = jam_out_new(CMD);
@@ -288,6 +308,7 @@ static int run(const struct opts *o, const char *cmdline) {
     jam_steady_free(det);
     jam_ring_free(s.ring);
     free(s.x_old);
+    free(s.v_moved);
     free(s.line);
     return opened;
   }
@@ -301,10 +322,20 @@ static int run(const struct opts *o, const char *cmdline) {
       for (int64_t k = 0; k < o->steps && !stopped(&s); k++)
         draw_step(&s, 0, NULL, NULL);
     } else {
-      int res = draw_until_steady(&s, det, "tau_t");
+      int64_t period = 0;
+      int res = draw_until_steady(&s, det, "tau_t", &period);
+      int cycled = res == 2;
+      if (cycled)
+        res = 0;
       for (int64_t k = 0; res == 0 && k < o->after && !stopped(&s); k++)
         draw_step(&s, 0, NULL, NULL);
-      if (res == 0 && o->disturb) {
+      if (res == 0 && o->disturb && cycled && !stopped(&s)) {
+        /* tau_d is defined from a steady state: a cycle is not disturbed */
+        event(&s, "no disturbance: the run ended in a cycle of period %lld, not a steady "
+                  "state (tau_d is defined from a steady state only)", (long long)period);
+        fprintf(stderr, "jamlab %s: note: not disturbed: the run ended in a cycle of period "
+                        "%lld, not a steady state\n", CMD, (long long)period);
+      } else if (res == 0 && o->disturb) {
         int dst = JAM_OK;
         int32_t car = -1;
         const jam_rule *rule = o->rule;
@@ -313,16 +344,21 @@ static int run(const struct opts *o, const char *cmdline) {
           event(&s, "disturbance in the next step: one car with v >= %d loses %d "
                     "before moving", rule->damage_vmin, rule->damage_dv);
         draw_step(&s, 1, &dst, &car);
-        if (dst == JAM_OK)
-          event(&s, "disturbance: car %d slowed by %d %s (step %lld)", car,
-                rule->damage_dv, after ? "after moving" : "before moving",
-                (long long)s.t);
+        if (dst == JAM_OK && after)
+          event(&s, "disturbance: car %d slowed by %d after moving (step %lld): it moved "
+                    "with v = %d (the line above) and starts the next step with v = %d",
+                car, rule->damage_dv, (long long)s.t, s.v_moved[car], s.ring->v[car]);
+        else if (dst == JAM_OK)
+          event(&s, "disturbance: car %d slowed by %d before moving (step %lld)", car,
+                rule->damage_dv, (long long)s.t);
         else if (dst == JAM_ENONE)
           event(&s, "disturbance: no car fast enough to slow down");
         else
           res = -dst;
         if (res == 0)
-          res = draw_until_steady(&s, det, "tau_d");
+          res = draw_until_steady(&s, det, "tau_d", NULL);
+        if (res == 2)
+          res = 0;
         for (int64_t k = 0; res == 0 && k < o->after && !stopped(&s); k++)
           draw_step(&s, 0, NULL, NULL);
       }
@@ -347,6 +383,7 @@ static int run(const struct opts *o, const char *cmdline) {
   jam_steady_free(det);
   jam_ring_free(s.ring);
   free(s.x_old);
+  free(s.v_moved);
   free(s.line);
   return code;
 }

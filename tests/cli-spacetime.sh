@@ -52,6 +52,31 @@ tail -n 1 out | grep -q '^[.*]*$' || fail "left circular last line has slow cars
 # Right circular ends in a cycle of period N-1 = 20.
 expect_status 0 "right circular" -- spacetime --update right --density 0.3 --until-steady
 grep -q '^# cycle of period 20 ' out || fail "right circular: no period-20 cycle"
+# Left circular disturbance (a car loses 2 right after moving): every .dat
+# row carries the speed the car moved with, so x(t+1) = x(t) + v(t) mod L
+# for every car and step, the disturbed step too (it showed the lowered
+# speed once: car 2 moved 49 cells in step 54 but its row said 47).
+expect_status 0 "left disturbed" -- spacetime --update left --density 0.3 \
+  --disturb --seed 1 --dat l.dat
+grep -q '^# disturbance: car 2 slowed by 2 after moving (step 54): it moved with v = 49' out ||
+  fail "left: no disturbance line with the speed moved with"
+bad=$(awk -v L=70 '!/^#/ { x[$1, $2] = $3; v[$1, $2] = $4; if ($1 > T) T = $1; if ($2 > C) C = $2 }
+  END { n = 0; for (t = 1; t < T; t++) for (c = 0; c <= C; c++)
+          if ((x[t + 1, c] - x[t, c] + L) % L != v[t, c]) n++; print n }' l.dat)
+[ "$bad" = 0 ] || fail "left disturbed: $bad .dat rows whose v is not the cells moved"
+# its diagram line of step 54 shows car 2 at 49 ('*'), not 47
+awk '!/^#/ { k++; if (k == 54) print }' out | grep -q '\*' || fail "left: line 54 lost the fast car"
+# A run that ends in a cycle (right circular) is not disturbed, and says so.
+expect_status 0 "right cycle --disturb" -- spacetime --update right --density 0.3 --disturb \
+  --dat r.dat
+grep -q '^# no disturbance: the run ended in a cycle of period 20' out ||
+  fail "right --disturb: no '# no disturbance' line"
+grep -q '^# event after step [0-9]*: no disturbance: the run ended in a cycle' r.dat ||
+  fail "right --disturb: the .dat does not say it was not disturbed"
+grep -q 'note: not disturbed: the run ended in a cycle of period 20' err ||
+  fail "right --disturb: no note on stderr"
+grep -q 'slowed by' out && fail "right --disturb: a cycle was disturbed"
+checks=$((checks + 2))
 # A step cap that is too small is reported as censored.
 expect_status 0 "censored" -- spacetime --until-steady --max-steps 2
 grep -q 'censored' out || fail "no censored marker"
