@@ -2,6 +2,7 @@
 /* SPDX-License-Identifier: MIT */
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
 
 #include "jam_measure.h"
 #include "jam_status.h"
@@ -10,13 +11,57 @@ uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i) {
   return jam_rng_mix(((uint64_t)(uint32_t)L << 32) | (uint32_t)N) + (uint64_t)i;
 }
 
+/* The tight cars of s (gap to the car ahead = speed): their number, the
+   run of them right behind car c and the longest run (N when all are). */
+static void tight_chains(const jam_ring *s, int32_t c, jam_measure_result *res) {
+  const int32_t N = s->N;
+  int32_t tight = 0, longest = 0, run = 0, first = -1;
+  for (int32_t i = 0; i < N; i++) {
+    int t = jam_ring_gap(s, i) == s->v[i];
+    tight += t;
+    run = t ? run + 1 : 0;
+    if (!t && first < 0)
+      first = i;
+    longest = run > longest ? run : longest;
+  }
+  if (first < 0) {
+    longest = N;
+  } else { /* the run that wraps from car N-1 to car 0 */
+    int32_t head = 0;
+    while (head < N && jam_ring_gap(s, head) == s->v[head])
+      head++;
+    int32_t tail = 0;
+    while (tail < N && jam_ring_gap(s, N - 1 - tail) == s->v[N - 1 - tail])
+      tail++;
+    if (head + tail > longest)
+      longest = head + tail;
+  }
+  int32_t chain = 0;
+  for (int32_t j = (c + N - 1) % N; chain < N - 1 && jam_ring_gap(s, j) == s->v[j];
+       j = (j + N - 1) % N)
+    chain++;
+  res->tight = tight;
+  res->chain = chain;
+  res->chain_longest = longest;
+}
+
 jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
-  jam_ring *r = NULL;
+  jam_ring *r = NULL, *st = NULL, *un = NULL, *dis = NULL;
   jam_transient *det = NULL;
-  *res = (jam_measure_result){JAM_STEADY_CENSORED, JAM_MEASURE_DAMAGE_SKIPPED, -1, 0, -1, NAN, 0};
+  *res = (jam_measure_result){JAM_STEADY_CENSORED, JAM_MEASURE_DAMAGE_SKIPPED, -1, 0, -1, NAN, 0,
+                              -1, -1, -1, -1, -1};
   if (!spec->rule || spec->max_steps < 1 ||
       (spec->vinit != JAM_RING_VINIT_RING && spec->vinit != JAM_RING_VINIT_VMAX))
     return JAM_EINVAL;
+  /* the disturbance: the rule's own, or the one asked for */
+  const jam_rule *drule = spec->rule;
+  jam_rule own;
+  if (spec->damage && (spec->damage_when != JAM_RULE_DAMAGE_NONE || spec->damage_dv != 0)) {
+    int ds = jam_rule_with_damage(spec->rule, spec->damage_when, spec->damage_dv, &own);
+    if (ds != JAM_OK)
+      return ds;
+    drule = &own;
+  }
   int status = jam_ring_alloc(&r, spec->L, spec->N, spec->vmax);
   if (status == JAM_OK)
     status = jam_transient_alloc(&det, spec->N, spec->rule);
@@ -48,7 +93,16 @@ jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measu
   if (!spec->damage || run.outcome != JAM_STEADY_SETTLED)
     goto done;
   int32_t car;
-  status = jam_rule_step_disturbed(spec->rule, r, &rng, &car);
+  if (spec->damage_stats) { /* S and the undisturbed step from it */
+    if ((status = jam_ring_alloc(&st, spec->L, spec->N, spec->vmax)) != JAM_OK ||
+        (status = jam_ring_alloc(&un, spec->L, spec->N, spec->vmax)) != JAM_OK ||
+        (status = jam_ring_alloc(&dis, spec->L, spec->N, spec->vmax)) != JAM_OK)
+      goto done;
+    jam_ring_copy(st, r);
+    jam_ring_copy(un, r);
+    jam_rule_step(spec->rule, un, NULL);
+  }
+  status = jam_rule_step_disturbed(drule, r, &rng, &car);
   if (status == JAM_ENONE) {
     status = JAM_OK;
     res->damage = JAM_MEASURE_DAMAGE_NONE;
@@ -56,6 +110,16 @@ jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measu
   }
   if (status != JAM_OK)
     goto done;
+  if (spec->damage_stats) { /* one more step of both: any trace left? */
+    jam_rule_step(spec->rule, un, NULL);
+    jam_ring_copy(dis, r);
+    jam_rule_step(spec->rule, dis, NULL);
+    int same = 1;
+    for (int32_t k = 0; k < spec->N && same; k++)
+      same = dis->x[k] == un->x[k] && dis->v[k] == un->v[k];
+    res->recovered = (int8_t)same;
+    tight_chains(st, car, res);
+  }
   jam_steady_result dmg;
   if ((status = jam_transient_run(det, r, spec->max_steps, &dmg)) != JAM_OK)
     goto done;
@@ -65,18 +129,45 @@ jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measu
                                            : JAM_MEASURE_DAMAGE_CENSORED;
   if (dmg.outcome == JAM_STEADY_SETTLED)
     res->tau_d = dmg.tau;
+  if (spec->damage_stats) {
+    int eq = 0;
+    if (dmg.outcome == JAM_STEADY_SETTLED &&
+        (status = jam_steady_equivalent(st, r, jam_rule_is_pinned(spec->rule), &eq)) != JAM_OK)
+      goto done;
+    res->same_state = (int8_t)eq;
+  }
 done:
   jam_transient_free(det);
   jam_ring_free(r);
+  jam_ring_free(st);
+  jam_ring_free(un);
+  jam_ring_free(dis);
   return status;
 }
 
-void jam_measure_summarize(const jam_measure_spec *spec, const jam_measure_result *results,
-                           int64_t n, jam_measure_summary *out) {
+static int cmp_i64(const void *a, const void *b) {
+  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+  return (x > y) - (x < y);
+}
+
+/* The q-quantile of sorted v[0..n-1]: the smallest value with at least a
+   fraction q of the values at or below it. */
+static double quantile(const int64_t *v, int64_t n, double q) {
+  int64_t k = (int64_t)ceil(q * (double)n) - 1;
+  return (double)v[k < 0 ? 0 : k];
+}
+
+jam_status jam_measure_summarize(const jam_measure_spec *spec,
+                                 const jam_measure_result *results, int64_t n,
+                                 jam_measure_summary *out) {
   *out = (jam_measure_summary){.L = spec->L, .N = spec->N, .samples = n,
                                .tau_t = JAM_STATS_MOMENTS_ZERO, .tau_d = JAM_STATS_MOMENTS_ZERO,
                                .cycle_onset = JAM_STATS_MOMENTS_ZERO,
-                               .cycle_period = JAM_STATS_MOMENTS_ZERO, .flow = JAM_STATS_MOMENTS_ZERO};
+                               .cycle_period = JAM_STATS_MOMENTS_ZERO, .flow = JAM_STATS_MOMENTS_ZERO,
+                               .tau_d_median = NAN, .tau_d_p90 = NAN, .tau_d_max = NAN,
+                               .chain = JAM_STATS_MOMENTS_ZERO,
+                               .chain_longest = JAM_STATS_MOMENTS_ZERO,
+                               .tight_fraction = JAM_STATS_MOMENTS_ZERO};
   for (int64_t i = 0; i < n; i++) {
     const jam_measure_result *r = &results[i];
     out->steps += r->steps;
@@ -99,5 +190,28 @@ void jam_measure_summarize(const jam_measure_spec *spec, const jam_measure_resul
     case JAM_MEASURE_DAMAGE_NONE: out->undisturbed++; break;
     default: break;
     }
+    if (spec->damage_stats && r->chain >= 0) {
+      out->disturbed++;
+      out->recovered += r->recovered == 1;
+      out->same_state += r->same_state == 1;
+      out->chain_match += r->damage == JAM_MEASURE_DAMAGE_SETTLED && r->tau_d == r->chain + 1;
+      jam_stats_moments_add(&out->chain, (double)r->chain);
+      jam_stats_moments_add(&out->chain_longest, (double)r->chain_longest);
+      jam_stats_moments_add(&out->tight_fraction, (double)r->tight / spec->N);
+    }
   }
+  if (!spec->damage_stats || out->tau_d.n == 0)
+    return JAM_OK;
+  int64_t *v = malloc((size_t)out->tau_d.n * sizeof *v), m = 0;
+  if (!v)
+    return JAM_ENOMEM;
+  for (int64_t i = 0; i < n; i++)
+    if (results[i].damage == JAM_MEASURE_DAMAGE_SETTLED)
+      v[m++] = results[i].tau_d;
+  qsort(v, (size_t)m, sizeof *v, cmp_i64);
+  out->tau_d_median = quantile(v, m, 0.5);
+  out->tau_d_p90 = quantile(v, m, 0.9);
+  out->tau_d_max = (double)v[m - 1];
+  free(v);
+  return JAM_OK;
 }

@@ -25,6 +25,11 @@ typedef struct jam_measure_spec {
   uint64_t seed;
   int damage;                /* 1: disturb the steady state, measure tau_d */
   const volatile sig_atomic_t *stop; /* a run gives up (JAM_ECANCELED) once set; may be NULL */
+  /* The disturbance (jam_rule_with_damage): its timing (JAM_RULE_DAMAGE_NONE:
+     the rule's own) and the speed lost (0: the rule's own). */
+  enum jam_rule_damage damage_when;
+  int32_t damage_dv;
+  int damage_stats;          /* 1: also the jam_measure_result damage details */
 } jam_measure_spec;
 
 /* How the damage run ended. */
@@ -45,6 +50,20 @@ typedef struct jam_measure_result {
   double flow;     /* sum of speeds / L (cars per cell and step) averaged
                       over one period of the final state; NaN if censored */
   int64_t steps;   /* steps simulated (both runs) */
+  /* With spec->damage_stats, when the disturbance was applied (else -1):
+     the disturbance's consequences and the follower chain behind the
+     disturbed car in the steady state S it hit. A car is "tight" when its
+     gap to the car ahead equals its speed (it moves as far as its gap
+     allows, so any slow-down of the car ahead makes it brake). */
+  int8_t recovered;   /* 1: the configuration one step after the disturbed
+                         step equals the undisturbed one (every cell and
+                         speed, same labels): no consequence at all */
+  int8_t same_state;  /* 1: the damage run settled in a translation of S
+                         (jam_steady_equivalent, pinned as the rule) */
+  int32_t chain;      /* consecutive tight cars right behind the disturbed car in S
+                         (at most N-1) */
+  int32_t chain_longest; /* the longest run of consecutive tight cars in S (N if all) */
+  int32_t tight;      /* tight cars in S */
 } jam_measure_result;
 
 /* jam_measure_stream: the stream number of sample i at grid point (L, N):
@@ -77,11 +96,19 @@ typedef struct jam_measure_summary {
   jam_stats_moments cycle_period; /* over cycling samples */
   jam_stats_moments flow;         /* over settled and cycling samples */
   int64_t steps;            /* steps simulated in all */
+  /* with spec->damage_stats (else zero / NaN): */
+  int64_t disturbed;        /* samples whose steady state was disturbed */
+  int64_t recovered, same_state; /* of those, see jam_measure_result */
+  int64_t chain_match;      /* damage-settled samples with tau_d = chain + 1 */
+  double tau_d_median, tau_d_p90, tau_d_max; /* over damage-settled samples (NaN: none) */
+  jam_stats_moments chain, chain_longest, tight_fraction; /* over disturbed samples */
 } jam_measure_summary;
 
 /* jam_measure_summarize: fold results[0..n-1] of one grid point, in order,
-   into *out (L and N taken from spec). */
-void jam_measure_summarize(const jam_measure_spec *spec, const jam_measure_result *results,
+   into *out (L and N taken from spec). Returns JAM_OK, or JAM_ENOMEM for the
+   scratch of the tau_d quantiles (spec->damage_stats; *out is then complete
+   but for them, NaN). */
+jam_status jam_measure_summarize(const jam_measure_spec *spec, const jam_measure_result *results,
                            int64_t n, jam_measure_summary *out);
 
 #ifdef __cplusplus

@@ -20,8 +20,7 @@ static void right_step(const jam_rule *u, jam_ring *r, jam_rng *g) {
   jam_update_right(r, g);
 }
 static int right_disturbed(const jam_rule *u, jam_ring *r, jam_rng *g, int32_t *car) {
-  (void)u;
-  return jam_update_right_disturbed(r, g, car);
+  return jam_update_right_disturbed_by(r, g, u->damage_dv, u->damage_vmin, car);
 }
 static void left_step(const jam_rule *u, jam_ring *r, jam_rng *g) {
   (void)u;
@@ -118,4 +117,23 @@ jam_status jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *r
   case JAM_RULE_DAMAGE_NONE: break;
   }
   return JAM_ERULE;
+}
+
+jam_status jam_rule_with_damage(const jam_rule *rule, enum jam_rule_damage when, int32_t dv,
+                                jam_rule *out) {
+  if (jam_rule_check(rule) != JAM_OK || dv < 0 || when < JAM_RULE_DAMAGE_NONE ||
+      when > JAM_RULE_DAMAGE_AFTER_MOVE)
+    return JAM_EINVAL;
+  *out = *rule;
+  if (when != JAM_RULE_DAMAGE_NONE && when != rule->damage) {
+    out->damage = when;
+    out->step_disturbed = NULL; /* the rule's own step carries its own timing */
+  }
+  if (dv > 0) {
+    out->damage_dv = dv;
+    out->damage_vmin = dv;
+  }
+  if (out->damage == JAM_RULE_DAMAGE_NONE || jam_rule_check(out) != JAM_OK)
+    return JAM_ERULE;
+  return JAM_OK;
 }

@@ -102,6 +102,21 @@ static inline void jam_rule_step(const jam_rule *rule, jam_ring *r, jam_rng *rng
    perturbation (nothing changes). */
 jam_status jam_rule_step_disturbed(const jam_rule *rule, jam_ring *r, jam_rng *rng, int32_t *car);
 
+/* jam_rule_with_damage: *out = rule with another damage perturbation (the
+   experiment "a reduction by only one has no consequences", section 3):
+   `when` JAM_RULE_DAMAGE_BEFORE_MOVE or _AFTER_MOVE, or _NONE to keep the
+   rule's own timing; dv >= 1 cells/step lost by a car with v >= dv, or 0 to
+   keep the rule's own dv and vmin. A changed timing drops the rule's own
+   step_disturbed (it carries the rule's own timing): a disturbance before
+   the motion then needs the rule's speed phase (parallel has one; the
+   circular schemes' sweeps have none, but right keeps its own before-move
+   step, which reads dv from the rule). out->name, flags, params and the
+   step functions are rule's. Returns JAM_OK, JAM_EINVAL (a bad rule, dv <
+   0 or an unknown `when`) or JAM_ERULE (the perturbation asked for is not
+   defined for this rule; *out is then not usable). */
+jam_status jam_rule_with_damage(const jam_rule *rule, enum jam_rule_damage when, int32_t dv,
+                                jam_rule *out);
+
 #ifdef __cplusplus
 }
 #endif

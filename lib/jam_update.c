@@ -209,11 +209,16 @@ void jam_update_right(jam_ring *r, jam_rng *rng) {
 }
 
 int jam_update_right_disturbed(jam_ring *r, jam_rng *rng, int32_t *car) {
+  return jam_update_right_disturbed_by(r, rng, 1, 1, car);
+}
+
+int jam_update_right_disturbed_by(jam_ring *r, jam_rng *rng, int32_t dv, int32_t vmin,
+                                  int32_t *car) {
   speed_phase(r, 1, jam_ring_vcap(r));
-  int status = jam_ring_disturb(r, rng, 1, 1, car);
+  int status = jam_ring_disturb(r, rng, dv, vmin, car);
   if (status == JAM_OK && *car == 0 && r->N > 1) {
-    /* car N-1 chose its speed seeing car 0 at x0+v0; car 0 now stops one
-       cell short, so car N-1 must too if it was right behind */
+    /* car N-1 chose its speed seeing car 0 at x0+v0; car 0 now stops dv
+       cells short, so car N-1 must stop short of it if it was right behind */
     int32_t ahead = r->x[0] + r->v[0];
     if (ahead >= r->L)
       ahead -= r->L;

@@ -39,6 +39,11 @@ void jam_update_right(jam_ring *r, jam_rng *rng);
    JAM_OK, or JAM_ENONE when no car was fast enough (a plain step). */
 int jam_update_right_disturbed(jam_ring *r, jam_rng *rng, int32_t *car);
 
+/* jam_update_right_disturbed_by: the same with a car with v >= vmin losing
+   dv (1 <= dv <= vmin); jam_update_right_disturbed is dv = vmin = 1. */
+int jam_update_right_disturbed_by(jam_ring *r, jam_rng *rng, int32_t dv, int32_t vmin,
+                                  int32_t *car);
+
 /* jam_update_left: left circular, car 0 against car 1 unmoved, then cars
    N-1, ..., 1, each seeing the car ahead already moved. */
 void jam_update_left(jam_ring *r, jam_rng *rng);

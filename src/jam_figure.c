@@ -65,7 +65,19 @@ static const struct jam_figure figures[] = {
      {{[D] = "transient --update left --vmax inf " SIZES " " DENS_ALL " --samples 500 --seed 4"
              " -o @fig04.dat",
        [S] = "transient --update left --vmax inf " SMOKE_SIZES " " SMOKE_DENS_ALL
-             " --samples 20 --seed 4 -o @fig04.dat"}}},
+             " --samples 20 --seed 4 -o @fig04.dat"},
+      /* "a reduction by only one would have had no consequences at all":
+         the disturbance by 1 after the motion beside the rule's own by 2 */
+      {[D] = "transient --update left --vmax inf --length 100,400,1600 --density 0.1:0.9:0.2"
+             " --samples 500 --seed 4 --damage-dv 1 --damage-when after --damage-stats"
+             " -o @fig04_dv1.dat",
+       [S] = "transient --update left --vmax inf --length 100,200 --density 0.1,0.5"
+             " --samples 20 --seed 4 --damage-dv 1 --damage-when after --damage-stats"
+             " -o @fig04_dv1.dat"},
+      {[D] = "transient --update left --vmax inf --length 100,400,1600 --density 0.1:0.9:0.2"
+             " --samples 500 --seed 4 --damage-stats -o @fig04_dv2.dat",
+       [S] = "transient --update left --vmax inf --length 100,200 --density 0.1,0.5"
+             " --samples 20 --seed 4 --damage-stats -o @fig04_dv2.dat"}}},
     {"fig05", "Fig. 5",
      "Parallel update, vmax = 5, rho = 0.1 below rho_c: gaps, every car at vmax.",
      {{[D] = "spacetime --update parallel --length 70 --density 0.1 --vmax 5 --until-steady"
@@ -75,7 +87,13 @@ static const struct jam_figure figures[] = {
      {{[D] = "transient --update parallel --vmax 5 " SIZES " " DENS_RHOC " --samples 2000 --seed 6"
              " -o @fig06.dat",
        [S] = "transient --update parallel --vmax 5 " SMOKE_SIZES " " SMOKE_DENS_RHOC
-             " --samples 20 --seed 6 -o @fig06.dat"}}},
+             " --samples 20 --seed 6 -o @fig06.dat"},
+      /* below rho_c: tau_d against L, with the follower chains behind the
+         disturbed car that carry the slow-down (tau_d = chain + 1) */
+      {[D] = "transient --update parallel --vmax 5 --length 100,200,400,800,1600,3200,6400,25600"
+             " --density 0.05,0.1,0.15 --samples 4000 --seed 6 --damage-stats -o @fig06_L.dat",
+       [S] = "transient --update parallel --vmax 5 --length 100,400,1600 --density 0.05,0.1"
+             " --samples 50 --seed 6 --damage-stats -o @fig06_L.dat"}}},
     {"fss", "Finite-size scaling",
      "tau_t and tau_d at rho_c = 1/6 against L, with the fitted exponents (paper: both grow "
      "like L).",

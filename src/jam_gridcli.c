@@ -42,6 +42,9 @@ void jam_gridcli_usage(int default_samples, const char *default_lengths,
       default_lengths, default_densities, default_samples);
 }
 
+/* --damage-when, in the order of enum jam_rule_damage */
+static const char *const damage_when_names[] = {"rule", "before", "after", NULL};
+
 int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli_opts *o,
                       const char *default_lengths, const char *default_densities,
                       int64_t default_samples, void (*cmd_usage)(void)) {
@@ -60,6 +63,12 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
       {.name = "max-steps", .type = JAM_OPT_INT, .field = offsetof(G, base.max_steps), .lo = 1,
        .hi = (double)(INT64_C(1) << 40)},
       JAM_OPT_INIT_SPEED(G, base.vinit),
+      {.name = "damage-dv", .type = JAM_OPT_INT, .field = offsetof(G, damage_dv), .lo = 1,
+       .hi = 1000000000, .seen = JAM_OPT_SEEN(G, have_damage_opt)},
+      {.name = "damage-when", .type = JAM_OPT_CHOICE, .field = offsetof(G, damage_when),
+       .choices = damage_when_names, .seen = JAM_OPT_SEEN(G, have_damage_opt)},
+      {.name = "damage-stats", .type = JAM_OPT_FLAG, .field = offsetof(G, damage_stats),
+       .seen = JAM_OPT_SEEN(G, have_damage_opt)},
       JAM_OPT_THREADS_OPT(G, threads),
       JAM_OPT_OUTPUT(G, output),
       JAM_OPT_END};
@@ -99,6 +108,21 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
         return JAM_EXIT_USAGE;
       }
     }
+  o->base.damage_when = (enum jam_rule_damage)o->damage_when;
+  o->base.damage_dv = (int32_t)o->damage_dv;
+  o->base.damage_stats = o->damage_stats;
+  if (o->damage_when || o->damage_dv) { /* a disturbance the rule can take */
+    jam_rule r;
+    if (jam_rule_with_damage(o->base.rule, o->base.damage_when, o->base.damage_dv, &r) != JAM_OK) {
+      jam_cli_error(cmd, "--damage-when %s%s: not defined for the %s rule (%s)",
+                    damage_when_names[o->damage_when],
+                    o->damage_dv ? " with --damage-dv" : "", o->base.rule->name,
+                    o->base.rule->speeds || o->damage_when != JAM_RULE_DAMAGE_BEFORE_MOVE
+                        ? "no such perturbation"
+                        : "its sweep has no speed phase before the motion");
+      return JAM_EXIT_USAGE;
+    }
+  }
   if ((double)o->samples * (o->nlengths * (double)(cars ? o->ncars : o->ndensities)) > 1e9) {
     jam_cli_error(cmd, "--samples: %lld samples on %d grid points is more than 10^9 runs",
                   (long long)o->samples, o->nlengths * (cars ? o->ncars : o->ndensities));
@@ -154,9 +178,9 @@ int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damag
   int status = jam_ensemble_run_stoppable((int64_t)np * o->samples, o->threads, grid_task, &ctx,
                                           res, sizeof *res, show, &prog, stop);
   jam_progress_finish(&prog);
-  if (status == JAM_OK)
-    for (k = 0; k < np; k++)
-      jam_measure_summarize(&specs[k], res + (size_t)k * (size_t)o->samples, o->samples, &sum[k]);
+  for (k = 0; status == JAM_OK && k < np; k++)
+    status = jam_measure_summarize(&specs[k], res + (size_t)k * (size_t)o->samples, o->samples,
+                                   &sum[k]);
   free(specs);
   free(res);
   if (status == JAM_ECANCELED) {
@@ -187,6 +211,16 @@ static void write_header(const struct jam_gridcli_opts *o, const char *cmdline, 
   jam_dat_param(*d, "max_steps", "%lld", (long long)b->max_steps);
   jam_dat_printf(*d, "# streams: sample i of grid point (L, N) draws from stream "
                      "mix(L << 32 | N) + i of the seed\n");
+  if (o->have_damage_opt) { /* only then: the other tables keep their bytes */
+    jam_rule r;
+    if (jam_rule_with_damage(b->rule, b->damage_when, b->damage_dv, &r) == JAM_OK) {
+      jam_dat_param(*d, "damage_when", "%s",
+                    r.damage == JAM_RULE_DAMAGE_AFTER_MOVE ? "after" : "before");
+      jam_dat_param(*d, "damage_dv", "%d", r.damage_dv);
+      jam_dat_param(*d, "damage_vmin", "%d", r.damage_vmin);
+    }
+    jam_dat_param(*d, "damage_stats", "%d", b->damage_stats);
+  }
 }
 
 int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default_lengths,
@@ -198,6 +232,12 @@ int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default
   if (code >= 0) {
     jam_gridcli_free(&o);
     return code;
+  }
+  if (!damage && o.have_damage_opt) {
+    jam_cli_error(cmd, "--damage-dv, --damage-when and --damage-stats are options of a "
+                       "damage run ('jamlab transient')");
+    jam_gridcli_free(&o);
+    return JAM_EXIT_USAGE;
   }
   char *cmdline = jam_cli_cmdline(argc, argv);
   jam_measure_summary *sum = NULL;

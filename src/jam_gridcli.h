@@ -17,6 +17,12 @@ struct jam_gridcli_opts {
   int threads; /* 0: OpenMP's default */
   const char *output;
   const char *arg_lengths, *arg_densities, *arg_cars; /* the lists as given, or NULL */
+  /* the disturbance options of a damage command (transient): copied into
+     base (damage_dv, damage_when, damage_stats) */
+  int64_t damage_dv;
+  int damage_when; /* enum jam_rule_damage; 0: the rule's own */
+  int damage_stats;
+  int have_damage_opt; /* one of them was given */
 };
 
 /* jam_gridcli_usage: print the option lines common to the grid commands,

@@ -288,6 +288,89 @@ START_TEST(damage_paths) {
 }
 END_TEST
 
+START_TEST(left_damage_by_one) {
+  /* Left circular, vmax = inf, L = 10, N = 3: one cluster at speed L - N =
+     7, car 1 at its back (cell 0), car 2 in cell 1, car 0 in front (cell 2,
+     gap 7 to car 1). A step: car 0 sees car 1 unmoved, gap 7, v = 7, to
+     cell 9; car 2 sees car 0 at 9, gap 7, to 8; car 1 sees car 2 at 8, gap
+     7, to 7: the same cluster 7 cells on (steady). A disturbance after the
+     motion by 1 leaves the car at v = 6, and the next step gives it
+     min(6 + 1, 7) = 7 again: the configuration one step later is the
+     undisturbed one, cell for cell ("a reduction by only one would have had
+     no consequences at all"). By 2 (the rule's own) it takes min(5 + 1, 7) =
+     6 and moves 6 cells: one cell short of the undisturbed run. */
+  jam_rule by1, by2;
+  ck_assert_int_eq(jam_rule_with_damage(&jam_rule_left, JAM_RULE_DAMAGE_AFTER_MOVE, 1, &by1),
+                   JAM_OK);
+  ck_assert_int_eq(by1.damage_dv, 1);
+  ck_assert_int_eq(by1.damage_vmin, 1);
+  ck_assert_int_eq(jam_rule_with_damage(&jam_rule_left, JAM_RULE_DAMAGE_NONE, 0, &by2), JAM_OK);
+  ck_assert_int_eq(by2.damage_dv, 2);
+  ck_assert_int_eq(by2.damage, JAM_RULE_DAMAGE_AFTER_MOVE);
+  for (int k = 0; k < 2; k++) {
+    for (uint64_t seed = 1; seed <= 6; seed++) { /* different cars drawn */
+      jam_ring *r, *u;
+      jam_rng rng;
+      jam_rng_init(&rng, seed, 0);
+      ck_assert_int_eq(jam_ring_alloc(&r, 10, 3, JAM_RING_VMAX_INF), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&u, 10, 3, JAM_RING_VMAX_INF), JAM_OK);
+      ck_assert_int_eq(jam_ring_set(r, (int32_t[]){2, 0, 1}, (int32_t[]){7, 7, 7}), JAM_OK);
+      jam_ring_copy(u, r);
+      int32_t car = -1;
+      ck_assert_int_eq(jam_rule_step_disturbed(k ? &by2 : &by1, r, &rng, &car), JAM_OK);
+      jam_rule_step(&jam_rule_left, u, NULL);
+      ck_assert_int_eq(r->x[car], u->x[car]); /* it moved 7 in the disturbed step */
+      ck_assert_int_eq(r->v[car], k ? 5 : 6);
+      int32_t from = r->x[car];
+      jam_rule_step(&jam_rule_left, r, NULL);
+      jam_rule_step(&jam_rule_left, u, NULL);
+      int same = 1;
+      for (int32_t i = 0; i < 3; i++)
+        same &= r->x[i] == u->x[i] && r->v[i] == u->v[i];
+      ck_assert_int_eq(same, !k);
+      ck_assert_int_eq((r->x[car] - from + 10) % 10, k ? 6 : 7);
+      jam_ring_free(r);
+      jam_ring_free(u);
+    }
+  }
+  /* other timings: left has no speed phase before its motion; parallel
+     and right after the motion drop right's own before-move step */
+  jam_rule o;
+  ck_assert_int_eq(jam_rule_with_damage(&jam_rule_left, JAM_RULE_DAMAGE_BEFORE_MOVE, 0, &o),
+                   JAM_ERULE);
+  ck_assert_int_eq(jam_rule_with_damage(&jam_rule_right, JAM_RULE_DAMAGE_AFTER_MOVE, 2, &o),
+                   JAM_OK);
+  ck_assert_ptr_null(o.step_disturbed);
+  ck_assert_int_eq(jam_rule_with_damage(&jam_rule_right, JAM_RULE_DAMAGE_BEFORE_MOVE, 2, &o),
+                   JAM_OK);
+  ck_assert_ptr_nonnull(o.step_disturbed);
+  ck_assert_int_eq(jam_rule_with_damage(&jam_rule_parallel, JAM_RULE_DAMAGE_NONE, -1, &o),
+                   JAM_EINVAL);
+}
+END_TEST
+
+START_TEST(right_damage_by_two) {
+  /* Right circular, vmax = 5, L = 12, cars at 0, 6 with v = 5 (gaps 5):
+     every car keeps v = 5. Its own before-move step with dv = 2 (vmin 2):
+     the drawn car moves 3, the other 5 (car 1 sees car 0 moved: 0 + 3 or
+     0 + 5 = 5, gap to cell 3 + 12 - 6 - 1 = 8 or 10, so it is not held). */
+  jam_rule by2;
+  ck_assert_int_eq(jam_rule_with_damage(&jam_rule_right, JAM_RULE_DAMAGE_NONE, 2, &by2), JAM_OK);
+  jam_ring *r;
+  jam_rng rng;
+  jam_rng_init(&rng, 2, 0);
+  ck_assert_int_eq(jam_ring_alloc(&r, 12, 2, 5), JAM_OK);
+  ck_assert_int_eq(jam_ring_set(r, (int32_t[]){0, 6}, (int32_t[]){5, 5}), JAM_OK);
+  int32_t car = -1;
+  ck_assert_int_eq(jam_rule_step_disturbed(&by2, r, &rng, &car), JAM_OK);
+  ck_assert_int_eq(r->v[car], 3);
+  ck_assert_int_eq(r->v[1 - car], 5);
+  ck_assert_int_eq(r->x[car], (6 * car + 3) % 12);
+  ck_assert_int_eq(r->x[1 - car], (6 * (1 - car) + 5) % 12);
+  jam_ring_free(r);
+}
+END_TEST
+
 START_TEST(rule_check) {
   static const jam_rule no_step = {.name = "x"};
   static const jam_rule no_name = {.step = par_step};
@@ -327,6 +410,8 @@ static Suite *make_rule_suite(void) {
   tcase_add_test(tc, overtaking_rule_refused);
   tcase_add_test(tc, damage_paths);
   tcase_add_test(tc, rule_check);
+  tcase_add_test(tc, left_damage_by_one);
+  tcase_add_test(tc, right_damage_by_two);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -20,6 +20,27 @@ expect_status 2 "no command" --
 expect_status 2 "unknown command" -- frobnicate
 [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "unknown command: not one line on stderr"
 grep -q "frobnicate" "$tmp/err" || fail "unknown command not named"
+# transient's disturbance options: left circular, vmax = inf, L = 10, N = 3
+# (one cluster at speed 7; check_rule works it by hand): lowered by 1 after
+# the motion, the next configuration is the undisturbed one (recovered = 1)
+# and tau_d = 1; by the rule's own 2 nothing recovers at once and tau_d <= 3.
+col() { awk -v c="$1" '/^# columns:/ { for (i = 3; i <= NF; i++) if ($i == c) k = i - 2 }
+                       !/^#/ { print $k }' "$tmp/out"; }
+expect_status 0 "transient --damage-dv 1" -- transient --update left -L 10 -N 3 -n 20 \
+  --damage-dv 1 --damage-when after --damage-stats
+[ "$(col recovered)" = 1 ] || fail "left, dv 1 after: recovered $(col recovered), want 1"
+[ "$(col same_state)" = 1 ] || fail "left, dv 1 after: same_state $(col same_state), want 1"
+[ "$(col tau_d)" = 1 ] || fail "left, dv 1 after: tau_d $(col tau_d), want 1"
+[ "$(col disturbed)" = 20 ] || fail "left, dv 1 after: $(col disturbed) disturbed, want 20"
+grep -q '^# param damage_dv = 1$' "$tmp/out" || fail "no damage_dv param line"
+expect_status 0 "transient --damage-stats" -- transient --update left -L 10 -N 3 -n 20 \
+  --damage-stats
+[ "$(col recovered)" = 0 ] || fail "left, own damage: recovered $(col recovered), want 0"
+[ "$(col tau_d_max)" = 3 ] || fail "left, own damage: tau_d_max $(col tau_d_max), want 3"
+expect_status 0 "transient without damage options" -- transient -L 10 -N 3 -n 2
+grep -q 'recovered\|damage_dv' "$tmp/out" && fail "damage columns without --damage-stats"
+expect_status 2 "left before" -- transient --update left --damage-when before
+expect_status 2 "flow --damage-dv" -- flow --damage-dv 2
 # a write error on standard output is a run-time failure
 if [ -w /dev/full ]; then
   checks=$((checks + 1))
