@@ -2,6 +2,7 @@
 /* SPDX-License-Identifier: MIT */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "jam_openrun.h"
 #include "jam_stats.h"
@@ -46,12 +47,19 @@ static void track_free(struct track *k) {
 jam_status jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun_observer observer,
                     void *arg, int keep_headways, jam_openrun_result *res) {
   jam_open *o;
-  *res = (jam_openrun_result){.wave_speed = NAN, .gap_speed = NAN};
+  *res = (jam_openrun_result){.wave_speed = NAN, .gap_speed = NAN, .jump_first = -1,
+                              .max_rise_first = -1, .max_rise_from = -1};
   int st = jam_open_alloc(&o, sp->L, sp->vmax, sp->inject, sp->forced);
   if (st != JAM_OK)
     return st;
   int64_t *hist = calloc((size_t)sp->L + 2, sizeof *hist);
-  if (!hist) {
+  /* the road before each step: cells and speeds, for the jumps from rest */
+  int32_t *px = malloc(((size_t)sp->L + 2) * sizeof *px);
+  int32_t *pv = malloc(((size_t)sp->L + 2) * sizeof *pv);
+  if (!hist || !px || !pv) {
+    free(hist);
+    free(px);
+    free(pv);
     jam_open_free(o);
     return JAM_ENOMEM;
   }
@@ -65,7 +73,11 @@ jam_status jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun
         o->v[o->n++] = 0;
       }
   }
-  *res = (jam_openrun_result){.initial = o->n, .wave_speed = NAN, .gap_speed = NAN};
+  *res = (jam_openrun_result){.initial = o->n, .wave_speed = NAN, .gap_speed = NAN,
+                              .jump_first = -1, .max_rise_first = -1, .max_rise_from = -1};
+  int64_t jumps = 0, jumps_leftmost = 0, jump_first = -1, jumps_line2 = 0;
+  int32_t max_rise = 0, max_rise_from = -1;
+  int64_t max_rise_first = -1;
   int64_t exits = 0, passes = 0, measured = 0;
   double occupancy = 0;
   jam_stats_moments head = JAM_STATS_MOMENTS_ZERO;
@@ -76,9 +88,38 @@ jam_status jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun
       st = JAM_ECANCELED;
       break;
     }
+    const int32_t pn = o->n;
+    memcpy(px, o->x, (size_t)pn * sizeof *px);
+    memcpy(pv, o->v, (size_t)pn * sizeof *pv);
     int32_t e = jam_open_step(o, t == sp->disturb_at ? sp->point : -1);
     if (observer)
       st = observer(arg, o);
+    /* the same car before and in the step: the one at its cell (a car
+       injected before the step, or waiting outside, has none) */
+    for (int32_t i = 0, j = 0, first = 1; i < o->n_old; i++) {
+      if (o->x_old[i] < 0)
+        continue;
+      while (j < pn && px[j] < o->x_old[i])
+        j++;
+      if (j < pn && px[j] == o->x_old[i]) {
+        int32_t rise = o->v_old[i] - pv[j];
+        if (rise > max_rise || max_rise_first < 0) {
+          max_rise = rise > max_rise ? rise : max_rise;
+          if (rise == max_rise) {
+            max_rise_first = o->t;
+            max_rise_from = pv[j];
+          }
+        }
+        if (pv[j] == 0 && o->v_old[i] == sp->vmax) {
+          jumps++;
+          jumps_leftmost += first;
+          jumps_line2 += o->t == 2;
+          if (jump_first < 0)
+            jump_first = o->t;
+        }
+      }
+      first = 0;
+    }
     if (t >= sp->measure_from) {
       measured++;
       exits += e;
@@ -134,6 +175,13 @@ jam_status jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun
       res->wave_speed = track_speed(&wave);
       res->gap_speed = track_speed(&gap);
     }
+    res->jumps = jumps;
+    res->jumps_leftmost = jumps_leftmost;
+    res->jump_first = jump_first;
+    res->jumps_line2 = jumps_line2;
+    res->max_rise = max_rise;
+    res->max_rise_first = max_rise_first;
+    res->max_rise_from = max_rise_from;
     res->entered = o->entered;
     res->exited = o->exited;
     res->on_road = o->n;
@@ -143,6 +191,8 @@ jam_status jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun
     hist = NULL;
   }
   free(hist);
+  free(px);
+  free(pv);
   track_free(&wave);
   track_free(&gap);
   jam_open_free(o);

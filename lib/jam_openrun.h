@@ -53,6 +53,18 @@ typedef struct jam_openrun_result {
   int64_t *headway_counts; /* headway_counts[d]: cars that passed `point` at
                               distance d from the car ahead, d = 0..L; NULL
                               unless asked for (then owned by the caller) */
+  /* Jumps from rest (paper, caption of Fig. 9: "a particle instantly can
+     accelerate from zero to, e.g., the maximum speed five"), over all steps:
+     a car on the road that moved 0 cells in step t-1 (or stood at the start,
+     for t = 1) and takes v = vmax in step t, i.e. its speed goes from 0 on
+     line t-1 of the diagram to vmax on line t. */
+  int64_t jumps;          /* such car-steps */
+  int64_t jumps_leftmost; /* of them, by the leftmost car on the road */
+  int64_t jump_first;     /* the first step t with one, or -1 */
+  int64_t jumps_line2;    /* in step 2: from the first line to the second */
+  int32_t max_rise;       /* the largest one-step rise of a road car's speed */
+  int64_t max_rise_first; /* the first step with a rise of max_rise, or -1 */
+  int32_t max_rise_from;  /* the speed that car rose from then (-1: none) */
 } jam_openrun_result;
 
 /* Per-step observer: called after every step with the road (x_old, v_old

@@ -2,6 +2,7 @@
 /* SPDX-License-Identifier: MIT */
 #include <config.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -252,16 +253,29 @@ static void result_row(jam_dat *d, const jam_openrun_result *r) {
   jam_dat_printf(d, " %d %d %d", r->headway_mode, r->headway_min, r->headway_max);
   jam_gridcli_num(d, r->wave_speed);
   jam_gridcli_num(d, r->gap_speed);
-  jam_dat_printf(d, " %lld %lld %lld %lld\n", (long long)r->initial, (long long)r->entered,
+  jam_dat_printf(d, " %lld %lld %lld %lld", (long long)r->initial, (long long)r->entered,
                  (long long)r->exited, (long long)r->on_road);
+  jam_dat_printf(d, " %lld %lld", (long long)r->jumps, (long long)r->jumps_leftmost);
+  jam_gridcli_num(d, r->jump_first >= 0 ? (double)r->jump_first : NAN);
+  jam_dat_printf(d, " %lld %d", (long long)r->jumps_line2, r->max_rise);
+  jam_gridcli_num(d, r->max_rise_first >= 0 ? (double)r->max_rise_first : NAN);
+  jam_dat_printf(d, " %d\n", r->max_rise_from);
 }
 
 #define RESULT_COLUMNS "exit_flow point_flow bulk_density headway_mean headway_mode headway_min " \
-                       "headway_max wave_speed gap_speed initial entered exited on_road"
+                       "headway_max wave_speed gap_speed initial entered exited on_road "       \
+                       "jumps jumps_leftmost jump_first jumps_line2 max_rise max_rise_first max_rise_from"
 
 /* The body of a table file: the measurements, or the headway distribution. */
 static void result_table(jam_dat *t, const struct opts *o, const jam_openrun_result *r) {
-  (void)o;
+  jam_dat_printf(t, "# jumps: car-steps in which a car on the road that moved 0 cells in the "
+                    "step before (or stood at the start) takes v = vmax = %d, its speed going "
+                    "from 0 on line t-1 of the diagram to vmax on line t (all steps); "
+                    "jumps_leftmost: of them by the leftmost car on the road; jump_first: the "
+                    "first such step t (nan: none); jumps_line2: those in step 2, from the "
+                    "first line to the second; max_rise: the largest one-step rise of a road "
+                    "car's speed, first in step max_rise_first (nan: no car), from speed "
+                    "max_rise_from\n", o->spec.vmax);
   jam_dat_columns(t, RESULT_COLUMNS);
   result_row(t, r);
 }

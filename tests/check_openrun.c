@@ -111,6 +111,48 @@ START_TEST(headways_kept_when_asked) {
 END_TEST
 
 /* The variant table of a small road: 120 cells, 600 steps, 4 samples. */
+START_TEST(jumps_from_rest) {
+  /* One car at rest in cell 0 of a road of 20 cells, vmax = 5, nothing
+     enters. Forced (leftmost): it sees free road and takes min(vmax, gap) =
+     5 in step 1 at once: one jump from rest, by the leftmost car, in step
+     1, a rise of 5 from 0. Not forced: 1, 2, 3, 4, 5: no jump, rises of 1
+     (the first in step 1, from 0). */
+  for (int forced = 0; forced < 2; forced++) {
+    jam_openrun_spec s = {.L = 20, .vmax = 5, .inject = JAM_OPEN_INJECT_NONE,
+                          .forced = forced ? JAM_OPEN_FORCED_LEFTMOST : JAM_OPEN_FORCED_NONE,
+                          .init = JAM_OPENRUN_JAM, .jam = 1, .steps = 3, .measure_from = 0,
+                          .point = 10, .disturb_at = -1};
+    jam_rng g;
+    jam_rng_init(&g, 1, 0);
+    jam_openrun_result r;
+    ck_assert_int_eq(jam_openrun_run(&s, &g, NULL, NULL, 0, &r), JAM_OK);
+    ck_assert_int_eq(r.jumps, forced);
+    ck_assert_int_eq(r.jumps_leftmost, forced);
+    ck_assert_int_eq(r.jump_first, forced ? 1 : -1);
+    ck_assert_int_eq(r.jumps_line2, 0);
+    ck_assert_int_eq(r.max_rise, forced ? 5 : 1);
+    ck_assert_int_eq(r.max_rise_first, 1);
+    ck_assert_int_eq(r.max_rise_from, 0);
+  }
+  /* vmax = 1, a jam of 2 cars in cells 0, 1: step 1 the front car takes 1
+     (from rest at the start: a jump to vmax, not by the leftmost car), the
+     back car 0 (gap 0); step 2 the back car, now with gap 1, takes 1: a jump
+     from the first line to the second, by the leftmost car. */
+  jam_openrun_spec s = {.L = 10, .vmax = 1, .inject = JAM_OPEN_INJECT_NONE,
+                        .forced = JAM_OPEN_FORCED_NONE, .init = JAM_OPENRUN_JAM, .jam = 2,
+                        .steps = 4, .measure_from = 0, .point = 5, .disturb_at = -1};
+  jam_rng g;
+  jam_rng_init(&g, 1, 0);
+  jam_openrun_result r;
+  ck_assert_int_eq(jam_openrun_run(&s, &g, NULL, NULL, 0, &r), JAM_OK);
+  ck_assert_int_eq(r.jumps, 2);
+  ck_assert_int_eq(r.jumps_leftmost, 1);
+  ck_assert_int_eq(r.jump_first, 1);
+  ck_assert_int_eq(r.jumps_line2, 1);
+  ck_assert_int_eq(r.max_rise, 1);
+}
+END_TEST
+
 static jam_openrun_spec variant_base(void) {
   return (jam_openrun_spec){.L = 120,
                             .vmax = 5,
@@ -253,6 +295,7 @@ static Suite *make_openrun_suite(void) {
   tcase_add_test(tc, jam_outflow_is_critical);
   tcase_add_test(tc, boundary_rules_measured);
   tcase_add_test(tc, headways_kept_when_asked);
+  tcase_add_test(tc, jumps_from_rest);
   tcase_add_test(tc, variants_same_for_any_thread_count);
   tcase_add_test(tc, variants_find_the_critical_pair);
   tcase_add_test(tc, variants_use_the_documented_streams);

@@ -50,6 +50,23 @@ expect_status 0 "variants to standard output" -- open --variants --length 60 --s
   --samples 1 -o -
 grep -q '^# columns: inject forced samples ' "$tmp/out" || fail "open --variants -o -: no table"
 
+# Fig. 9's caption: "a particle instantly can accelerate from zero to the
+# maximum speed five (see from the first to the second line)". In the
+# figure's run no car does: the largest one-step rise is 4, from 1 to 5, in
+# step 114 (a car that entered at speed 1 and, now the leftmost, is forced
+# to min(vmax, gap) = 5). One car alone at rest with free road does it.
+expect_status 0 "fig 9 jumps" -- open --inject outside --forced leftmost --init jam \
+  --length 100 --steps 260 --point 60 --measure-from 130 --disturb 180 --text /dev/null -o f9.dat
+got=$(awk '/^# columns:/ { for (i = 3; i <= NF; i++) c[$i] = i - 2 } !/^#/ {
+  print $c["jumps"], $c["jumps_line2"], $c["jump_first"], $c["max_rise"], $c["max_rise_first"],
+        $c["max_rise_from"] }' f9.dat)
+[ "$got" = "0 0 nan 4 114 1" ] || fail "fig 9: jumps jumps_line2 jump_first max_rise ... = $got"
+expect_status 0 "a jump from rest" -- open --inject none --forced leftmost --jam 1 --length 20 \
+  --steps 3 --text /dev/null -o j.dat
+got=$(awk '/^# columns:/ { for (i = 3; i <= NF; i++) c[$i] = i - 2 } !/^#/ {
+  print $c["jumps"], $c["jumps_leftmost"], $c["jump_first"], $c["max_rise"] }' j.dat)
+[ "$got" = "1 1 1 5" ] || fail "one car at rest, forced: jumps jumps_leftmost jump_first max_rise = $got"
+
 # a stop (SIGINT) in a long single run leaves none of its files and exits 130
 expect_stop "a single run" long 0 -- open --length 100000 --steps 100000000 --text /dev/null \
   -o long.dat --headways long_h.dat
