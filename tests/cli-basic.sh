@@ -39,6 +39,13 @@ expect_status 0 "transient --damage-stats" -- transient --update left -L 10 -N 3
 [ "$(col tau_d_max)" = 3 ] || fail "left, own damage: tau_d_max $(col tau_d_max), want 3"
 expect_status 0 "transient without damage options" -- transient -L 10 -N 3 -n 2
 grep -q 'recovered\|damage_dv' "$tmp/out" && fail "damage columns without --damage-stats"
+# Parallel, vmax = 5, below rho_c: the slow-down of the disturbed car goes
+# back through the tight followers (gap = speed = 5) one car per step, so
+# tau_d = chain + 1 in every sample (chain_match = 1) and the means differ by 1.
+expect_status 0 "transient chains" -- transient --vmax 5 -L 400 -r 0.1 -n 200 --damage-stats
+[ "$(col chain_match)" = 1 ] || fail "parallel vmax 5: chain_match $(col chain_match), want 1"
+[ "$(awk -v a="$(col tau_d)" -v b="$(col chain)" 'BEGIN { print (a - b > 0.999999 && a - b < 1.000001) }')" = 1 ] ||
+  fail "parallel vmax 5: tau_d $(col tau_d) is not chain $(col chain) + 1"
 expect_status 2 "left before" -- transient --update left --damage-when before
 expect_status 2 "flow --damage-dv" -- flow --damage-dv 2
 # a write error on standard output is a run-time failure
