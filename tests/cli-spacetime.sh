@@ -64,8 +64,12 @@ bad=$(awk -v L=70 '!/^#/ { x[$1, $2] = $3; v[$1, $2] = $4; if ($1 > T) T = $1; i
   END { n = 0; for (t = 1; t < T; t++) for (c = 0; c <= C; c++)
           if ((x[t + 1, c] - x[t, c] + L) % L != v[t, c]) n++; print n }' l.dat)
 [ "$bad" = 0 ] || fail "left disturbed: $bad .dat rows whose v is not the cells moved"
-# its diagram line of step 54 shows car 2 at 49 ('*'), not 47
-awk '!/^#/ { k++; if (k == 54) print }' out | grep -q '\*' || fail "left: line 54 lost the fast car"
+# vmax = 5: the diagram line of the disturbed step (the one above its '#'
+# line) shows every car at 5, the speed it moved with, not the 3 it carries on
+expect_status 0 "left vmax 5 disturbed" -- spacetime --update left --vmax 5 --density 0.3 \
+  --disturb --seed 1
+awk '/^# disturbance: car/ { print prev; exit } !/^#/ { prev = $0 }' out | grep -qE '^[.5]+$' ||
+  fail "left vmax 5: the disturbed step's line does not show the speeds moved with"
 # A run that ends in a cycle (right circular) is not disturbed, and says so.
 expect_status 0 "right cycle --disturb" -- spacetime --update right --density 0.3 --disturb \
   --dat r.dat
