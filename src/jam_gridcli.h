@@ -19,6 +19,12 @@ struct jam_gridcli_opts {
   const char *arg_lengths, *arg_densities, *arg_cars; /* the lists as given, or NULL */
   int skip_empty; /* --skip-empty: leave out the grid points with no car */
   int nskipped;   /* the grid points left out */
+  /* the disturbance options of a damage command (transient): copied into
+     base (damage_dv, damage_when, damage_stats) */
+  int64_t damage_dv;
+  int damage_when; /* enum jam_rule_damage; 0: the rule's own */
+  int damage_stats;
+  int have_damage_opt; /* one of them was given */
 };
 
 /* jam_gridcli_usage: print the option lines common to the grid commands,
