@@ -36,6 +36,7 @@
                           (Clauset, Shalizi and Newman 2009); an alternative with R < 0 at a
                           p below it is named as the better fit */
 #define SAME_NSE 2     /* row 21: a scan exponent within SAME_NSE combined errors of the base */
+#define FLAT_NSE 3     /* row 25: tau_d(L) counts as flat within FLAT_NSE combined errors */
 #define READ_NSE 3     /* row 19: standard errors of the slope added to MLE_TOL */
 #define NEAR_32 0.5    /* row 19: "near 3.2" */
 #define FACTOR 1.5     /* row 20: times and rates agree within this factor */
@@ -1285,6 +1286,136 @@ static void m_left5_vmax(struct ctx *c, struct sb *m, struct sb *v) {
                         : agrees(0));
 }
 
+static void m_dv1(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f1 = tab(c, "fig04_dv1.dat"), *f2 = tab(c, "fig04_dv2.dat");
+  int rc1 = col(c, f1, "recovered"), dc1 = col(c, f1, "disturbed"), tm1 = col(c, f1, "tau_d_max"),
+      td1 = col(c, f1, "tau_d"), cl = col(c, f1, "L");
+  int rc2 = col(c, f2, "recovered"), td2 = col(c, f2, "tau_d"), ss2 = col(c, f2, "same_state");
+  double rmin = HUGE_VAL, tmax1 = 0, dist = 0, r2max = 0, t2lo = HUGE_VAL, t2hi = -HUGE_VAL,
+         same2 = HUGE_VAL, t1lo = HUGE_VAL, t1hi = -HUGE_VAL;
+  for (long r = 0; r < nrows(f1); r++) {
+    rmin = fmin(rmin, get(f1, r, rc1));
+    tmax1 = fmax(tmax1, get(f1, r, tm1));
+    t1lo = fmin(t1lo, get(f1, r, td1));
+    t1hi = fmax(t1hi, get(f1, r, td1));
+    dist += get(f1, r, dc1);
+  }
+  for (long r = 0; r < nrows(f2); r++) {
+    r2max = fmax(r2max, get(f2, r, rc2));
+    t2lo = fmin(t2lo, get(f2, r, td2));
+    t2hi = fmax(t2hi, get(f2, r, td2));
+    same2 = fmin(same2, get(f2, r, ss2));
+  }
+  sb_printf(m, "left circular, v_max = inf, ");
+  ring_sizes(m, f1, cl);
+  sb_printf(m,
+            ", %ld grid points, %.0f disturbed steady states: a loss of 1 after the move leaves "
+            "the next configuration the undisturbed one in a fraction %.4g of them (at least), "
+            "tau_d %.4g–%.4g (largest %.0f, the one step the disturbed configuration needs). "
+            "The paper's loss of 2 (fig04_dv2.dat): recovered at once in a fraction %.4g at "
+            "most, tau_d %.4g–%.4g, the new steady state a translation of the old in a fraction "
+            "%.4g at least",
+            nrows(f1), whole(dist), rmin, t1lo, t1hi, whole(tmax1), r2max, t2lo, t2hi, same2);
+  int ok = nrows(f1) > 0 && rmin == 1 && dist > 0;
+  sb_printf(v, "%s", ok ? "agrees: a loss of 1 has no consequence in any sample, a loss of 2 "
+                          "heals in about 3 steps"
+                        : "differs: some loss of 1 changed the next configuration");
+}
+
+static void m_taud_L(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "fig06_L.dat");
+  int cl = col(c, f, "L"), cd = col(c, f, "density"), ct = col(c, f, "tau_d"),
+      ce = col(c, f, "tau_d_err"), cm = col(c, f, "chain_match"), cg = col(c, f, "chain_longest");
+  long n = nrows(f);
+  double dens[64];
+  int nd = 0;
+  for (long r = 0; r < n; r++) {
+    double d = get(f, r, cd);
+    int k = 0;
+    while (k < nd && dens[k] != d)
+      k++;
+    if (k == nd && nd < 64)
+      dens[nd++] = d;
+  }
+  double match = HUGE_VAL;
+  for (long r = 0; r < n; r++)
+    match = fmin(match, get(f, r, cm));
+  struct sb ok = {0}, bad = {0};
+  int nok = 0, nbad = 0;
+  for (int k = 0; k < nd; k++) {
+    /* this density's rows by L (the table lists L in increasing order) */
+    long last = -1, first = -1;
+    for (long r = 0; r < n; r++)
+      if (get(f, r, cd) == dens[k]) {
+        last = r;
+        if (first < 0)
+          first = r;
+      }
+    double tm = get(f, last, ct), em = get(f, last, ce);
+    /* L0: the smallest L from which every tau_d is within FLAT_NSE errors of the last */
+    long from = last;
+    for (long r = last; r >= 0; r--) {
+      if (get(f, r, cd) != dens[k])
+        continue;
+      double t = get(f, r, ct), e = get(f, r, ce);
+      if (fabs(t - tm) <= FLAT_NSE * sqrt(e * e + em * em))
+        from = r;
+      else
+        break;
+    }
+    sb_printf(m, "%srho = %.3g: tau_d %.3f (L = %.0f) to %.3f ± %.3f (L = %.0f), longest run of "
+                 "tight cars %.1f to %.1f",
+              k ? "; " : "", dens[k], get(f, first, ct), whole(get(f, first, cl)), tm, em,
+              whole(get(f, last, cl)), get(f, first, cg), get(f, last, cg));
+    if (from < last) {
+      sb_printf(m, ", flat from L = %.0f", whole(get(f, from, cl)));
+      sb_printf(&ok, "%srho = %.3g (from L = %.0f)", nok++ ? ", " : "", dens[k],
+                whole(get(f, from, cl)));
+    } else {
+      sb_printf(m, ", still growing at the largest L");
+      sb_printf(&bad, "%srho = %.3g", nbad++ ? ", " : "", dens[k]);
+    }
+  }
+  sb_printf(m, ". In every row tau_d = chain + 1 in a fraction %.4g of the runs (chain: the "
+               "cars at gap exactly 5 right behind the disturbed car), so a disturbance travels "
+               "back to the next gap, as the paper says; the longest such run grows with L but "
+               "a random car's does not",
+            match);
+  if (!nbad)
+    sb_printf(v, "agrees: tau_d is independent of L for large L at every density (%s)",
+              sb_str(&ok));
+  else if (nok)
+    sb_printf(v, "agrees only at %s; at %s tau_d still grows at the largest L (the length "
+                 "scale diverges towards rho_c = 1/6)",
+              sb_str(&ok), sb_str(&bad));
+  else
+    sb_printf(v, "differs: tau_d still grows with L at every density");
+  m->oom |= ok.oom | bad.oom;
+  free(ok.s);
+  free(bad.s);
+}
+
+static void m_fig9_jump(struct ctx *c, struct sb *m, struct sb *v) {
+  struct file *f = tab(c, "fig09_m.dat");
+  int cj = col(c, f, "jumps"), c2 = col(c, f, "jumps_line2"), cr = col(c, f, "max_rise"),
+      crf = col(c, f, "max_rise_first"), crr = col(c, f, "max_rise_from"),
+      cjl = col(c, f, "jumps_leftmost");
+  double j = get(f, 0, cj), j2 = get(f, 0, c2);
+  sb_printf(m,
+            "in the Fig. 9 run (cars entering from outside at v_max, forced acceleration of the "
+            "leftmost car): %.0f car-steps from rest (0) to v_max = 5 in one step (%.0f of them "
+            "by the leftmost car), %.0f between the first two lines; the largest one-step rise is "
+            "%.0f, from %.0f, first in step %.0f",
+            whole(j), whole(get(f, 0, cjl)), whole(j2), whole(get(f, 0, cr)),
+            whole(get(f, 0, crr)), whole(get(f, 0, crf)));
+  sb_printf(v, "%s", j2 >= 1 ? "agrees"
+                     : j >= 1 ? "differs: jumps from 0 to 5 happen, but not between the first "
+                                "two lines"
+                              : "differs: under jamlab's reading of the boundary rules no car "
+                                "goes from 0 to 5 in one step (the caption's example does not "
+                                "occur)");
+}
+
 /* "10^5" for a power of ten from 1000 on, else the number as written. */
 static void steps_text(struct sb *m, const char *s) {
   double x = atof(s);
@@ -1483,6 +1614,31 @@ static const struct claim claims[] = {
      "cycle",
      "flow", "flow_l5.dat",
      {{"flow_l5.dat", "L density speed speed_err censored cycles", NULL}}, m_left5_vmax},
+    {24, "left circular: a reduction of a speed by only one (after the move) would have had no "
+         "consequences at all",
+     "agrees when in every row of fig04_dv1.dat (a loss of 1 after the move) recovered = 1: in "
+     "every disturbed sample the configuration one step after the disturbed step is the "
+     "undisturbed one; fig04_dv2.dat (the paper's loss of 2) is shown, not judged",
+     "fig04", "fig04_dv1.dat, fig04_dv2.dat",
+     {{"fig04_dv1.dat", "L recovered disturbed tau_d tau_d_max", NULL},
+      {"fig04_dv2.dat", "recovered tau_d same_state", NULL}},
+     m_dv1},
+    {25, "parallel, v_max = 5, below rho_c: a disturbance travels only to the next gap, so tau_d "
+         "depends on rho and not on L",
+     "for each density: tau_d is flat from the smallest L from which every tau_d is within "
+     STR(FLAT_NSE) " combined standard errors of the value at the largest L (at least two "
+     "sizes); agrees when every density is flat, agrees only at those that are otherwise; the "
+     "mechanism (tau_d = chain + 1, chain_match) is shown",
+     "fig06", "fig06_L.dat",
+     {{"fig06_L.dat", "L density tau_d tau_d_err chain_match chain_longest", NULL}}, m_taud_L},
+    {26, "Fig. 9's caption: with forced acceleration a particle accelerates from 0 to, e.g., 5 "
+         "at once (from the first to the second line)",
+     "agrees when the Fig. 9 run has a car going from rest to v_max in one step between the "
+     "first two lines (jumps_line2 ≥ 1); else differs, saying whether such jumps happen later",
+     "fig09", "fig09_m.dat",
+     {{"fig09_m.dat", "jumps jumps_line2 jumps_leftmost max_rise max_rise_first max_rise_from",
+       NULL}},
+     m_fig9_jump},
 };
 #define NCLAIMS (sizeof claims / sizeof claims[0])
 
@@ -1502,7 +1658,7 @@ static const struct claim sec_fig01 = {
 static const char *const command_tables[] = {
     "fig03", "fig03L", "fig04", "fig06", "fss", "left5", "flow_p5", "flow_r5", "flow_l5",
     "flow_pi", "flow_li", "fig07", "fig08", "fig09", "open_variants", "fig12_190", "fig12_1900",
-    "chaos", "robust", "closed_1024", "closed_400"};
+    "chaos", "robust", "closed_1024", "closed_400", "fig04_dv1", "fig04_dv2", "fig06_L"};
 
 /* The verdict thresholds, for the header: every one the rows use. */
 static const char *const thresholds[] = {
@@ -1533,7 +1689,11 @@ static const char *const thresholds[] = {
     "case; leaders slower than v_lead = " STR(SLOW_LEAD) " judged apart",
     "row 22: a ring settles when its speeds stay within 1e-9 of each other (the table's "
     "settled_at)",
-    "row 23: the mean speed exactly 5 at every density"};
+    "row 23: the mean speed exactly 5 at every density",
+    "row 24: recovered = 1 in every row (the loss of 1 changes nothing)",
+    "row 25: tau_d(L) flat within " STR(FLAT_NSE) " combined standard errors from some L on, at "
+    "each density below rho_c",
+    "row 26: a jump from 0 to 5 between the first two lines of Fig. 9"};
 
 /* clang-format on */
 

@@ -53,7 +53,7 @@ START_TEST(left_damage_mean_is_3_minus_1_over_N) {
      is 2 (leading car hit, probability 1/N) or 3, so over 4000 samples the
      mean is 3 - 1/12 = 2.9167 within 4 standard errors (sd sqrt(p(1-p)) =
      0.276, error 0.0044). */
-  jam_measure_spec spec = {&jam_rule_left, 60, 12, JAM_RING_VMAX_INF, JAM_RING_VINIT_RING, 100000, 5, 1, NULL};
+  jam_measure_spec spec = {&jam_rule_left, 60, 12, JAM_RING_VMAX_INF, JAM_RING_VINIT_RING, 100000, 5, 1, NULL, JAM_RULE_DAMAGE_NONE, 0, 0};
   const int64_t n = 4000;
   jam_measure_result *res = malloc((size_t)n * sizeof *res);
   ck_assert_int_eq(jam_ensemble_run(n, 2, measure_task, &spec, res, sizeof *res, NULL, NULL),
@@ -75,7 +75,7 @@ END_TEST
 START_TEST(summary_keeps_censored_and_cycles_apart) {
   /* right circular, N >= 4: every sample cycles (period N-1) and is kept
      out of the tau_t mean; a cap of 1 step censors every parallel run */
-  jam_measure_spec spec = {&jam_rule_right, 50, 10, JAM_RING_VMAX_INF, JAM_RING_VINIT_RING, 100000, 5, 1, NULL};
+  jam_measure_spec spec = {&jam_rule_right, 50, 10, JAM_RING_VMAX_INF, JAM_RING_VINIT_RING, 100000, 5, 1, NULL, JAM_RULE_DAMAGE_NONE, 0, 0};
   jam_measure_result res[50];
   for (int i = 0; i < 50; i++)
     ck_assert_int_eq(jam_measure_sample(&spec, i, &res[i]), JAM_OK);
@@ -105,7 +105,7 @@ START_TEST(parallel_vmax5_flow_law) {
      (rho = 0.1 and 0.3 on 300 cells) */
   const int32_t cars[] = {30, 90};
   for (int c = 0; c < 2; c++) {
-    jam_measure_spec spec = {&jam_rule_parallel, 300, cars[c], 5, JAM_RING_VINIT_RING, 1000000, 3, 0, NULL};
+    jam_measure_spec spec = {&jam_rule_parallel, 300, cars[c], 5, JAM_RING_VINIT_RING, 1000000, 3, 0, NULL, JAM_RULE_DAMAGE_NONE, 0, 0};
     double rho = cars[c] / 300.0, law = fmin(5 * rho, 1 - rho);
     for (int i = 0; i < 40; i++) {
       jam_measure_result r;
