@@ -176,42 +176,73 @@ void jam_platoon_histogram_free(jam_platoon_histogram *h) {
   memset(h, 0, sizeof *h);
 }
 
-jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t every,
-                           const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
-  *out = (jam_platoon_closed){.every = every, .settled_at = -1};
-  if (every < 1 || s->steps < 0)
+double jam_platoon_interaction_distance(const jam_cont_params *p) {
+  return fmax(fmax(p->vmax + 1 + p->alpha, p->vmax + p->beta), 1 / p->gamma);
+}
+
+/* Whether the gaps shaped the next speeds of the cars at x, v (ring L,
+   car N-1 behind car 0 across the ring): adds the car-steps to *brake and
+   *gap and lowers *min_gap. */
+static void closed_observe(int32_t N, double L, const jam_cont_params *p, const double *x,
+                           const double *v, double *min_gap, int64_t *brake, int64_t *gap) {
+  for (int32_t i = 0; i < N; i++) {
+    double dx = x[i + 1 < N ? i + 1 : 0] - x[i];
+    dx += dx < 0 ? L : 0;
+    int b = v[i] > dx - p->alpha;
+    int g = b || (v[i] < p->vmax && (v[i] >= dx - p->beta || p->gamma * dx < 1));
+    *min_gap = fmin(*min_gap, dx);
+    *brake += b;
+    *gap += g;
+  }
+}
+
+jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t start, int64_t every,
+                                  const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
+  *out = (jam_platoon_closed){.every = every,
+                              .settled_at = -1,
+                              .final_spread = NAN,
+                              .final_mean_speed = NAN,
+                              .min_gap = HUGE_VAL};
+  if (every < 0 || s->steps < 0 || start < 0)
     return JAM_EINVAL;
   jam_cont *c = NULL;
   int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
   if (st != JAM_OK)
     return st;
-  int64_t rows = s->steps / every + 1, k = 0, settled = -1;
+  int64_t rows = every ? s->steps / every + 1 : 0, k = 0, settled = -1;
+  double *x = malloc((size_t)s->N * sizeof *x);
   double *v = malloc((size_t)s->N * sizeof *v), *w = calloc((size_t)s->N, sizeof *w);
-  out->spread = malloc((size_t)rows * sizeof *out->spread);
-  out->mean_speed = malloc((size_t)rows * sizeof *out->mean_speed);
-  if (!v || !w || !out->spread || !out->mean_speed) {
+  if (rows) {
+    out->spread = malloc((size_t)rows * sizeof *out->spread);
+    out->mean_speed = malloc((size_t)rows * sizeof *out->mean_speed);
+  }
+  if (!x || !v || !w || (rows && (!out->spread || !out->mean_speed))) {
     st = JAM_ENOMEM;
     goto done;
   }
   jam_cont_release_leader(c);
   for (int32_t i = 0; i < s->N; i++) /* evenly spaced, at rest */
-    v[i] = (double)i * s->L / s->N;
-  jam_cont_set(c, v, w);
+    x[i] = (double)i * s->L / s->N;
+  jam_cont_set(c, x, w);
   if (s->eps > 0) {
     jam_rng rng;
-    jam_rng_init(&rng, s->seed, 0);
+    jam_rng_init(&rng, s->seed, (uint64_t)start);
     jam_cont_perturb(c, &rng, s->eps);
   }
+  double L = jam_cont_length(c), lo = 0, hi = 0, sum = 0;
   for (int64_t t = 0; t <= s->steps; t++) {
     if ((t & 1023) == 0 && stop && *stop) {
       st = JAM_ECANCELED;
       break;
     }
     int ok;
-    if (t > 0)
+    if (t > 0) {
+      closed_observe(s->N, L, &s->p, x, v, &out->min_gap, &out->braking_steps,
+                     &out->gap_steps);
       jam_cont_step(c, &ok); /* on a closed ring the leader meets the tail by design */
-    jam_cont_get(c, NULL, v);
-    double lo = v[0], hi = v[0], sum = 0;
+    }
+    jam_cont_get(c, x, v);
+    lo = v[0], hi = v[0], sum = 0;
     for (int32_t i = 0; i < s->N; i++) {
       lo = fmin(lo, v[i]);
       hi = fmax(hi, v[i]);
@@ -221,7 +252,7 @@ jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t every,
       settled = -1;
     else if (settled < 0)
       settled = t;
-    if (t % every == 0) {
+    if (every && t % every == 0) {
       out->spread[k] = hi - lo;
       out->mean_speed[k++] = sum / s->N;
     }
@@ -229,12 +260,41 @@ jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t every,
   if (st == JAM_OK) {
     out->rows = k;
     out->settled_at = settled;
+    out->final_spread = hi - lo;
+    out->final_mean_speed = sum / s->N;
   }
 done:
   jam_cont_free(c);
+  free(x);
   free(v);
   free(w);
   return st;
+}
+
+struct closed_ctx {
+  const jam_platoon_spec *spec;
+  const double *lengths;
+  int64_t starts, every;
+  const volatile sig_atomic_t *stop;
+};
+
+static int closed_task(void *ctx, int64_t i, void *result) {
+  const struct closed_ctx *c = ctx;
+  jam_platoon_spec s = *c->spec;
+  s.L = c->lengths[i / c->starts];
+  return jam_platoon_closed_run(&s, i % c->starts, c->every, c->stop, result);
+}
+
+jam_status jam_platoon_closed_runs(const jam_platoon_spec *spec, const double *lengths,
+                                   int nlengths, int64_t starts, int64_t every, int threads,
+                                   const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
+  if (nlengths < 1 || starts < 1)
+    return JAM_EINVAL;
+  int64_t n = nlengths * starts;
+  memset(out, 0, (size_t)n * sizeof *out);
+  struct closed_ctx ctx = {spec, lengths, starts, every, stop};
+  return jam_ensemble_run_stoppable(n, threads, closed_task, &ctx, out, sizeof *out, NULL, NULL,
+                                    stop);
 }
 
 void jam_platoon_closed_free(jam_platoon_closed *c) {

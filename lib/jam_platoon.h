@@ -120,30 +120,60 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
 /* jam_platoon_histogram_free: release the arrays of h and zero it. */
 void jam_platoon_histogram_free(jam_platoon_histogram *h);
 
-/* The closed ring: the speeds' spread against time. */
+/* jam_platoon_interaction_distance: the gap (cells) from which on no car
+   of the closed ring is affected by the car ahead, at any speed the rules
+   reach (0 <= v < vmax + 1: acceleration adds at most 1 to a speed below
+   vmax): braking needs dx < v + alpha <= vmax + 1 + alpha, a blocked
+   acceleration dx <= v + beta < vmax + beta, an increment below 1
+   dx < 1 / gamma. So max(vmax + 1 + alpha, vmax + beta, 1 / gamma): 10
+   cells for the paper's parameters (the 1/gamma of the increment). */
+double jam_platoon_interaction_distance(const jam_cont_params *p);
+
+/* The closed ring: the speeds' spread against time, and whether the cars
+   interacted. */
 typedef struct jam_platoon_closed {
-  int64_t rows;       /* steps / every + 1 */
-  int64_t every;      /* steps between rows */
+  int64_t rows;       /* steps / every + 1; 0 for every = 0 */
+  int64_t every;      /* steps between rows, 0: no rows */
   double *spread;     /* rows values: largest minus smallest speed after step
-                         r * every (row 0: the start); owned */
-  double *mean_speed; /* rows values: the mean speed then; owned */
+                         r * every (row 0: the start); owned (NULL: no rows) */
+  double *mean_speed; /* rows values: the mean speed then; owned (NULL: no rows) */
   int64_t settled_at; /* first step from which the spread stays below 1e-9
                          to the end of the run, -1 if it does not */
+  double final_spread, final_mean_speed; /* after the last step */
+  double min_gap;        /* the smallest gap dx (cells) of any car before any step */
+  int64_t braking_steps; /* car-steps in which rule 1 applied (v > dx - alpha) */
+  int64_t gap_steps;     /* car-steps in which the gap shaped the new speed: rule 1
+                            applied, or v < vmax and the acceleration was blocked
+                            (v >= dx - beta) or less than 1 (gamma dx < 1); each
+                            judged in double on the state before the step */
 } jam_platoon_closed;
 
 /* jam_platoon_closed_run: the control experiment of the platoon: the same
    N cars on a ring of length spec->L but with the leader released
    (jam_cont_release_leader: no car is held), started evenly spaced (car i
    at i L / N) at rest, the positions shifted by spec->eps (u - 1/2) from
-   stream 0 of spec->seed when eps > 0, run for spec->steps steps in
-   spec->prec. On a closed ring the leader is behind the tail by design, so
-   the wrap check of jam_cont_step does not apply. stop (may be NULL;
-   spec->stop is ignored) is checked every 1024 steps. Fills *out (release
-   with jam_platoon_closed_free, also after a failure). Returns JAM_OK,
-   JAM_EINVAL (every < 1, N < 2, L <= N or bad parameters), JAM_ENOMEM or
-   JAM_ECANCELED. */
-jam_status jam_platoon_closed_run(const jam_platoon_spec *spec, int64_t every,
-                           const volatile sig_atomic_t *stop, jam_platoon_closed *out);
+   stream `start` of spec->seed when eps > 0 (start k: the k-th independent
+   start), run for spec->steps steps in spec->prec. On a closed ring the
+   leader is behind the tail by design, so the wrap check of jam_cont_step
+   does not apply. stop (may be NULL; spec->stop is ignored) is checked
+   every 1024 steps. Fills *out (release with jam_platoon_closed_free, also
+   after a failure). every = 0 keeps no rows (the summary only). Returns
+   JAM_OK, JAM_EINVAL (every < 0, start < 0,
+   N < 2, L <= N or bad parameters), JAM_ENOMEM or JAM_ECANCELED. */
+jam_status jam_platoon_closed_run(const jam_platoon_spec *spec, int64_t start, int64_t every,
+                                  const volatile sig_atomic_t *stop, jam_platoon_closed *out);
+
+/* jam_platoon_closed_runs: jam_platoon_closed_run for every ring length
+   lengths[j] (j < nlengths) and start k < starts (the spec's L replaced by
+   lengths[j]), over `threads` threads (jam_ensemble_threads; the results do
+   not depend on it), run (j, k) into out[j * starts + k] (the caller's
+   nlengths * starts entries; release each with jam_platoon_closed_free,
+   also after a failure). Returns JAM_OK, JAM_EINVAL (nlengths or starts
+   below 1, or a run's JAM_EINVAL), JAM_ENOMEM or JAM_ECANCELED (the
+   lowest-numbered failure). */
+jam_status jam_platoon_closed_runs(const jam_platoon_spec *spec, const double *lengths,
+                                   int nlengths, int64_t starts, int64_t every, int threads,
+                                   const volatile sig_atomic_t *stop, jam_platoon_closed *out);
 
 /* jam_platoon_closed_free: release the arrays of c and zero it. */
 void jam_platoon_closed_free(jam_platoon_closed *c);

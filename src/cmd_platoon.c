@@ -24,12 +24,14 @@
 struct opts {
   jam_platoon_spec spec;
   int64_t N;
-  int have_L;
+  int have_L, have_eps, have_transient;
   int prec; /* index into prec_names: enum jam_cont_precision */
-  int64_t replicas, xmin_max, boot, per_decade, trace_every;
+  int64_t replicas, xmin_max, boot, per_decade, trace_every, pairs, starts;
   double fit_min, fit_max;
   int threads;
-  const char *output, *trace, *chaos, *closed;
+  const char *output, *trace, *chaos, *chaos_curve, *closed, *lengths_arg;
+  double *lengths; /* --lengths (or the one --length) of --closed, nlengths values */
+  int nlengths;
   int nscan; /* --scan: the runs, in the order given */
   struct scan_run {
     int param; /* index into scan_names */
@@ -121,16 +123,27 @@ static void usage(void) {
       "      --trace=FILE       instead: replica 0's positions every --trace-every steps\n"
       "                         (columns t car x x_lead), for Figs 10 and 11\n"
       "      --trace-every=K    (default 1)\n"
-      "      --chaos=FILE       instead: the distance between runs in float and double,\n"
-      "                         and on L and L + D, against time, with growth rates\n"
+      "      --chaos=FILE       instead: an ensemble of --pairs starts, each run in double\n"
+      "                         and in float on L and in double on L + D; one row per\n"
+      "                         pair with the growth rates of both distances (the slope\n"
+      "                         of ln d over 1e-10 < d < 0.01) and their means\n"
+      "      --pairs=K          pairs of --chaos (default 32); pair k starts from the\n"
+      "                         positions shifted by --perturb from stream k\n"
+      "      --chaos-curve=FILE with --chaos: the mean and spread of ln d over the pairs\n"
+      "                         every --trace-every steps\n"
       "      --scan=NAME=LIST   instead: one histogram run per value of LIST for the\n"
       "                         parameter NAME (alpha, beta, gamma, vmax, v-lead), the\n"
       "                         others as given; repeatable; one row per run (the\n"
       "                         robustness table, to -o): fitted exponents and counts\n"
-      "      --closed=FILE      instead: a closed ring without a slow leader (the leader\n"
+      "      --closed=FILE      instead: closed rings without a slow leader (the leader\n"
       "                         follows the rules too), cars evenly spaced at rest\n"
-      "                         (shifted by --perturb): the spread of the speeds\n"
-      "                         against time, and the step from which it stays below 1e-9\n"
+      "                         (shifted by --perturb): one row per ring length and\n"
+      "                         start: the step from which the spread of the speeds\n"
+      "                         stays below 1e-9, and whether the cars interacted\n"
+      "      --lengths=LIST     ring lengths of --closed (default: the --length)\n"
+      "      --starts=K         starts per ring of --closed (default 8); start k is\n"
+      "                         shifted by --perturb from stream k\n"
+      "                         (--chaos and --closed: --perturb defaults to 0.5)\n"
       "  -h, --help             show this help and exit\n"
       "  -V, --version          show the version and exit\n"
       "A FILE '-' is standard output.\n");
@@ -158,13 +171,13 @@ static const struct jam_opt options[] = {
     {.name = "precision", .type = JAM_OPT_CHOICE, .field = offsetof(struct opts, prec),
      .choices = prec_names},
     {.name = "transient", .type = JAM_OPT_INT, .field = offsetof(struct opts, spec.transient),
-     .lo = 0, .hi = T_MAX},
+     .lo = 0, .hi = T_MAX, .seen = JAM_OPT_SEEN(struct opts, have_transient)},
     {.name = "steps", .short_name = 't', .type = JAM_OPT_INT,
      .field = offsetof(struct opts, spec.steps), .lo = 1, .hi = T_MAX},
     {.name = "replicas", .short_name = 'R', .type = JAM_OPT_INT,
      .field = offsetof(struct opts, replicas), .lo = 1, .hi = 1000000},
     {.name = "perturb", .type = JAM_OPT_REAL, .field = offsetof(struct opts, spec.eps), .lo = 0,
-     .hi = 1},
+     .hi = 1, .seen = JAM_OPT_SEEN(struct opts, have_eps)},
     JAM_OPT_SEED(struct opts, spec.seed),
     {.name = "per-decade", .type = JAM_OPT_INT, .field = offsetof(struct opts, per_decade),
      .lo = 1, .hi = 100},
@@ -182,14 +195,20 @@ static const struct jam_opt options[] = {
     {.name = "trace-every", .type = JAM_OPT_INT, .field = offsetof(struct opts, trace_every),
      .lo = 1, .hi = T_MAX},
     {.name = "chaos", .type = JAM_OPT_STRING, .field = offsetof(struct opts, chaos)},
+    {.name = "chaos-curve", .type = JAM_OPT_STRING, .field = offsetof(struct opts, chaos_curve)},
+    {.name = "pairs", .type = JAM_OPT_INT, .field = offsetof(struct opts, pairs), .lo = 1,
+     .hi = 100000},
     {.name = "closed", .type = JAM_OPT_STRING, .field = offsetof(struct opts, closed)},
+    {.name = "lengths", .type = JAM_OPT_STRING, .field = offsetof(struct opts, lengths_arg)},
+    {.name = "starts", .type = JAM_OPT_INT, .field = offsetof(struct opts, starts), .lo = 1,
+     .hi = 100000},
     {.name = "scan", .type = JAM_OPT_CUSTOM, .parse = parse_scan},
     JAM_OPT_END};
 
 static int parse(int argc, char **argv, struct opts *o) {
   *o = (struct opts){.N = 190, .prec = JAM_CONT_DOUBLE, .replicas = 8, .xmin_max = 300,
                      .boot = 100, .per_decade = 10, .trace_every = 1, .fit_min = 3,
-                     .fit_max = 3000};
+                     .fit_max = 3000, .pairs = 32, .starts = 8};
   o->spec = (jam_platoon_spec){.dL = 1, .p = JAM_CONT_PARAMS_PAPER, .transient = 100000,
                                .steps = 100000, .seed = 1};
   int code = jam_opt_parse(CMD, argc, argv, options, o, usage, NULL);
@@ -200,6 +219,10 @@ static int parse(int argc, char **argv, struct opts *o) {
   o->spec.prec = (enum jam_cont_precision)o->prec;
   if (!o->have_L)
     o->spec.L = 40.0 * (double)N;
+  if (!o->have_eps && (o->chaos || o->closed))
+    o->spec.eps = 0.5; /* independent pairs and starts */
+  if (!o->have_transient && o->chaos)
+    o->spec.transient = 0; /* the pairs branch at the start */
   if (isinf(o->spec.p.vmax)) {
     jam_cli_error(CMD, "--vmax: 'inf' is refused: the continuous model takes finite "
                        "parameters only (give a number in (0, 1e6])");
@@ -214,6 +237,25 @@ static int parse(int argc, char **argv, struct opts *o) {
                     q.v_lead);
       return JAM_EXIT_USAGE;
     }
+  }
+  if (o->closed) {
+    if (o->lengths_arg) {
+      if (jam_cli_list(CMD, "--lengths", o->lengths_arg, 0, 1, BIG, 0, &o->lengths,
+                       &o->nlengths))
+        return JAM_EXIT_USAGE;
+    } else if ((o->lengths = malloc(sizeof *o->lengths))) {
+      o->lengths[0] = o->spec.L;
+      o->nlengths = 1;
+    } else {
+      jam_cli_error(CMD, "out of memory");
+      return JAM_EXIT_FAILURE;
+    }
+    for (int j = 0; j < o->nlengths; j++)
+      if (!(o->lengths[j] > N)) {
+        jam_cli_error(CMD, "--lengths: a closed ring of %g cannot hold %d cars (need more "
+                           "than %d)", o->lengths[j], o->spec.N, o->spec.N);
+        return JAM_EXIT_USAGE;
+      }
   }
   for (int k = -1; k < o->nscan; k++) {
     jam_platoon_spec s = scan_spec(o, k);
@@ -233,15 +275,32 @@ static int parse(int argc, char **argv, struct opts *o) {
     jam_cli_error(CMD, "give one of --scan, --trace, --chaos and --closed");
     return JAM_EXIT_USAGE;
   }
+  if (o->chaos_curve && !o->chaos) {
+    jam_cli_error(CMD, "--chaos-curve goes with --chaos");
+    return JAM_EXIT_USAGE;
+  }
+  if (o->lengths_arg && !o->closed) {
+    jam_cli_error(CMD, "--lengths goes with --closed (the other modes take one --length)");
+    return JAM_EXIT_USAGE;
+  }
+  if (o->spec.eps == 0 && ((o->chaos && o->pairs > 1) || (o->closed && o->starts > 1))) {
+    jam_cli_error(CMD, "--perturb 0: every %s would be the same run (give --%s 1 or a "
+                       "--perturb above 0)",
+                  o->chaos ? "pair" : "start", o->chaos ? "pairs" : "starts");
+    return JAM_EXIT_USAGE;
+  }
   if (o->output && (o->trace || o->chaos || o->closed)) {
     jam_cli_error(CMD, "-o/--output names the histogram or --scan table: %s writes its own FILE",
                   o->trace ? "--trace" : o->chaos ? "--chaos" : "--closed");
     return JAM_EXIT_USAGE;
   }
-  if ((double)N * (double)(o->spec.transient + o->spec.steps) * (double)o->replicas * (o->nscan ? o->nscan : 1) > 1e15) {
-    jam_cli_error(CMD, "--replicas: %lld x %lld steps x %lld cars is more than 10^15 car-updates",
-                  (long long)o->replicas, (long long)(o->spec.transient + o->spec.steps),
-                  (long long)N);
+  double runs = o->chaos ? 3.0 * (double)o->pairs
+               : o->closed ? (double)o->nlengths * (double)o->starts
+                           : (double)o->replicas * (o->nscan ? o->nscan : 1);
+  if ((double)N * (double)(o->spec.transient + o->spec.steps) * runs > 1e15) {
+    jam_cli_error(CMD, "%s: %g runs x %lld steps x %lld cars is more than 10^15 car-updates",
+                  o->chaos ? "--pairs" : o->closed ? "--starts" : "--replicas", runs,
+                  (long long)(o->spec.transient + o->spec.steps), (long long)N);
     return JAM_EXIT_USAGE;
   }
   return -1;
@@ -416,13 +475,17 @@ static int run_trace(const struct opts *o, const char *cmdline, jam_dat *d) {
   return JAM_EXIT_OK;
 }
 
-/* --chaos: float against double and L against L + dL (jam_chaos_run). */
-static int run_chaos(const struct opts *o, const char *cmdline, jam_dat *d) {
+/* --chaos: an ensemble of pairs, float against double and L against L + dL
+   (jam_chaos_run): one row per pair, the mean rates in the header; the mean
+   log distances against time to --chaos-curve (curve, may be NULL). */
+static int run_chaos(const struct opts *o, const char *cmdline, jam_dat *d, jam_dat *curve) {
   const jam_platoon_spec *s = &o->spec;
-  jam_chaos_spec cs = {.N = s->N, .L = s->L, .dL = s->dL, .p = s->p, .steps = s->steps,
-                       .every = o->trace_every};
+  jam_chaos_spec cs = {.N = s->N, .L = s->L, .dL = s->dL, .p = s->p,
+                       .transient = s->transient, .steps = s->steps,
+                       .every = o->trace_every, .pairs = o->pairs, .eps = s->eps,
+                       .seed = s->seed};
   jam_chaos_result r;
-  int st = jam_chaos_run(&cs, jam_cli_catch_stop(), &r);
+  int st = jam_chaos_run(&cs, o->threads, jam_cli_catch_stop(), &r);
   if (st != JAM_OK) {
     jam_chaos_result_free(&r);
     if (st == JAM_EINVAL) {
@@ -431,46 +494,133 @@ static int run_chaos(const struct opts *o, const char *cmdline, jam_dat *d) {
     }
     return run_failed(st, s);
   }
-  params_header(d, o, cmdline);
-  jam_dat_printf(d, "# d_precision: RMS difference of the distances behind the leader between "
-                    "the double and the float run on L; d_length: between double runs on L and "
-                    "L + delta_length\n");
-  jam_dat_printf(d, "# fit growth_precision %.6g (slope of ln d per step while 1e-9 < d < 0.1)\n",
-                 r.growth_precision);
-  jam_dat_printf(d, "# fit growth_length %.6g\n", r.growth_length);
-  jam_dat_printf(d, "# fit onset_precision %lld (first step with d > 0)\n# fit onset_length %lld\n"
-                    "# fit macro_precision %lld (first step with d > 0.1)\n# fit macro_length %lld\n",
-                 (long long)r.onset_precision, (long long)r.onset_length,
-                 (long long)r.macro_precision, (long long)r.macro_length);
-  jam_dat_columns(d, "t d_precision d_length");
-  for (int64_t k = 0; k < r.rows; k++)
-    jam_dat_printf(d, "%lld %.6g %.6g\n", (long long)(k * r.every), r.d_precision[k],
-                   r.d_length[k]);
+  jam_dat *both[2] = {d, curve};
+  for (int i = 0; i < 2 && both[i]; i++) {
+    params_header(both[i], o, cmdline);
+    jam_dat_param(both[i], "pairs", "%lld", (long long)o->pairs);
+    jam_dat_param(both[i], "every", "%lld", (long long)o->trace_every);
+    jam_dat_printf(both[i],
+                   "# pair k: the cars at 1..N at rest, every position shifted by perturb "
+                   "(u - 1/2), u from stream k of the seed; run in double on L, in float on L "
+                   "(from the float rounding of those positions) and in double on "
+                   "L + delta_length\n"
+                   "# d_precision: RMS difference of the distances behind the leader, double "
+                   "against float on L; d_length: double on L against double on "
+                   "L + delta_length\n");
+  }
+  jam_dat_printf(d,
+                 "# rate: least-squares slope of ln d against the step (per step) over the "
+                 "exponential range: from the first row with d > %g up to, not including, the "
+                 "first row from there with d >= %g (cells), rows every %lld steps, at least "
+                 "%d rows, else NaN; rate_err: its standard error from the scatter about the "
+                 "line; t0, t1: the first and last step fitted; rows: rows fitted; onset: the "
+                 "first step with d > 0\n",
+                 JAM_CHAOS_D_LO, JAM_CHAOS_D_HI, (long long)o->trace_every, JAM_CHAOS_MIN_ROWS);
+  jam_dat_printf(d, "# fit rate_precision %.6g %.3g (mean over %lld pairs of rate_precision, "
+                    "and its standard error of the mean)\n",
+                 r.rate_precision, r.rate_precision_sem, (long long)r.used_precision);
+  jam_dat_printf(d, "# fit rate_length %.6g %.3g (mean over %lld pairs of rate_length, and its "
+                    "standard error of the mean)\n",
+                 r.rate_length, r.rate_length_sem, (long long)r.used_length);
+  jam_dat_printf(d, "# fit rate_diff %.6g %.3g (rate_precision - rate_length, paired: mean and "
+                    "standard error of the mean over the %lld pairs with both rates)\n",
+                 r.rate_diff, r.rate_diff_sem, (long long)r.used_both);
+  jam_dat_printf(d, "# fit pairs %lld %lld (pairs run; pairs with both rates)\n",
+                 (long long)r.pairs, (long long)r.used_both);
+  jam_dat_printf(d, "# fit pairs_used %lld %lld (pairs with a rate_precision; with a "
+                    "rate_length)\n",
+                 (long long)r.used_precision, (long long)r.used_length);
+  jam_dat_printf(d, "# fit window %g %g (the range of d fitted, cells)\n", JAM_CHAOS_D_LO,
+                 JAM_CHAOS_D_HI);
+  jam_dat_columns(d, "pair rate_precision rate_precision_err rows_precision t0_precision "
+                     "t1_precision onset_precision rate_length rate_length_err rows_length "
+                     "t0_length t1_length onset_length");
+  for (int64_t k = 0; k < r.pairs; k++) {
+    const jam_chaos_pair *p = &r.pair[k];
+    jam_dat_printf(d, "%lld %.6g %.3g %lld %lld %lld %lld %.6g %.3g %lld %lld %lld %lld\n",
+                   (long long)k, p->precision.rate, p->precision.rate_err,
+                   (long long)p->precision.rows, (long long)p->precision.t_first,
+                   (long long)p->precision.t_last, (long long)p->onset_precision,
+                   p->length.rate, p->length.rate_err, (long long)p->length.rows,
+                   (long long)p->length.t_first, (long long)p->length.t_last,
+                   (long long)p->onset_length);
+  }
+  if (curve) {
+    jam_dat_printf(curve, "# fit rate_precision %.6g %.3g\n# fit rate_length %.6g %.3g\n",
+                   r.rate_precision, r.rate_precision_sem, r.rate_length, r.rate_length_sem);
+    jam_dat_printf(curve, "# mean_ln, sd_ln: mean and standard deviation of ln d over the n "
+                          "pairs with d > 0 after step t (NaN: none; sd NaN: fewer than 2)\n");
+    jam_dat_columns(curve, "t mean_ln_precision sd_ln_precision n_precision mean_ln_length "
+                           "sd_ln_length n_length");
+    for (int64_t k = 0; k < r.rows; k++)
+      jam_dat_printf(curve, "%lld %.6g %.4g %lld %.6g %.4g %lld\n", (long long)(k * r.every),
+                     r.mean_ln_precision[k], r.sd_ln_precision[k], (long long)r.n_precision[k],
+                     r.mean_ln_length[k], r.sd_ln_length[k], (long long)r.n_length[k]);
+  }
   jam_chaos_result_free(&r);
   return JAM_EXIT_OK;
 }
 
-/* --closed: no held leader; the spread of the speeds every K steps. */
+/* --closed: no held leader; one row per ring length and start. */
 static int run_closed(const struct opts *o, const char *cmdline, jam_dat *d) {
-  jam_platoon_closed r;
-  int st = jam_platoon_closed_run(&o->spec, o->trace_every, jam_cli_catch_stop(), &r);
-  if (st != JAM_OK) {
-    jam_platoon_closed_free(&r);
-    if (st == JAM_ECANCELED)
-      return jam_cli_stopped(CMD);
-    jam_cli_error(CMD, "%s", jam_status_string(st));
+  int64_t n = (int64_t)o->nlengths * o->starts;
+  jam_platoon_closed *r = calloc((size_t)n, sizeof *r);
+  if (!r) {
+    jam_cli_error(CMD, "out of memory");
     return JAM_EXIT_FAILURE;
   }
-  params_header(d, o, cmdline);
-  jam_dat_printf(d, "# closed ring: no car is held; spread = largest minus smallest speed\n"
-                    "# fit settled_at %lld (first step from which the spread stays below 1e-9; "
-                    "-1: not within the run)\n", (long long)r.settled_at);
-  jam_dat_columns(d, "t spread mean_speed");
-  for (int64_t k = 0; k < r.rows; k++)
-    jam_dat_printf(d, "%lld %.6g %.10g\n", (long long)(k * r.every), r.spread[k],
-                   r.mean_speed[k]);
-  jam_platoon_closed_free(&r);
-  return JAM_EXIT_OK;
+  int st = jam_platoon_closed_runs(&o->spec, o->lengths, o->nlengths, o->starts, 0, o->threads,
+                                   jam_cli_catch_stop(), r); /* the summaries only: no rows */
+  int code = JAM_EXIT_OK;
+  if (st == JAM_ECANCELED)
+    code = jam_cli_stopped(CMD);
+  else if (st != JAM_OK) {
+    jam_cli_error(CMD, "%s", jam_status_string(st));
+    code = JAM_EXIT_FAILURE;
+  }
+  if (code == JAM_EXIT_OK) {
+    double D = jam_platoon_interaction_distance(&o->spec.p);
+    params_header(d, o, cmdline);
+    jam_dat_param(d, "starts", "%lld", (long long)o->starts);
+    jam_dat_param(d, "interaction_distance", "%.17g", D);
+    jam_dat_printf(d,
+                   "# closed rings: no car is held; start k: car i at i L / N at rest, every "
+                   "position shifted by perturb (u - 1/2), u from stream k of the seed\n"
+                   "# settled_at: first step from which the spread of the speeds (largest minus "
+                   "smallest) stays below 1e-9 to the end (-1: not within the run); "
+                   "final_spread, final_mean_speed: after the last step\n"
+                   "# min_gap: smallest gap of any car before any step; interaction_distance "
+                   "%g = max(vmax + 1 + alpha, vmax + beta, 1/gamma): from this gap on no rule "
+                   "depends on the gap; braking_steps: car-steps with v > dx - alpha (rule 1); "
+                   "gap_steps: car-steps whose new speed the gap shaped (rule 1, or v < vmax "
+                   "with v >= dx - beta or gamma dx < 1); interacting: 1 if gap_steps > 0\n",
+                   D);
+    for (int j = 0; j < o->nlengths; j++) {
+      int64_t settled = 0, inter = 0;
+      for (int64_t k = 0; k < o->starts; k++) {
+        settled += r[j * o->starts + k].settled_at >= 0;
+        inter += r[j * o->starts + k].gap_steps > 0;
+      }
+      jam_dat_printf(d, "# fit settled_%.15g %lld %lld %lld (L = %.15g: starts settled, starts, "
+                        "starts whose cars interacted)\n",
+                     o->lengths[j], (long long)settled, (long long)o->starts, (long long)inter,
+                     o->lengths[j]);
+    }
+    jam_dat_columns(d, "length cars start settled_at final_spread final_mean_speed min_gap "
+                       "braking_steps gap_steps interacting");
+    for (int j = 0; j < o->nlengths; j++)
+      for (int64_t k = 0; k < o->starts; k++) {
+        const jam_platoon_closed *c = &r[j * o->starts + k];
+        jam_dat_printf(d, "%.15g %d %lld %lld %.6g %.10g %.6g %lld %lld %d\n", o->lengths[j],
+                       o->spec.N, (long long)k, (long long)c->settled_at, c->final_spread,
+                       c->final_mean_speed, c->min_gap, (long long)c->braking_steps,
+                       (long long)c->gap_steps, c->gap_steps > 0);
+      }
+  }
+  for (int64_t i = 0; i < n; i++)
+    jam_platoon_closed_free(&r[i]);
+  free(r);
+  return code;
 }
 
 /* The mode the options ask for, its one output opened (jam_out) before
@@ -478,15 +628,16 @@ static int run_closed(const struct opts *o, const char *cmdline, jam_dat *d) {
 static int run_any(const void *opts, const char *cmdline) {
   const struct opts *o = opts;
   int (*mode)(const struct opts *, const char *, jam_dat *) =
-      o->nscan ? run_scan : o->trace ? run_trace : o->chaos ? run_chaos
-                          : o->closed ? run_closed : run_histogram;
+      o->nscan ? run_scan : o->trace ? run_trace : o->closed ? run_closed : run_histogram;
   const char *path = o->trace ? o->trace : o->chaos ? o->chaos : o->closed ? o->closed
                                                                            : o->output;
   jam_out *out = jam_out_new(CMD);
-  jam_dat *d = NULL;
+  jam_dat *d = NULL, *curve = NULL;
   int code = out ? jam_out_open(out, path, &d) : JAM_EXIT_FAILURE;
+  if (code < 0 && o->chaos_curve)
+    code = jam_out_open(out, o->chaos_curve, &curve);
   if (code < 0)
-    code = mode(o, cmdline, d);
+    code = o->chaos ? run_chaos(o, cmdline, d, curve) : mode(o, cmdline, d);
   if (code == JAM_EXIT_OK)
     return jam_out_commit(out);
   jam_out_abort(out);
@@ -496,7 +647,9 @@ static int run_any(const void *opts, const char *cmdline) {
 static int exec_platoon(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
-  return code >= 0 ? code : jam_cli_run(CMD, argc, argv, run_any, &o);
+  code = code >= 0 ? code : jam_cli_run(CMD, argc, argv, run_any, &o);
+  free(o.lengths);
+  return code;
 }
 
 const struct jam_cmd jam_cmd_platoon = {

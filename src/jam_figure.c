@@ -26,6 +26,9 @@
   {[D] = "flow --update " u " --vmax " v " --length 1000 " DENS_FLOW " --samples 50 --seed 9 -o @" file, \
    [S] = "flow --update " u " --vmax " v " " SMOKE_FLOW " --seed 9 -o @" file}
 #define FIT(args, out, in) {[D] = "fit " args " -o @" out " @" in}
+/* closed rings of 61 cars: the cars interact up to L = 630 (gaps below the
+   interaction distance 10), not from 640 on */
+#define CLOSED_LENGTHS " --lengths 300,400,500,600,620,630,700,1024"
 #define SCAN                                                                                     \
   " --scan alpha=0.1,0.3,0.5,0.6 --scan beta=2,3,5 --scan gamma=0.08,0.1,0.12"                  \
   " --scan v-lead=4.5,4.9,4.99999"
@@ -119,16 +122,15 @@ static const struct jam_figure figures[] = {
              " -o @open_variants.dat"}}},
     {"fig10", "Fig. 10",
      "The continuous model: 61 cars behind a slow leader on a ring of 1024. The runs also follow "
-     "closed rings without a slow leader (closed_1024.dat, closed_400.dat).",
+     "closed rings of 61 cars without a slow leader, 8 starts per ring length, from rings where "
+     "the cars interact to rings where they never do (closed.dat).",
      {{[D] = "platoon --cars 61 --length 1024 --steps 5600 --trace-every 4 --trace @fig10.dat"},
-      {[D] = "platoon --cars 61 --steps 100000 --trace-every 100 --perturb 0.5 --seed 14"
-             " --length 1024 --closed @closed_1024.dat",
-       [S] = "platoon --cars 61 --steps 4000 --trace-every 100 --perturb 0.5 --seed 14"
-             " --length 1024 --closed @closed_1024.dat"},
-      {[D] = "platoon --cars 61 --steps 100000 --trace-every 100 --perturb 0.5 --seed 14"
-             " --length 400 --closed @closed_400.dat",
-       [S] = "platoon --cars 61 --steps 4000 --trace-every 100 --perturb 0.5 --seed 14"
-             " --length 400 --closed @closed_400.dat"}}},
+      {[D] = "platoon --cars 61 --steps 100000 --perturb 0.5 --seed 14" CLOSED_LENGTHS
+             " --starts 8 --closed @closed.dat",
+       [S] = "platoon --cars 61 --steps 4000 --perturb 0.5 --seed 14 --lengths 400,630,1024"
+             " --starts 2 --closed @closed.dat",
+       [P] = "platoon --cars 61 --steps 1000000 --perturb 0.5 --seed 14" CLOSED_LENGTHS
+             " --starts 16 --closed @closed.dat"}}},
     {"fig11", "Fig. 11", "The first 4200 steps in the frame of the leading car.",
      {{[D] = "platoon --cars 61 --length 1024 --steps 4200 --trace-every 3 --trace @fig11.dat"}}},
     {"fig12", "Fig. 12",
@@ -145,8 +147,21 @@ static const struct jam_figure figures[] = {
        [P] = "platoon --cars 1900 --replicas 256 --transient 300000 --steps 1100000 --seed 12"
              " -o @fig12_1900.dat"}}},
     {"chaos", "Chaos against round-off",
-     "Distance between float and double runs, and between rings of L and L + 1.",
-     {{[D] = "platoon --cars 61 --length 1024 --steps 2000 --chaos @chaos.dat"}}},
+     "Distance between float and double runs, and between rings of L and L + 1, over 32 pairs "
+     "of independent starts branched after 20000 steps (chaos.dat, its curve chaos_curve.dat), "
+     "and the same from the paper's start (chaos_start.dat).",
+     {{[D] = "platoon --cars 61 --length 1024 --transient 20000 --steps 800 --pairs 32"
+             " --perturb 0.5 --seed 15 --chaos @chaos.dat --chaos-curve @chaos_curve.dat",
+       [S] = "platoon --cars 61 --length 1024 --transient 2000 --steps 600 --pairs 4"
+             " --perturb 0.5 --seed 15 --chaos @chaos.dat --chaos-curve @chaos_curve.dat",
+       [P] = "platoon --cars 61 --length 1024 --transient 20000 --steps 800 --pairs 256"
+             " --perturb 0.5 --seed 15 --chaos @chaos.dat --chaos-curve @chaos_curve.dat"},
+      {[D] = "platoon --cars 61 --length 1024 --transient 0 --steps 800 --pairs 32"
+             " --perturb 0.5 --seed 15 --chaos @chaos_start.dat",
+       [S] = "platoon --cars 61 --length 1024 --transient 0 --steps 600 --pairs 4"
+             " --perturb 0.5 --seed 15 --chaos @chaos_start.dat",
+       [P] = "platoon --cars 61 --length 1024 --transient 0 --steps 800 --pairs 256"
+             " --perturb 0.5 --seed 15 --chaos @chaos_start.dat"}}},
     {"robust", "Robustness",
      "The braking-interval exponent over the paper's parameter ranges, one parameter changed at "
      "a time.",
