@@ -196,54 +196,42 @@ static void closed_observe(int32_t N, double L, const jam_cont_params *p, const 
   }
 }
 
-jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t start, int64_t every,
-                                  const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
+jam_status jam_platoon_closed_follow(jam_cont *c, const jam_cont_params *p, int64_t steps,
+                                     int64_t every, const volatile sig_atomic_t *stop,
+                                     jam_platoon_closed *out) {
   *out = (jam_platoon_closed){.every = every,
                               .settled_at = -1,
                               .final_spread = NAN,
                               .final_mean_speed = NAN,
                               .min_gap = HUGE_VAL};
-  if (every < 0 || s->steps < 0 || start < 0)
+  if (every < 0 || steps < 0)
     return JAM_EINVAL;
-  jam_cont *c = NULL;
-  int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
-  if (st != JAM_OK)
-    return st;
-  int64_t rows = every ? s->steps / every + 1 : 0, k = 0, settled = -1;
-  double *x = malloc((size_t)s->N * sizeof *x);
-  double *v = malloc((size_t)s->N * sizeof *v), *w = calloc((size_t)s->N, sizeof *w);
+  int32_t N = jam_cont_n(c);
+  int64_t rows = every ? steps / every + 1 : 0, k = 0, settled = -1;
+  double *x = malloc((size_t)N * sizeof *x), *v = malloc((size_t)N * sizeof *v);
   if (rows) {
     out->spread = malloc((size_t)rows * sizeof *out->spread);
     out->mean_speed = malloc((size_t)rows * sizeof *out->mean_speed);
   }
-  if (!x || !v || !w || (rows && (!out->spread || !out->mean_speed))) {
+  int st = JAM_OK;
+  if (!x || !v || (rows && (!out->spread || !out->mean_speed))) {
     st = JAM_ENOMEM;
     goto done;
   }
-  jam_cont_release_leader(c);
-  for (int32_t i = 0; i < s->N; i++) /* evenly spaced, at rest */
-    x[i] = (double)i * s->L / s->N;
-  jam_cont_set(c, x, w);
-  if (s->eps > 0) {
-    jam_rng rng;
-    jam_rng_init(&rng, s->seed, (uint64_t)start);
-    jam_cont_perturb(c, &rng, s->eps);
-  }
   double L = jam_cont_length(c), lo = 0, hi = 0, sum = 0;
-  for (int64_t t = 0; t <= s->steps; t++) {
+  for (int64_t t = 0; t <= steps; t++) {
     if ((t & 1023) == 0 && stop && *stop) {
       st = JAM_ECANCELED;
       break;
     }
     int ok;
     if (t > 0) {
-      closed_observe(s->N, L, &s->p, x, v, &out->min_gap, &out->braking_steps,
-                     &out->gap_steps);
+      closed_observe(N, L, p, x, v, &out->min_gap, &out->braking_steps, &out->gap_steps);
       jam_cont_step(c, &ok); /* on a closed ring the leader meets the tail by design */
     }
     jam_cont_get(c, x, v);
     lo = v[0], hi = v[0], sum = 0;
-    for (int32_t i = 0; i < s->N; i++) {
+    for (int32_t i = 0; i < N; i++) {
       lo = fmin(lo, v[i]);
       hi = fmax(hi, v[i]);
       sum += v[i];
@@ -254,19 +242,47 @@ jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t start, int6
       settled = t;
     if (every && t % every == 0) {
       out->spread[k] = hi - lo;
-      out->mean_speed[k++] = sum / s->N;
+      out->mean_speed[k++] = sum / N;
     }
   }
   if (st == JAM_OK) {
     out->rows = k;
     out->settled_at = settled;
     out->final_spread = hi - lo;
-    out->final_mean_speed = sum / s->N;
+    out->final_mean_speed = sum / N;
   }
 done:
-  jam_cont_free(c);
   free(x);
   free(v);
+  return st;
+}
+
+jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t start, int64_t every,
+                                  const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
+  *out = (jam_platoon_closed){.every = every, .settled_at = -1};
+  if (every < 0 || s->steps < 0 || start < 0)
+    return JAM_EINVAL;
+  jam_cont *c = NULL;
+  int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
+  if (st != JAM_OK)
+    return st;
+  double *x = malloc((size_t)s->N * sizeof *x), *w = calloc((size_t)s->N, sizeof *w);
+  if (!x || !w)
+    st = JAM_ENOMEM;
+  if (st == JAM_OK) {
+    jam_cont_release_leader(c);
+    for (int32_t i = 0; i < s->N; i++) /* evenly spaced, at rest */
+      x[i] = (double)i * s->L / s->N;
+    jam_cont_set(c, x, w);
+    if (s->eps > 0) {
+      jam_rng rng;
+      jam_rng_init(&rng, s->seed, (uint64_t)start);
+      jam_cont_perturb(c, &rng, s->eps);
+    }
+    st = jam_platoon_closed_follow(c, &s->p, s->steps, every, stop, out);
+  }
+  jam_cont_free(c);
+  free(x);
   free(w);
   return st;
 }

@@ -163,6 +163,16 @@ typedef struct jam_platoon_closed {
 jam_status jam_platoon_closed_run(const jam_platoon_spec *spec, int64_t start, int64_t every,
                                   const volatile sig_atomic_t *stop, jam_platoon_closed *out);
 
+/* jam_platoon_closed_follow: the bookkeeping of jam_platoon_closed_run on a
+   ring the caller set up: `steps` steps of c (whose rule parameters are p;
+   release the leader first for a closed ring), rows every `every` steps (0:
+   none), stop (may be NULL) checked every 1024 steps. Fills *out (release
+   with jam_platoon_closed_free, also after a failure). Returns JAM_OK,
+   JAM_EINVAL (every < 0, steps < 0), JAM_ENOMEM or JAM_ECANCELED. */
+jam_status jam_platoon_closed_follow(jam_cont *c, const jam_cont_params *p, int64_t steps,
+                                     int64_t every, const volatile sig_atomic_t *stop,
+                                     jam_platoon_closed *out);
+
 /* jam_platoon_closed_runs: jam_platoon_closed_run for every ring length
    lengths[j] (j < nlengths) and start k < starts (the spec's L replaced by
    lengths[j]), over `threads` threads (jam_ensemble_threads; the results do

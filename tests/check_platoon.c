@@ -270,7 +270,7 @@ START_TEST(closed_ring_uniform_hand_worked) {
   for (int prec = 0; prec < 2; prec++) {
     s.prec = (enum jam_cont_precision)prec;
     jam_platoon_closed c;
-    ck_assert_int_eq(jam_platoon_closed_run(&s, 1, NULL, &c), JAM_OK);
+    ck_assert_int_eq(jam_platoon_closed_run(&s, 0, 1, NULL, &c), JAM_OK);
     ck_assert_int_eq(c.rows, 9);
     ck_assert_int_eq(c.every, 1);
     for (int k = 0; k < 9; k++) {
@@ -278,9 +278,16 @@ START_TEST(closed_ring_uniform_hand_worked) {
       ck_assert_double_eq(c.spread[k], 0);
     }
     ck_assert_int_eq(c.settled_at, 0);
+    /* dx = 10 = 1 / gamma: a full increment, never blocked (v <= 5 < 7),
+       no braking: no car ever felt the car ahead */
+    ck_assert_double_eq(c.min_gap, 10);
+    ck_assert_int_eq(c.gap_steps, 0);
+    ck_assert_int_eq(c.braking_steps, 0);
+    ck_assert_double_eq(c.final_spread, 0);
+    ck_assert_double_eq(c.final_mean_speed, 5);
     jam_platoon_closed_free(&c);
     /* every 3 steps: rows after steps 0, 3, 6 (8 / 3 + 1 = 3 rows) */
-    ck_assert_int_eq(jam_platoon_closed_run(&s, 3, NULL, &c), JAM_OK);
+    ck_assert_int_eq(jam_platoon_closed_run(&s, 0, 3, NULL, &c), JAM_OK);
     ck_assert_int_eq(c.rows, 3);
     ck_assert_double_eq(c.mean_speed[1], 3);
     ck_assert_double_eq(c.mean_speed[2], 5);
@@ -289,14 +296,83 @@ START_TEST(closed_ring_uniform_hand_worked) {
 }
 END_TEST
 
+START_TEST(closed_ring_settles_hand_worked) {
+  /* 2 cars on 40 cells, released leader: car 0 at 0 at rest, car 1 at 20
+     at speed 2. Gaps (car 0, car 1) and speeds after each step:
+       step 0: gaps 20, 20; v 0, 2  (spread 2)
+       step 1: both accelerate by 1 (dx >= 10): v 1, 3; x 1, 23; gaps 22, 18
+       step 2: v 2, 4; x 3, 27; gaps 24, 16
+       step 3: v 3, 5; x 6, 32; gaps 26, 14
+       step 4: car 1 at vmax stays: v 4, 5 (spread 1); x 10, 37; gaps 27, 13
+       step 5: v 5, 5 (spread 0); gaps stay 27, 13
+     so settled_at = 5; mean speeds 1, 2, 3, 4, 4.5, 5; the smallest gap
+     before a step 13 >= the interaction distance 10: no gap-shaped step */
+  jam_cont_params p = JAM_CONT_PARAMS_PAPER;
+  jam_cont *c;
+  ck_assert_int_eq(jam_cont_alloc(&c, 2, 40, JAM_CONT_DOUBLE, &p), JAM_OK);
+  jam_cont_release_leader(c);
+  jam_cont_set(c, (double[]){0, 20}, (double[]){0, 2});
+  jam_platoon_closed r;
+  ck_assert_int_eq(jam_platoon_closed_follow(c, &p, 12, 1, NULL, &r), JAM_OK);
+  const double spread[] = {2, 2, 2, 2, 1, 0, 0}, mean[] = {1, 2, 3, 4, 4.5, 5, 5};
+  for (int k = 0; k < 7; k++) {
+    ck_assert_double_eq(r.spread[k], spread[k]);
+    ck_assert_double_eq(r.mean_speed[k], mean[k]);
+  }
+  ck_assert_int_eq(r.settled_at, 5);
+  ck_assert_double_eq(r.min_gap, 13);
+  ck_assert_int_eq(r.gap_steps, 0);
+  ck_assert_int_eq(r.braking_steps, 0);
+  jam_platoon_closed_free(&r);
+  /* car 1 at 3.5 instead: 4.5, then 5.5 (an increment of 1 to a speed
+     below vmax overshoots it), and there it stays while car 0 ends at 5:
+     never settled, final spread 0.5; with every = 0 no rows are kept */
+  jam_cont_set(c, (double[]){0, 20}, (double[]){0, 3.5});
+  ck_assert_int_eq(jam_platoon_closed_follow(c, &p, 12, 0, NULL, &r), JAM_OK);
+  ck_assert_ptr_null(r.spread);
+  ck_assert_int_eq(r.rows, 0);
+  ck_assert_int_eq(r.settled_at, -1);
+  ck_assert_double_eq(r.final_spread, 0.5);
+  jam_platoon_closed_free(&r);
+  jam_cont_free(c);
+  ck_assert_double_eq(jam_platoon_interaction_distance(&p), 10);
+  p.gamma = 0.2;
+  ck_assert_double_eq(jam_platoon_interaction_distance(&p), 8); /* vmax + beta */
+}
+END_TEST
+
+START_TEST(closed_ring_interacting_hand_worked) {
+  /* 2 cars evenly spaced on 12 cells (gaps 6), gamma = 1/8: each step both
+     accelerate by gamma dx = 0.75 < 1 (the gap shapes the speed): 0.75,
+     1.5, 2.25, 3, then v = 3 >= dx - beta = 3 blocks the acceleration (the
+     gap again) and v = 3 <= dx - alpha: no braking. Every car-step is
+     gap-shaped: 2 x 10; the speeds stay equal (dyadic numbers, exact):
+     settled from step 0, yet the cars interacted. */
+  jam_platoon_spec s = {.N = 2, .L = 12, .p = JAM_CONT_PARAMS_PAPER, .prec = JAM_CONT_DOUBLE,
+                        .steps = 10, .seed = 1};
+  s.p.gamma = 0.125;
+  jam_platoon_closed c;
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 0, 1, NULL, &c), JAM_OK);
+  const double mean[] = {0, 0.75, 1.5, 2.25, 3, 3, 3};
+  for (int k = 0; k < 7; k++)
+    ck_assert_double_eq(c.mean_speed[k], mean[k]);
+  ck_assert_int_eq(c.settled_at, 0);
+  ck_assert_int_eq(c.gap_steps, 20);
+  ck_assert_int_eq(c.braking_steps, 0);
+  ck_assert_double_eq(c.min_gap, 6);
+  jam_platoon_closed_free(&c);
+}
+END_TEST
+
 START_TEST(closed_ring_perturbed) {
   /* 61 cars, positions shifted by 0.5 (u - 1/2), 4000 steps: on 1024 cells
-     (gaps near 16.8) every car reaches vmax together and the spread stays
-     0 from the start (settled_at 0); on 400 cells (gaps near 6.6) the
-     speeds never settle (-1); the spread stays above 0 and, like every
-     speed, below vmax + 1 (acceleration adds up to 1 to a speed below vmax)
-     (the values of `jamlab figure fig10`'s closed rings). Step 0 is at
-     rest: spread 0, mean 0. */
+     (gaps near 16.8, never below the interaction distance 10) every car
+     reaches vmax together and the spread stays 0 from the start
+     (settled_at 0): the cars never interact (no gap-shaped step); on 400
+     cells (gaps near 6.6) they do, brake, and the speeds never settle
+     (-1); the spread stays above 0 and, like every speed, below vmax + 1
+     (acceleration adds up to 1 to a speed below vmax). Step 0 is at rest:
+     spread 0, mean 0. */
   jam_platoon_spec s = {.N = 61,
                         .L = 1024,
                         .p = JAM_CONT_PARAMS_PAPER,
@@ -305,25 +381,64 @@ START_TEST(closed_ring_perturbed) {
                         .eps = 0.5,
                         .seed = 14};
   jam_platoon_closed c;
-  ck_assert_int_eq(jam_platoon_closed_run(&s, 100, NULL, &c), JAM_OK);
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 0, 100, NULL, &c), JAM_OK);
   ck_assert_int_eq(c.rows, 41);
   ck_assert_int_eq(c.settled_at, 0);
+  ck_assert_int_eq(c.gap_steps, 0);
+  ck_assert_int_eq(c.braking_steps, 0);
+  ck_assert(c.min_gap > 10 && c.min_gap < 1024.0 / 61);
   jam_platoon_closed_free(&c);
   s.L = 400;
-  ck_assert_int_eq(jam_platoon_closed_run(&s, 100, NULL, &c), JAM_OK);
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 0, 100, NULL, &c), JAM_OK);
   ck_assert_int_eq(c.settled_at, -1);
+  ck_assert_int_gt(c.gap_steps, 0);
+  ck_assert_int_gt(c.braking_steps, 0);
+  ck_assert(c.min_gap < 400.0 / 61);
   ck_assert_double_eq(c.spread[0], 0);
   ck_assert_double_eq(c.mean_speed[0], 0);
   for (int64_t k = 1; k < c.rows; k++) {
     ck_assert(c.spread[k] > 1e-9 && c.spread[k] < 6);
     ck_assert(c.mean_speed[k] >= 0 && c.mean_speed[k] < 6);
   }
+  ck_assert_double_eq(c.final_spread, c.spread[c.rows - 1]);
   jam_platoon_closed_free(&c);
+  /* start 1 draws from stream 1: another start */
+  jam_platoon_closed c1;
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 0, 0, NULL, &c), JAM_OK);
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 1, 0, NULL, &c1), JAM_OK);
+  ck_assert(c.final_mean_speed != c1.final_mean_speed || c.min_gap != c1.min_gap);
+  jam_platoon_closed_free(&c);
+  jam_platoon_closed_free(&c1);
   volatile sig_atomic_t stop = 1;
-  ck_assert_int_eq(jam_platoon_closed_run(&s, 100, &stop, &c), JAM_ECANCELED);
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 0, 100, &stop, &c), JAM_ECANCELED);
   jam_platoon_closed_free(&c);
-  ck_assert_int_eq(jam_platoon_closed_run(&s, 0, NULL, &c), JAM_EINVAL);
+  ck_assert_int_eq(jam_platoon_closed_run(&s, 0, -1, NULL, &c), JAM_EINVAL);
+  ck_assert_int_eq(jam_platoon_closed_run(&s, -1, 0, NULL, &c), JAM_EINVAL);
   jam_platoon_closed_free(&c);
+}
+END_TEST
+
+START_TEST(closed_runs_by_length_and_start) {
+  /* two lengths x three starts over 1 and 3 threads: entry j * 3 + k is
+     jam_platoon_closed_run of lengths[j], start k, the same for both */
+  jam_platoon_spec s = {.N = 61, .L = 999, .p = JAM_CONT_PARAMS_PAPER, .prec = JAM_CONT_DOUBLE,
+                        .steps = 1500, .eps = 0.5, .seed = 14};
+  const double lengths[2] = {400, 1024};
+  jam_platoon_closed a[6], b[6];
+  ck_assert_int_eq(jam_platoon_closed_runs(&s, lengths, 2, 3, 0, 1, NULL, a), JAM_OK);
+  ck_assert_int_eq(jam_platoon_closed_runs(&s, lengths, 2, 3, 0, 3, NULL, b), JAM_OK);
+  for (int j = 0; j < 2; j++)
+    for (int k = 0; k < 3; k++) {
+      jam_platoon_spec one = s;
+      one.L = lengths[j];
+      jam_platoon_closed c;
+      ck_assert_int_eq(jam_platoon_closed_run(&one, k, 0, NULL, &c), JAM_OK);
+      ck_assert_mem_eq(&c, &a[j * 3 + k], sizeof c);
+      ck_assert_mem_eq(&c, &b[j * 3 + k], sizeof c);
+      ck_assert_int_eq(c.gap_steps > 0, j == 0); /* 400 interacts, 1024 does not */
+    }
+  ck_assert_int_eq(jam_platoon_closed_runs(&s, lengths, 0, 3, 0, 1, NULL, a), JAM_EINVAL);
+  ck_assert_int_eq(jam_platoon_closed_runs(&s, lengths, 2, 0, 0, 1, NULL, a), JAM_EINVAL);
 }
 END_TEST
 
@@ -338,7 +453,10 @@ static Suite *make_platoon_suite(void) {
   tcase_add_test(tc, histogram_same_for_any_thread_count);
   tcase_add_test(tc, histogram_progress_stop_and_errors);
   tcase_add_test(tc, closed_ring_uniform_hand_worked);
+  tcase_add_test(tc, closed_ring_settles_hand_worked);
+  tcase_add_test(tc, closed_ring_interacting_hand_worked);
   tcase_add_test(tc, closed_ring_perturbed);
+  tcase_add_test(tc, closed_runs_by_length_and_start);
   suite_add_tcase(s, tc);
   return s;
 }
