@@ -21,9 +21,48 @@ checks=$((checks + 1))
 
 expect_status 0 "trace" -- platoon --cars 20 --steps 50 --trace tr.dat --trace-every 5
 [ "$(grep -vc '^#' tr.dat)" -eq $((11 * 20)) ] || fail "trace: not 11 snapshots of 20 cars"
-expect_status 0 "chaos" -- platoon --cars 30 --steps 3000 --chaos ch.dat --trace-every 10
-grep -q '^# fit growth_precision ' ch.dat || fail "chaos: no growth rate"
-grep -q '^# columns: t d_precision d_length$' ch.dat || fail "chaos: columns"
+# --chaos: an ensemble of pairs, the same on 1 and 3 threads; one row per
+# pair, the mean rates in the header, the mean curve in --chaos-curve
+cargs="platoon --cars 30 --length 600 --transient 500 --steps 400 --pairs 5 --trace-every 2"
+OMP_NUM_THREADS=1 "$JAMLAB" $cargs --chaos ch1.dat --chaos-curve cc1.dat || fail "chaos on 1 thread failed"
+OMP_NUM_THREADS=3 "$JAMLAB" $cargs --chaos ch3.dat --chaos-curve cc3.dat || fail "chaos on 3 threads failed"
+checks=$((checks + 8))
+[ "$(grep -v '^# command' ch1.dat)" = "$(grep -v '^# command' ch3.dat)" ] || fail "chaos differs between 1 and 3 threads"
+[ "$(grep -v '^# command' cc1.dat)" = "$(grep -v '^# command' cc3.dat)" ] || fail "chaos curve differs between 1 and 3 threads"
+grep -q '^# columns: pair rate_precision rate_precision_err rows_precision t0_precision t1_precision onset_precision rate_length rate_length_err rows_length t0_length t1_length onset_length$' ch1.dat ||
+  fail "chaos: columns"
+grep -q '^# columns: t mean_ln_precision sd_ln_precision n_precision mean_ln_length sd_ln_length n_length$' cc1.dat ||
+  fail "chaos curve: columns"
+for k in rate_precision rate_length rate_diff; do
+  grep -q "^# fit $k [0-9.e-]* [0-9.e-]* (" ch1.dat || fail "chaos: no '# fit $k MEAN SEM'"
+done
+grep -q '^# fit pairs 5 5 (' ch1.dat || fail "chaos: not '# fit pairs 5 5'"
+[ "$(grep -vc '^#' ch1.dat)" -eq 5 ] || fail "chaos: not 5 pair rows"
+[ "$(grep -vc '^#' cc1.dat)" -eq 201 ] || fail "chaos curve: not 201 rows"
+# the mean rate is the mean of the pair rows
+mean=$(awk '!/^#/ { s += $2; n++ } END { printf "%.4f", s / n }' ch1.dat)
+head=$(awk '/^# fit rate_precision / { printf "%.4f", $4 }' ch1.dat)
+checks=$((checks + 1))
+[ "$mean" = "$head" ] || fail "chaos: rate_precision $head is not the mean $mean of the pairs"
+# the recorded commands give the same bytes again
+cp ch1.dat ch1.first && cp cc1.dat cc1.first
+eval "\"\$JAMLAB\" $(sed -n 's/^# command: jamlab //p' ch1.dat)" || fail "chaos: re-run failed"
+checks=$((checks + 1))
+cmp -s ch1.dat ch1.first && cmp -s cc1.dat cc1.first || fail "chaos: re-running its command gives other bytes"
+
+# --closed: one row per ring length and start, a summary line per length
+expect_status 0 "closed" -- platoon --cars 61 --steps 3000 --lengths 400,1024 --starts 3 --closed cl.dat
+checks=$((checks + 4))
+grep -q '^# columns: length cars start settled_at final_spread final_mean_speed min_gap braking_steps gap_steps interacting$' cl.dat ||
+  fail "closed: columns"
+[ "$(grep -v '^#' cl.dat | awk '{print $1, $3, $10}' | tr '\n' ' ')" = "400 0 1 400 1 1 400 2 1 1024 0 0 1024 1 0 1024 2 0 " ] ||
+  fail "closed: rows are not 400 and 1024 by start, interacting on 400 only"
+grep -q '^# fit settled_1024 3 3 0 (' cl.dat || fail "closed: the 1024 ring does not settle in every start"
+grep -q '^# param interaction_distance = 10$' cl.dat || fail "closed: interaction distance"
+cp cl.dat cl.first
+eval "\"\$JAMLAB\" $(sed -n 's/^# command: jamlab //p' cl.dat)" || fail "closed: re-run failed"
+checks=$((checks + 1))
+cmp -s cl.dat cl.first || fail "closed: re-running its command gives other bytes"
 
 # --scan: each row is the run with that one parameter changed, other
 # parameters as given (the same fits as separate runs), in the order given.
@@ -90,5 +129,11 @@ vmax above its limit|platoon --vmax 2e6
 scan of vmax inf|platoon --scan vmax=inf
 output beside a trace|platoon --cars 20 --steps 50 --trace t.dat
 output beside closed|platoon --cars 20 --steps 50 --closed t.dat
+chaos curve without chaos|platoon --chaos-curve c.dat
+lengths without closed|platoon --lengths 400,500
+closed ring too short|platoon --cars 61 --lengths 400,61 --closed t.dat
+pairs without a perturbation|platoon --chaos t.dat --pairs 4 --perturb 0
+starts without a perturbation|platoon --closed t.dat --starts 4 --perturb 0
+pairs zero|platoon --chaos t.dat --pairs 0
 EOF_CASES
 finish
