@@ -108,18 +108,21 @@ static int bins_fit(const jam_stats_loghist *h, double lo, double hi, int per_un
   return st;
 }
 
-/* The fits of Fig. 12 on the n intervals of out (sorted ascending in all). */
+/* The fits of Fig. 12 on the n intervals of out (sorted ascending in all;
+   in replica order in out->tau, replica g ending at group_end[g]). */
 static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
-                         const int64_t *all, int64_t n, jam_platoon_histogram *out) {
+                         const int64_t *all, int64_t n, const int64_t *group_end,
+                         int threads, const volatile sig_atomic_t *stop,
+                         jam_platoon_histogram *out) {
   int st = jam_stats_loghist_make(&out->h, all, n, n ? all[n - 1] : 1, hs->per_decade);
   if (st == JAM_OK)
     st = bins_fit(&out->h, hs->fit_min, hs->fit_max, 1, &out->ls);
   if (st == JAM_OK)
     st = bins_fit(&out->h, hs->fit_min, hs->fit_max, 0, &out->ls_count);
   if (st == JAM_OK && n > 0) {
-    jam_rng rng;
-    jam_rng_init(&rng, spec->seed, UINT64_C(0xB007));
-    st = jam_stats_plfit(all, n, hs->min_tail, hs->xmin_max, hs->boot, &rng, &out->ml);
+    jam_stats_plfit_spec ps = {hs->min_tail, hs->xmin_max, hs->boot, hs->boot, threads,
+                               spec->seed, stop};
+    st = jam_stats_plfit(out->tau, n, group_end, hs->replicas, &ps, &out->ml);
     st = st == JAM_EINVAL ? JAM_OK : st; /* no tail long enough: ml holds NaNs */
   }
   return st;
@@ -131,7 +134,8 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
                               jam_platoon_histogram *out) {
   *out = (jam_platoon_histogram){.ls = {0, NAN, NAN, NAN, NAN},
                                  .ls_count = {0, NAN, NAN, NAN, NAN},
-                                 .ml = {0, 0, NAN, NAN, NAN, NAN}};
+                                 .ml = {.alpha = NAN, .alpha_err = NAN, .ks = NAN,
+                                        .p_value = NAN}};
   if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0)
     return JAM_EINVAL;
   jam_platoon_result *res = calloc((size_t)hs->replicas, sizeof *res);
@@ -149,24 +153,29 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
   }
   if (st == JAM_OK && !(out->tau = malloc((size_t)(n + 1) * sizeof *out->tau)))
     st = JAM_ENOMEM;
+  int64_t *group_end = st == JAM_OK ? malloc((size_t)hs->replicas * sizeof *group_end) : NULL;
+  if (st == JAM_OK && !group_end)
+    st = JAM_ENOMEM;
   if (st == JAM_OK) {
     for (int64_t k = 0; k < hs->replicas; k++) {
       memcpy(out->tau + out->n, res[k].tau, (size_t)res[k].n * sizeof *out->tau);
       out->n += res[k].n;
+      group_end[k] = out->n;
     }
   }
   for (int64_t k = 0; k < hs->replicas; k++)
     free(res[k].tau);
   free(res);
   if (st != JAM_OK)
-    return st;
+    return free(group_end), st;
   int64_t *all = malloc((size_t)(n + 1) * sizeof *all);
   if (!all)
-    return JAM_ENOMEM;
+    return free(group_end), JAM_ENOMEM;
   memcpy(all, out->tau, (size_t)n * sizeof *all);
   qsort(all, (size_t)n, sizeof *all, cmp_i64);
-  st = histogram_fit(spec, hs, all, n, out);
+  st = histogram_fit(spec, hs, all, n, group_end, threads, stop, out);
   free(all);
+  free(group_end);
   return st;
 }
 

@@ -3,12 +3,15 @@
 #ifndef JAM_STATS_H
 #define JAM_STATS_H
 
+#include <signal.h>
 #include <stdint.h>
 #include "jam_status.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+struct jam_rng;
 
 /* Count, mean and sum of squared deviations (Welford), mergeable with Chan
    et al.'s pairwise formula; start from JAM_STATS_MOMENTS_ZERO. */
@@ -88,34 +91,131 @@ jam_status jam_stats_powerfit(const double *x, const double *y, const double *ye
 double jam_stats_hurwitz_zeta(double s, double q);
 
 /* The discrete power law p(x) = x^-alpha / zeta(alpha, xmin), x >= xmin,
-   fitted by maximum likelihood (Clauset, Shalizi and Newman 2009). */
+   fitted and tested as in A. Clauset, C. R. Shalizi and M. E. J. Newman,
+   "Power-law distributions in empirical data", SIAM Review 51 (2009)
+   661-703 (CSN below), sections 3-5. */
+typedef struct jam_stats_plfit_spec {
+  int64_t min_tail;  /* an xmin candidate needs >= min_tail values >= it (>= 2) */
+  int64_t xmin_max;  /* largest xmin candidate; 0: no bound */
+  int boot;          /* bootstrap resamples of the groups for alpha_err (0: none) */
+  int gof;           /* synthetic sets for the goodness-of-fit p-value (0: none) */
+  int threads;       /* threads for resamples/synthetic sets (result independent) */
+  uint64_t seed;     /* resample k and synthetic set k draw from their own streams */
+  const volatile sig_atomic_t *stop; /* may be NULL; JAM_ECANCELED when set */
+} jam_stats_plfit_spec;
+
+/* The smallest and largest alpha the likelihood is maximised over. */
+#define JAM_STATS_PL_ALPHA_LO 1.0001
+#define JAM_STATS_PL_ALPHA_HI 8.0
+
+/* The streams: bootstrap resample k draws from stream
+   JAM_STATS_PL_BOOT_STREAM + k of spec->seed, synthetic set k from
+   JAM_STATS_PL_GOF_STREAM + k. */
+#define JAM_STATS_PL_BOOT_STREAM UINT64_C(0xB0070000000)
+#define JAM_STATS_PL_GOF_STREAM UINT64_C(0x60F0000000)
+
 typedef struct jam_stats_plfit_result {
-  int64_t xmin;     /* chosen by the smallest Kolmogorov-Smirnov distance */
-  int64_t ntail;    /* data points >= xmin */
-  double alpha;     /* the maximum-likelihood exponent */
-  double alpha_err; /* bootstrap standard deviation (xmin held fixed) */
-  double ks;        /* KS distance of the tail from the fitted law */
-  double p_value;   /* fraction of synthetic tails (fitted law, same size,
-                       xmin held fixed) with a KS distance >= ks */
+  int64_t xmin, ntail; /* the KS-best xmin and the values >= it */
+  double alpha;        /* the maximum-likelihood exponent for that tail */
+  double alpha_err;    /* sd of alpha over the group bootstrap (xmin re-fitted) */
+  double ks;           /* KS distance of the tail from the fitted law */
+  double p_value;      /* fraction of synthetic sets with a KS distance >= ks */
+  int alpha_at_bound; /* the MLE hit the alpha search limit: not a measurement */
+  int xmin_at_bound;  /* xmin is the largest candidate allowed */
+  int boot, gof;      /* resamples and synthetic sets actually used */
+  int64_t groups, groups_used;       /* groups (replicas); those with a value >= xmin */
+  int64_t group_tail_min, group_tail_max; /* values >= xmin per group, min and max */
+  double lr_cutoff, p_cutoff;        /* power law vs power law with exponential cutoff */
+  double lr_lognormal, p_lognormal;  /* power law vs discrete log-normal (Vuong) */
+  double cutoff_alpha, cutoff_lambda, lognormal_mu, lognormal_sigma; /* fitted alternatives */
+  int64_t n;          /* values fitted (all of them, body and tail) */
 } jam_stats_plfit_result;
 
-/* jam_stats_plfit_alpha: the MLE of alpha for the n sorted values x[] >=
-   xmin (alpha searched in (1, 8)), and their KS distance from that law in
-   *ks (may be NULL). */
+/* jam_stats_plfit: the CSN procedure on the n values x[] >= 1, in group
+   order (not necessarily sorted; read only, the caller's): group g holds
+   x[group_end[g-1] .. group_end[g]-1] (group_end[-1] = 0, group_end
+   non-decreasing, group_end[ngroups-1] = n; an empty group is allowed);
+   group_end NULL means every value is its own group (ngroups ignored).
+   - xmin: of the candidates (the distinct values with at least
+     spec->min_tail values at or above them, and <= spec->xmin_max when
+     that is > 0), the one whose tail has the smallest KS distance
+     max_x |S(x) - P(x)| (empirical and fitted CDF over the integers x >=
+     xmin) from its own MLE fit; alpha maximises the exact discrete
+     likelihood -ntail ln zeta(alpha, xmin) - alpha sum ln x (golden
+     section in [JAM_STATS_PL_ALPHA_LO, JAM_STATS_PL_ALPHA_HI];
+     alpha_at_bound when it ends within 1e-6 of a limit). xmin_at_bound:
+     the chosen xmin is the largest candidate (the xmin_max bound or the
+     min_tail bound).
+   - p_value (CSN 4.1): spec->gof synthetic sets of n values each: with
+     probability ntail/n a value from the fitted discrete law (exact
+     inversion of its CDF), else one drawn uniformly from the data below
+     xmin; xmin and alpha re-fitted to each as to the data; p = the
+     fraction with a KS distance >= ks (sets with no candidate xmin are
+     not used; gof counts those used).
+   - alpha_err: sd of alpha over spec->boot resamples of ngroups groups
+     drawn with replacement (xmin re-fitted in each; boot counts those
+     with a fit).
+   - lr_cutoff, p_cutoff: R = L_pl - L_cut on the tail against
+     x^-a e^(-lambda x) normalised over x >= xmin (a, lambda >= 0 by ML),
+     nested: p = P(chi2_1 > 2|R|) (CSN appendix C); lr_lognormal,
+     p_lognormal: R against the log-normal density integrated over
+     [x, x+1) and normalised over x >= xmin (mu, sigma by ML), p from
+     Vuong's normalised R, two-sided (CSN 5.1). R > 0 favours the power
+     law; NaN where not computed.
+   Resample and synthetic set k draw from their own streams (see above),
+   run over spec->threads OpenMP threads and are reduced in k order, so
+   *fit does not depend on the thread count. Returns JAM_OK; JAM_EINVAL
+   for a value < 1, min_tail < 2, boot or gof < 0 or a bad group_end, or
+   no candidate xmin (then *fit holds xmin = ntail = 0 and NaNs);
+   JAM_ENOMEM; JAM_ECANCELED when *spec->stop was set (the fit then holds
+   xmin and alpha but NaN errors and p-value). */
+jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end,
+                           int64_t ngroups, const jam_stats_plfit_spec *spec,
+                           jam_stats_plfit_result *fit);
+
+/* jam_stats_plfit_alpha: the MLE of alpha for the n values x[] >= xmin
+   (any order) as jam_stats_plfit computes it, and their KS distance from
+   that law in *ks (may be NULL). */
 double jam_stats_plfit_alpha(const int64_t *x, int64_t n, int64_t xmin, double *ks);
 
-struct jam_rng;
-/* jam_stats_plfit: fit x[0..n-1] (sorted ascending, values >= 1): for each
-   candidate xmin (the distinct values with at least min_tail points at or
-   above them, up to xmin_max) the MLE alpha and its KS distance; keep the
-   smallest distance. Then `boot` bootstrap resamples (with xmin fixed) for
-   alpha_err and `boot` synthetic tails for p_value, drawing from rng. x is
-   not modified (it stays the caller's). Returns JAM_OK; JAM_EINVAL if no
-   candidate has enough points (*fit: xmin = ntail = 0, NaNs); JAM_ENOMEM
-   (the bootstrap's m values) with the fit found but alpha_err and p_value
-   NaN. */
-jam_status jam_stats_plfit(const int64_t *x, int64_t n, int64_t min_tail, int64_t xmin_max, int boot,
-                    struct jam_rng *rng, jam_stats_plfit_result *fit);
+/* jam_stats_plcompare: the two likelihood-ratio comparisons of
+   jam_stats_plfit (lr_cutoff, p_cutoff, cutoff_alpha, cutoff_lambda,
+   lr_lognormal, p_lognormal, lognormal_mu, lognormal_sigma, set in *fit,
+   the other fields untouched) for the tail given as the d distinct values
+   u[] >= xmin, ascending, with counts c[] >= 1, against the power law of
+   exponent alpha. Returns JAM_OK, JAM_EINVAL (d < 1, a value < xmin, a
+   count < 1) or JAM_ENOMEM. */
+jam_status jam_stats_plcompare(const int64_t *u, const int64_t *c, int64_t d, int64_t xmin,
+                               double alpha, jam_stats_plfit_result *fit);
+
+/* jam_stats_pl_cutoff_logpmf: ln p(x) of x^-a e^(-lambda x) normalised
+   over the integers >= xmin (lambda >= 0; a > 1 when lambda = 0). */
+double jam_stats_pl_cutoff_logpmf(int64_t x, int64_t xmin, double a, double lambda);
+
+/* jam_stats_lognormal_logpmf: ln p(x) of the discrete log-normal,
+   [Phi((ln(x+1)-mu)/sigma) - Phi((ln x-mu)/sigma)] / [1 - Phi((ln xmin-mu)/sigma)]. */
+double jam_stats_lognormal_logpmf(int64_t x, int64_t xmin, double mu, double sigma);
+
+/* An exact sampler of the discrete power law x^-alpha / zeta(alpha, xmin),
+   x >= xmin: inversion of its CDF, tabulated (with a guide table) where
+   P(X >= x) >= 1e-4 and by bisection on Hurwitz zeta values beyond. */
+typedef struct jam_stats_plsampler jam_stats_plsampler;
+
+/* jam_stats_plsampler_alloc: *s gets a sampler for alpha in (1, 8], xmin
+   >= 1 (free it with jam_stats_plsampler_free). JAM_EINVAL, JAM_ENOMEM. */
+jam_status jam_stats_plsampler_alloc(jam_stats_plsampler **s, double alpha, int64_t xmin);
+
+/* jam_stats_plsampler_draw: one value, using r (the sampler is read only:
+   one sampler may serve many threads, each with its own r). */
+int64_t jam_stats_plsampler_draw(const jam_stats_plsampler *s, struct jam_rng *r);
+
+/* jam_stats_plsampler_free: release s (NULL is a no-op). */
+void jam_stats_plsampler_free(jam_stats_plsampler *s);
+
+/* jam_stats_powerfit_err_scaled: the standard error of the exponent scaled
+   by sqrt(max(1, chi2_dof)) (a chi2 per degree of freedom above 1 means
+   scatter beyond the errors; NaN chi2_dof: not scaled). */
+double jam_stats_powerfit_err_scaled(const jam_stats_powerfit_result *fit);
 
 /* Logarithmic bins over the integers 1..: bin k holds the integers in
    [ceil(10^(k/per_decade)), ceil(10^((k+1)/per_decade)) - 1], empty-width

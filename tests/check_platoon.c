@@ -33,11 +33,6 @@ static jam_platoon_histspec small_hist(void) {
                                 .boot = 10};
 }
 
-static int cmp_i64(const void *a, const void *b) {
-  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-  return (x > y) - (x < y);
-}
-
 START_TEST(braking_intervals_counted) {
   /* flags 0 1 1 0 0 0 1 0 1 1 1 0 0 1 at steps 0..13: episodes start at 1,
      6, 8, 13; the first has no predecessor; then tau = 6 - 2 - 1 = 3,
@@ -133,7 +128,7 @@ END_TEST
 START_TEST(histogram_fits_as_documented) {
   /* ls: the power fit of n_tau = count / width against the bin midpoint
      sqrt(lo hi) over the bins with midpoints in [3, 3000]; ls_count: of the
-     count; ml: jam_stats_plfit of the sorted intervals with stream 0xB007 of
+     count; ml: jam_stats_plfit of the intervals, grouped by replica, with
      the seed. Each recomputed here from r.h and r.tau: the same numbers. */
   jam_platoon_spec s = small_spec();
   jam_platoon_histspec hs = small_hist();
@@ -159,20 +154,22 @@ START_TEST(histogram_fits_as_documented) {
   ck_assert_double_eq(r.ls_count.prefactor, fc.prefactor);
   /* the intervals of a platoon are bursty: a falling n(tau) */
   ck_assert_double_lt(r.ls.exponent, 0);
-  int64_t *sorted = malloc((size_t)r.n * sizeof *sorted);
-  memcpy(sorted, r.tau, (size_t)r.n * sizeof *sorted);
-  qsort(sorted, (size_t)r.n, sizeof *sorted, cmp_i64);
-  jam_rng rng;
-  jam_rng_init(&rng, s.seed, UINT64_C(0xB007));
+  int64_t group_end[3], off = 0; /* the replicas are the groups */
+  for (int64_t k = 0; k < hs.replicas; k++) {
+    jam_platoon_result one;
+    ck_assert_int_eq(jam_platoon_run_replica(&s, k, &one), JAM_OK);
+    group_end[k] = off += one.n;
+    free(one.tau);
+  }
+  jam_stats_plfit_spec ps = {50, 300, 10, 10, 1, s.seed, NULL};
   jam_stats_plfit_result ml;
-  ck_assert_int_eq(jam_stats_plfit(sorted, r.n, 50, 300, 10, &rng, &ml), JAM_OK);
+  ck_assert_int_eq(jam_stats_plfit(r.tau, r.n, group_end, hs.replicas, &ps, &ml), JAM_OK);
   ck_assert_int_eq(r.ml.xmin, ml.xmin);
   ck_assert_int_eq(r.ml.ntail, ml.ntail);
   ck_assert_double_eq(r.ml.alpha, ml.alpha);
   ck_assert_double_eq(r.ml.alpha_err, ml.alpha_err);
   ck_assert_double_eq(r.ml.ks, ml.ks);
   ck_assert_double_eq(r.ml.p_value, ml.p_value);
-  free(sorted);
   jam_platoon_histogram_free(&r);
   /* a likelihood tail longer than all the data: no fit, and no error */
   hs.min_tail = 1000000;

@@ -97,29 +97,39 @@ START_TEST(power_law_fits_recover_the_exponent) {
   /* zeta(2, 1) = pi^2/6; zeta(3, 2) = zeta(3) - 1 */
   ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(2, 1), 1.6449340668482264, 1e-10);
   ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(3, 2), 0.2020569031595943, 1e-10);
-  /* 20000 draws of a discrete power law with alpha = 2.2, xmin = 5 (the
-     continuous approximation of Clauset et al., rounded), below that a
-     uniform body in 1..4: the likelihood fit finds xmin near 5 and alpha
-     within 3 of its bootstrap errors; the least-squares slope of the
-     log-binned n(tau) over 10..1000 within 0.15 */
+  /* 20000 values: a uniform body in 1..4 (30%), else the exact discrete
+     power law alpha = 2.2, xmin = 5: the likelihood fit finds xmin near 5
+     and alpha within 3 of its bootstrap errors; the least-squares slope of
+     the log-binned n(tau) over 10..1000 within 0.15 */
   jam_rng rng;
   jam_rng_init(&rng, 77, 0);
   const int64_t n = 20000;
   int64_t *x = malloc((size_t)n * sizeof *x);
+  jam_stats_plsampler *pl;
+  ck_assert_int_eq(jam_stats_plsampler_alloc(&pl, 2.2, 5), JAM_OK);
   for (int64_t i = 0; i < n; i++) {
     if (jam_rng_uniform(&rng) < 0.3)
       x[i] = 1 + (int64_t)jam_rng_below(&rng, 4);
     else
-      x[i] = (int64_t)floor(4.5 * pow(1 - jam_rng_uniform(&rng), -1 / 1.2) + 0.5);
+      x[i] = jam_stats_plsampler_draw(pl, &rng);
   }
-  qsort(x, (size_t)n, sizeof *x, cmp_i64);
+  jam_stats_plsampler_free(pl);
+  jam_stats_plfit_spec spec = {.min_tail = 50, .xmin_max = 100, .boot = 50, .gof = 50,
+                               .threads = 1, .seed = 77};
   jam_stats_plfit_result f;
-  ck_assert_int_eq(jam_stats_plfit(x, n, 50, 100, 50, &rng, &f), JAM_OK);
+  ck_assert_int_eq(jam_stats_plfit(x, n, NULL, 0, &spec, &f), JAM_OK);
   ck_assert_int_ge(f.xmin, 4);
   ck_assert_int_le(f.xmin, 12);
   ck_assert_double_lt(fabs(f.alpha - 2.2), 3 * f.alpha_err + 0.01);
   ck_assert_double_lt(f.alpha_err, 0.05);
   ck_assert_double_gt(f.p_value, 0.01);
+  ck_assert_int_eq(f.boot, 50);
+  ck_assert_int_eq(f.gof, 50);
+  ck_assert_int_eq(f.n, n);
+  ck_assert_int_eq(f.groups, n); /* no groups: every value its own */
+  ck_assert_int_eq(f.groups_used, f.ntail);
+  ck_assert(!f.alpha_at_bound && !f.xmin_at_bound);
+  qsort(x, (size_t)n, sizeof *x, cmp_i64);
   jam_stats_loghist h;
   ck_assert_int_eq(jam_stats_loghist_make(&h, x, n, x[n - 1], 10), JAM_OK);
   ck_assert_int_eq(h.total, n);
@@ -142,10 +152,264 @@ START_TEST(power_law_fits_recover_the_exponent) {
   ck_assert_double_lt(fabs(-ls.exponent - 2.2), 0.15);
   jam_stats_loghist_free(&h);
   /* a tail shorter than min_tail everywhere: no fit (xmin 0, NaN) */
-  ck_assert_int_eq(jam_stats_plfit(x, 40, 50, 100, 10, &rng, &f), JAM_EINVAL);
+  ck_assert_int_eq(jam_stats_plfit(x, 40, NULL, 0, &spec, &f), JAM_EINVAL);
   ck_assert_int_eq(f.ntail, 0);
   ck_assert(isnan(f.alpha));
+  /* refused: a value < 1, min_tail < 2, group ends that do not end at n */
+  int64_t bad[3] = {3, 0, 5}, ends[2] = {1, 2};
+  ck_assert_int_eq(jam_stats_plfit(bad, 3, NULL, 0, &spec, &f), JAM_EINVAL);
+  spec.min_tail = 1;
+  ck_assert_int_eq(jam_stats_plfit(x, n, NULL, 0, &spec, &f), JAM_EINVAL);
+  spec.min_tail = 2;
+  ck_assert_int_eq(jam_stats_plfit(x, 3, ends, 2, &spec, &f), JAM_EINVAL);
   free(x);
+}
+END_TEST
+
+/* n draws of the exact discrete power law (alpha, xmin) from stream k of seed 1. */
+static int64_t *pl_sample(double alpha, int64_t xmin, int64_t n, uint64_t k) {
+  jam_stats_plsampler *pl;
+  ck_assert_int_eq(jam_stats_plsampler_alloc(&pl, alpha, xmin), JAM_OK);
+  jam_rng rng;
+  jam_rng_init(&rng, 1, k);
+  int64_t *x = malloc((size_t)n * sizeof *x);
+  for (int64_t i = 0; i < n; i++)
+    x[i] = jam_stats_plsampler_draw(pl, &rng);
+  jam_stats_plsampler_free(pl);
+  return x;
+}
+
+START_TEST(plsampler_exact_pmf) {
+  /* 200000 draws, alpha 2.5, xmin 3: the counts of x = 3..12 and of x >=
+     13 against n x^-2.5 / zeta(2.5, 3) (zeta(2.5, 3) = zeta(2.5) - 1 -
+     2^-2.5 = 1.341487 - 1 - 0.176777 = 0.164710, so p(3) = 0.0642 /
+     0.164710 = 0.3898): chi2 with 10 degrees of freedom below 29.6 (p =
+     0.001). The continuous approximation rounded (CSN eq. D.6) gives
+     chi2 = 51 here. */
+  const int64_t n = 200000;
+  int64_t *x = pl_sample(2.5, 3, n, 11);
+  ck_assert_double_eq_tol(jam_stats_hurwitz_zeta(2.5, 3), 0.1647097, 1e-6);
+  int64_t cnt[11] = {0};
+  for (int64_t i = 0; i < n; i++) {
+    ck_assert_int_ge(x[i], 3);
+    cnt[x[i] <= 12 ? x[i] - 3 : 10]++;
+  }
+  double z = jam_stats_hurwitz_zeta(2.5, 3), chi2 = 0;
+  for (int k = 0; k < 11; k++) {
+    double e = n * (k < 10 ? pow(3.0 + k, -2.5) : jam_stats_hurwitz_zeta(2.5, 13)) / z;
+    chi2 += (cnt[k] - e) * (cnt[k] - e) / e;
+  }
+  ck_assert_double_lt(chi2, 29.6);
+  free(x);
+  /* the far tail (beyond the table, where P(X >= x) < 1e-4: bisection on
+     zeta values): alpha 1.5, xmin 1, P(X >= 10^5) = zeta(1.5, 10^5) /
+     zeta(1.5) = 0.006325 / 2.612375 = 0.002421: 484 of 200000 expected,
+     sd 22; within 4 sd */
+  x = pl_sample(1.5, 1, n, 12);
+  int64_t far = 0;
+  for (int64_t i = 0; i < n; i++)
+    far += x[i] >= 100000;
+  double e = n * jam_stats_hurwitz_zeta(1.5, 1e5) / jam_stats_hurwitz_zeta(1.5, 1);
+  ck_assert_double_eq_tol(e, 484.2, 0.5);
+  ck_assert_double_lt(fabs((double)far - e), 4 * sqrt(e));
+  free(x);
+  jam_stats_plsampler *pl;
+  ck_assert_int_eq(jam_stats_plsampler_alloc(&pl, 1.0, 1), JAM_EINVAL);
+  ck_assert_ptr_null(pl);
+}
+END_TEST
+
+START_TEST(plfit_pvalues_spread_for_a_true_power_law) {
+  /* 30 independent sets of 1000 values, a quarter a body uniform in 1..4,
+     the rest exact draws with alpha 2.5, xmin 5, each fitted with 40
+     synthetic sets: the power law is true, so p is (nearly) uniform on
+     (0, 1): the mean of 30 within 0.35..0.65 (its sd is 0.053), at least
+     3 below 0.3, at most 6 above 0.9; each alpha within 4 errors of 2.5.
+     (Synthetic sets fitted at the data's xmin instead of re-fitted gave a
+     mean of 0.66 here; drawn by the continuous approximation, alpha and
+     p go wrong too.) */
+  double sum = 0;
+  int low = 0, high = 0;
+  for (int k = 0; k < 30; k++) {
+    int64_t *x = pl_sample(2.5, 5, 1000, 100 + k);
+    for (int i = 0; i < 1000; i += 4) /* a body below xmin 5 */
+      x[i] = 1 + (i / 4) % 4;
+    jam_stats_plfit_spec spec = {.min_tail = 50, .boot = 20, .gof = 40, .threads = 1,
+                                 .seed = 200 + k};
+    jam_stats_plfit_result f;
+    ck_assert_int_eq(jam_stats_plfit(x, 1000, NULL, 0, &spec, &f), JAM_OK);
+    ck_assert_double_lt(fabs(f.alpha - 2.5), 4 * f.alpha_err);
+    sum += f.p_value;
+    low += f.p_value < 0.3;
+    high += f.p_value > 0.9;
+    free(x);
+  }
+  ck_assert_double_gt(sum / 30, 0.35);
+  ck_assert_double_lt(sum / 30, 0.65);
+  ck_assert_int_ge(low, 3);
+  ck_assert_int_le(high, 6);
+}
+END_TEST
+
+/* n exact draws of x^-a e^(-lambda x), x >= 1: a power-law draw kept with
+   probability e^(-lambda (x - 1)) (rejection: the accepted values have
+   exactly the cutoff law). */
+static int64_t *cutoff_sample(double a, double lambda, int64_t n, uint64_t k) {
+  jam_stats_plsampler *pl;
+  ck_assert_int_eq(jam_stats_plsampler_alloc(&pl, a, 1), JAM_OK);
+  jam_rng rng;
+  jam_rng_init(&rng, 2, k);
+  int64_t *x = malloc((size_t)n * sizeof *x);
+  for (int64_t i = 0; i < n;) {
+    int64_t v = jam_stats_plsampler_draw(pl, &rng);
+    if (jam_rng_uniform(&rng) < exp(-lambda * (double)(v - 1)))
+      x[i++] = v;
+  }
+  jam_stats_plsampler_free(pl);
+  return x;
+}
+
+START_TEST(plfit_rejects_a_cutoff) {
+  /* 5000 draws of x^-1.5 e^(-x/100), xmin bound 20: the power law is
+     rejected (p < 0.1), the cutoff law preferred (lr_cutoff < 0, p_cutoff
+     < 0.01) with parameters near the true ones */
+  int64_t *x = cutoff_sample(1.5, 0.01, 5000, 1);
+  jam_stats_plfit_spec spec = {.min_tail = 50, .xmin_max = 20, .boot = 20, .gof = 50,
+                               .threads = 1, .seed = 5};
+  jam_stats_plfit_result f;
+  ck_assert_int_eq(jam_stats_plfit(x, 5000, NULL, 0, &spec, &f), JAM_OK);
+  ck_assert_double_lt(f.p_value, 0.1);
+  ck_assert_double_lt(f.lr_cutoff, 0);
+  ck_assert_double_lt(f.p_cutoff, 0.01);
+  ck_assert_double_lt(fabs(f.cutoff_lambda - 0.01), 0.004);
+  ck_assert_double_lt(fabs(f.cutoff_alpha - 1.5), 0.15);
+  free(x);
+}
+END_TEST
+
+START_TEST(plfit_bootstraps_whole_groups) {
+  /* 40 groups of 50 copies of one power-law value each (alpha 2.5, xmin
+     1), and one empty group: the values are strongly correlated within a
+     group, so the group bootstrap's error is much larger than the
+     per-value one (about sqrt(50) times for a fixed xmin). Group counts:
+     41 groups, those with a value >= xmin, tail sizes 0 and 50 */
+  int64_t *v = pl_sample(2.5, 1, 40, 7), x[2000], ends[41];
+  for (int g = 0; g < 40; g++) {
+    for (int i = 0; i < 50; i++)
+      x[50 * g + i] = v[g];
+    ends[g] = 50 * (g + 1);
+  }
+  ends[40] = 2000;
+  free(v);
+  jam_stats_plfit_spec spec = {.min_tail = 50, .boot = 100, .threads = 1, .seed = 9};
+  jam_stats_plfit_result fg, fv;
+  ck_assert_int_eq(jam_stats_plfit(x, 2000, ends, 41, &spec, &fg), JAM_OK);
+  ck_assert_int_eq(jam_stats_plfit(x, 2000, NULL, 0, &spec, &fv), JAM_OK);
+  ck_assert_double_eq(fg.alpha, fv.alpha);
+  ck_assert_double_gt(fg.alpha_err, 3 * fv.alpha_err);
+  ck_assert_int_eq(fg.groups, 41);
+  ck_assert_int_eq(fg.group_tail_min, 0);
+  ck_assert_int_eq(fg.group_tail_max, 50);
+  int used = 0;
+  for (int g = 0; g < 40; g++)
+    used += x[50 * g] >= fg.xmin;
+  ck_assert_int_eq(fg.groups_used, used);
+  ck_assert_int_eq(fv.groups, 2000);
+  ck_assert(isnan(fg.p_value)); /* gof = 0: not computed */
+  ck_assert_int_eq(fg.gof, 0);
+}
+END_TEST
+
+START_TEST(plfit_threads_give_the_same_result) {
+  /* a body below xmin and a tail, 20 resamples and 20 synthetic sets on 1
+     and on 2 threads: the same numbers, bit for bit */
+  int64_t *x = pl_sample(2.3, 4, 3000, 21);
+  for (int i = 0; i < 3000; i += 3)
+    x[i] = 1 + i % 3 + (i / 3) % 3;
+  int64_t ends[30];
+  for (int g = 0; g < 30; g++)
+    ends[g] = 100 * (g + 1);
+  jam_stats_plfit_result f[2];
+  for (int t = 0; t < 2; t++) {
+    jam_stats_plfit_spec spec = {.min_tail = 50, .boot = 20, .gof = 20, .threads = t + 1,
+                                 .seed = 4};
+    ck_assert_int_eq(jam_stats_plfit(x, 3000, ends, 30, &spec, &f[t]), JAM_OK);
+  }
+#define SAME_D(m) ck_assert_mem_eq(&f[0].m, &f[1].m, sizeof(double))
+  SAME_D(alpha);
+  SAME_D(alpha_err);
+  SAME_D(ks);
+  SAME_D(p_value);
+  SAME_D(lr_cutoff);
+  SAME_D(lr_lognormal);
+  ck_assert_int_eq(f[0].xmin, f[1].xmin);
+  ck_assert_int_eq(f[0].boot, 20);
+  ck_assert_int_eq(f[1].gof, 20);
+  ck_assert(f[0].p_value > 0 && f[0].alpha_err > 0);
+#undef SAME_D
+  free(x);
+}
+END_TEST
+
+START_TEST(alternatives_hand_checked) {
+  /* discrete log-normal, mu 0, sigma 1, xmin 1: p(1) = [Phi(ln 2) -
+     Phi(0)] / [1 - Phi(0)] = (0.755891 - 0.5) / 0.5 = 0.511782 */
+  ck_assert_double_eq_tol(exp(jam_stats_lognormal_logpmf(1, 1, 0, 1)), 0.511782, 1e-6);
+  /* both alternatives sum to 1 over x >= xmin; the cutoff law with
+     lambda = 0 is the power law: ln p = -a ln x - ln zeta(a, xmin) */
+  double s1 = 0, s2 = 0;
+  for (int64_t x = 2; x < 200000; x++) {
+    s1 += exp(jam_stats_lognormal_logpmf(x, 2, 1, 1.5));
+    if (x < 20000)
+      s2 += exp(jam_stats_pl_cutoff_logpmf(x, 2, 1.5, 0.002));
+  }
+  ck_assert_double_eq_tol(s1, 1, 1e-6);
+  ck_assert_double_eq_tol(s2, 1, 1e-9);
+  ck_assert_double_eq_tol(jam_stats_pl_cutoff_logpmf(7, 3, 2.5, 0),
+                          -2.5 * log(7) - log(jam_stats_hurwitz_zeta(2.5, 3)), 1e-10);
+  /* the comparisons on a cutoff sample: each R equals the sum of the
+     pointwise log ratios at the fitted parameters, and moving a fitted
+     parameter by 1% lowers the alternative's likelihood (a maximum) */
+  int64_t *x = cutoff_sample(1.8, 0.02, 3000, 3);
+  qsort(x, 3000, sizeof *x, cmp_i64);
+  int64_t u[3000], c[3000], d = 0;
+  for (int i = 0; i < 3000; i++) {
+    if (d > 0 && u[d - 1] == x[i]) {
+      c[d - 1]++;
+    } else {
+      u[d] = x[i];
+      c[d++] = 1;
+    }
+  }
+  jam_stats_plfit_result f;
+  double alpha = jam_stats_plfit_alpha(x, 3000, 1, NULL);
+  ck_assert_int_eq(jam_stats_plcompare(u, c, d, 1, alpha, &f), JAM_OK);
+  double lz = log(jam_stats_hurwitz_zeta(alpha, 1)), rc = 0, rl = 0;
+  double lc[5] = {0}, ll[5] = {0};
+  const double dd[5][2] = {{0, 0}, {0.01, 0}, {-0.01, 0}, {0, 0.01}, {0, -0.01}};
+  for (int64_t i = 0; i < d; i++) {
+    double lp = -alpha * log((double)u[i]) - lz;
+    rc += c[i] * (lp - jam_stats_pl_cutoff_logpmf(u[i], 1, f.cutoff_alpha, f.cutoff_lambda));
+    rl += c[i] * (lp - jam_stats_lognormal_logpmf(u[i], 1, f.lognormal_mu, f.lognormal_sigma));
+    for (int k = 0; k < 5; k++) {
+      lc[k] += c[i] * jam_stats_pl_cutoff_logpmf(u[i], 1, f.cutoff_alpha * (1 + dd[k][0]),
+                                                 f.cutoff_lambda * (1 + dd[k][1]));
+      ll[k] += c[i] * jam_stats_lognormal_logpmf(u[i], 1, f.lognormal_mu + dd[k][0],
+                                                 f.lognormal_sigma * (1 + dd[k][1]));
+    }
+  }
+  ck_assert_double_eq_tol(f.lr_cutoff, rc, 1e-6 * fabs(rc) + 1e-9);
+  ck_assert_double_eq_tol(f.lr_lognormal, rl, 1e-6 * fabs(rl) + 1e-9);
+  for (int k = 1; k < 5; k++) {
+    ck_assert_double_lt(lc[k], lc[0]);
+    ck_assert_double_lt(ll[k], ll[0]);
+  }
+  ck_assert_double_lt(f.lr_cutoff, 0); /* the cutoff is real here */
+  ck_assert_double_lt(f.p_cutoff, 1e-3);
+  /* Vuong's p from R: p = erfc(|R| / sqrt(2 n var)) lies in (0, 1] */
+  ck_assert(f.p_lognormal >= 0 && f.p_lognormal <= 1);
+  free(x);
+  ck_assert_int_eq(jam_stats_plcompare(u, c, 0, 1, alpha, &f), JAM_EINVAL);
 }
 END_TEST
 
@@ -276,6 +540,12 @@ static Suite *make_stats_suite(void) {
   tcase_add_test(tc, merge_equals_one_pass);
   tcase_add_test(tc, powerfit_exact_and_noisy);
   tcase_add_test(tc, power_law_fits_recover_the_exponent);
+  tcase_add_test(tc, plsampler_exact_pmf);
+  tcase_add_test(tc, plfit_pvalues_spread_for_a_true_power_law);
+  tcase_add_test(tc, plfit_rejects_a_cutoff);
+  tcase_add_test(tc, plfit_bootstraps_whole_groups);
+  tcase_add_test(tc, plfit_threads_give_the_same_result);
+  tcase_add_test(tc, alternatives_hand_checked);
   tcase_add_test(tc, linfit_hand_worked);
   tcase_add_test(tc, linfit_exact_line);
   tcase_add_test(tc, powerfit_is_linfit_of_the_logs);
