@@ -120,8 +120,8 @@ static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspe
   if (st == JAM_OK)
     st = bins_fit(&out->h, hs->fit_min, hs->fit_max, 0, &out->ls_count);
   if (st == JAM_OK && n > 0) {
-    jam_stats_plfit_spec ps = {hs->min_tail, hs->xmin_max, hs->boot, hs->boot, threads,
-                               spec->seed, stop};
+    jam_stats_plfit_spec ps = {hs->min_tail, hs->xmin_max, hs->boot, hs->gof,
+                               jam_ensemble_threads(threads), spec->seed, stop};
     st = jam_stats_plfit(out->tau, n, group_end, hs->replicas, &ps, &out->ml);
     st = st == JAM_EINVAL ? JAM_OK : st; /* no tail long enough: ml holds NaNs */
   }
@@ -136,7 +136,7 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
                                  .ls_count = {0, NAN, NAN, NAN, NAN},
                                  .ml = {.alpha = NAN, .alpha_err = NAN, .ks = NAN,
                                         .p_value = NAN}};
-  if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0)
+  if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0 || hs->gof < 0)
     return JAM_EINVAL;
   jam_platoon_result *res = calloc((size_t)hs->replicas, sizeof *res);
   if (!res)

@@ -81,7 +81,8 @@ typedef struct jam_platoon_histspec {
                               sqrt(lo hi) lies in [fit_min, fit_max], steps */
   int64_t min_tail;        /* the likelihood fit's smallest tail (jam_stats_plfit) */
   int64_t xmin_max;        /* its largest xmin, steps */
-  int boot;                /* its bootstrap resamples and synthetic tails, >= 0 */
+  int boot;                /* its bootstrap resamples of the replicas (alpha_err), >= 0 */
+  int gof;                 /* its synthetic sets (the goodness-of-fit p-value), >= 0 */
 } jam_platoon_histspec;
 
 /* The histogram run: the merged intervals, their log bins and three fits. */
@@ -101,13 +102,16 @@ typedef struct jam_platoon_histogram {
    (jam_platoon_run_replica) over `threads` threads (jam_ensemble_threads),
    stop (may be NULL; spec->stop is ignored) checked by every replica, and
    progress (may be NULL, with progress_arg) told of the replicas done.
-   Then, on one thread: the intervals merged in replica order, sorted for
-   the log bins and the fits (so *out does not depend on the thread count):
-   least squares of the bins in the window (ls, ls_count: their status is
-   not an error, a fit without 2 usable bins holds NaNs), and, if there are
-   intervals, the discrete likelihood fit with its bootstrap drawing from
-   stream 0xB007 of spec->seed (too few intervals for a tail is no error
-   either: ml then has ntail 0 and NaNs). Fills *out, which the caller
+   Then: the intervals merged in replica order, sorted for the log bins
+   and the least-squares fits of the bins in the window (ls, ls_count:
+   their status is not an error, a fit without 2 usable bins holds NaNs),
+   and, if there are intervals, the discrete likelihood fit
+   (jam_stats_plfit) of the merged intervals with the replicas as its
+   groups (group_end at the replica boundaries), hs->boot bootstrap
+   resamples of the replicas and hs->gof synthetic sets, over `threads`
+   threads, seeded by spec->seed (too few intervals for a tail is no error
+   either: ml then has ntail 0 and NaNs). *out does not depend on the
+   thread count. Fills *out, which the caller
    releases with jam_platoon_histogram_free (also after a failure).
    Returns JAM_OK, JAM_EINVAL (a bad argument, or a replica's platoon
    wrapped onto itself: the ring is too short), JAM_ENOMEM or

@@ -26,7 +26,7 @@ struct opts {
   int64_t N;
   int have_L, have_eps, have_transient;
   int prec; /* index into prec_names: enum jam_cont_precision */
-  int64_t replicas, xmin_max, boot, per_decade, trace_every, pairs, starts;
+  int64_t replicas, xmin_max, boot, gof, per_decade, trace_every, pairs, starts;
   double fit_min, fit_max;
   int threads;
   const char *output, *trace, *chaos, *chaos_curve, *closed, *lengths_arg;
@@ -99,7 +99,10 @@ static void usage(void) {
       "the last car (steps from the end of one braking episode to the start of the\n"
       "next) are collected over replicas that differ in the ring length (L + r dL),\n"
       "log-binned, and fitted by least squares and by the discrete power-law maximum\n"
-      "likelihood (xmin by the Kolmogorov-Smirnov distance, bootstrap errors).\n\n"
+      "likelihood (Clauset, Shalizi and Newman 2009: xmin by the Kolmogorov-Smirnov\n"
+      "distance, the error of alpha by a bootstrap of the replicas, the goodness-of-fit\n"
+      "p-value from synthetic sets re-fitted like the data, likelihood ratios against\n"
+      "a power law with an exponential cutoff and a log-normal).\n\n"
       "  -N, --cars=N           cars (default 190)\n"
       "  -L, --length=L         ring length (default 40 N)\n"
       "      --delta-length=D   replica r runs on L + r D (default 1)\n"
@@ -117,7 +120,8 @@ static void usage(void) {
       "      --per-decade=K     logarithmic bins per decade (default 10)\n"
       "      --fit-min=A --fit-max=B  the least-squares window in tau (default 3, 3000)\n"
       "      --xmin-max=X       largest xmin tried by the likelihood fit (default 300)\n"
-      "      --boot=B           bootstrap resamples (default 100)\n"
+      "      --boot=B           bootstrap resamples of the replicas (default 100)\n"
+      "      --gof=G            synthetic sets for the p-value (default 100)\n"
       "  -j, --threads=N        threads (the output does not depend on it)\n"
       "  -o, --output=FILE      the histogram table (default: standard output)\n"
       "      --trace=FILE       instead: replica 0's positions every --trace-every steps\n"
@@ -189,6 +193,8 @@ static const struct jam_opt options[] = {
      .hi = T_MAX},
     {.name = "boot", .type = JAM_OPT_INT, .field = offsetof(struct opts, boot), .lo = 0,
      .hi = 100000},
+    {.name = "gof", .type = JAM_OPT_INT, .field = offsetof(struct opts, gof), .lo = 0,
+     .hi = 100000},
     JAM_OPT_THREADS_OPT(struct opts, threads),
     JAM_OPT_OUTPUT(struct opts, output),
     {.name = "trace", .type = JAM_OPT_STRING, .field = offsetof(struct opts, trace)},
@@ -207,7 +213,7 @@ static const struct jam_opt options[] = {
 
 static int parse(int argc, char **argv, struct opts *o) {
   *o = (struct opts){.N = 190, .prec = JAM_CONT_DOUBLE, .replicas = 8, .xmin_max = 300,
-                     .boot = 100, .per_decade = 10, .trace_every = 1, .fit_min = 3,
+                     .boot = 100, .gof = 100, .per_decade = 10, .trace_every = 1, .fit_min = 3,
                      .fit_max = 3000, .pairs = 32, .starts = 8};
   o->spec = (jam_platoon_spec){.dL = 1, .p = JAM_CONT_PARAMS_PAPER, .transient = 100000,
                                .steps = 100000, .seed = 1};
@@ -328,7 +334,8 @@ static void params_header(jam_dat *d, const struct opts *o, const char *cmdline)
 static jam_platoon_histspec hist_spec(const struct opts *o) {
   return (jam_platoon_histspec){.replicas = o->replicas, .per_decade = (int)o->per_decade,
                                 .fit_min = o->fit_min, .fit_max = o->fit_max, .min_tail = 50,
-                                .xmin_max = o->xmin_max, .boot = (int)o->boot};
+                                .xmin_max = o->xmin_max, .boot = (int)o->boot,
+                                .gof = (int)o->gof};
 }
 
 /* The message and exit status of a failed run of spec (status st). */
@@ -364,6 +371,8 @@ static int run_histogram(const struct opts *o, const char *cmdline, jam_dat *d) 
   if (code != JAM_EXIT_OK)
     goto out;
   params_header(d, o, cmdline);
+  jam_dat_param(d, "boot", "%lld", (long long)o->boot);
+  jam_dat_param(d, "gof", "%lld", (long long)o->gof);
   jam_dat_printf(d, "# tau: steps from the end of one braking episode of the last car to the "
                     "start of its next (the steps in between); intervals: %lld, braking steps: "
                     "%lld, episodes: %lld\n", (long long)r.n, (long long)r.brakings,
@@ -374,10 +383,37 @@ static int run_histogram(const struct opts *o, const char *cmdline, jam_dat *d) 
   jam_dat_printf(d, "# fit ls_count %.6g %.6g (the same for the count per logarithmic bin, "
                     "which is ~ tau n(tau): its slope is 1 - a)\n",
                  -r.ls_count.exponent, r.ls_count.exponent_err);
-  jam_dat_printf(d, "# fit mle %.6g %.6g (discrete power law, xmin %lld, %lld intervals >= xmin, "
-                    "KS distance %.4g, p-value %.3g from %lld synthetic tails)\n",
-                 r.ml.alpha, r.ml.alpha_err, (long long)r.ml.xmin, (long long)r.ml.ntail,
-                 r.ml.ks, r.ml.p_value, (long long)o->boot);
+  const jam_stats_plfit_result *ml = &r.ml;
+  jam_dat_printf(d, "# fit mle %.6g %.6g (discrete power law, xmin %lld, %lld intervals >= xmin; "
+                    "alpha by maximum likelihood, its error the sd over %d bootstrap resamples "
+                    "of the replicas with xmin re-fitted in each; Clauset, Shalizi and Newman "
+                    "2009)\n",
+                 ml->alpha, ml->alpha_err, (long long)ml->xmin, (long long)ml->ntail, ml->boot);
+  jam_dat_printf(d, "# fit mle_xmin %lld %lld (xmin by the smallest KS distance, candidates with "
+                    ">= %d intervals at or above and <= %lld; intervals >= xmin)\n",
+                 (long long)ml->xmin, (long long)ml->ntail, (int)hist_spec(o).min_tail,
+                 (long long)o->xmin_max);
+  jam_dat_printf(d, "# fit mle_gof %.4g %.4g (goodness-of-fit p-value from %d synthetic sets, "
+                    "each re-fitted like the data, and the KS distance of the data; p < 0.1 "
+                    "rejects the power law)\n",
+                 ml->p_value, ml->ks, ml->gof);
+  jam_dat_printf(d, "# fit mle_bound %d %d (1: alpha at its search limit, not a measurement; "
+                    "1: xmin at the largest candidate)\n",
+                 ml->alpha_at_bound, ml->xmin_at_bound);
+  jam_dat_printf(d, "# fit replicas_used %lld %lld (replicas with an interval >= xmin; "
+                    "replicas)\n",
+                 (long long)ml->groups_used, (long long)ml->groups);
+  jam_dat_printf(d, "# fit replica_tail %lld %lld (intervals >= xmin per replica, smallest and "
+                    "largest)\n",
+                 (long long)ml->group_tail_min, (long long)ml->group_tail_max);
+  jam_dat_printf(d, "# fit lr_cutoff %.6g %.4g (log-likelihood ratio R of the power law against "
+                    "one with an exponential cutoff over the tail, > 0 favours the power law, "
+                    "and the p-value of its sign; nested: chi^2_1; cutoff alpha %.4g, lambda "
+                    "%.4g)\n",
+                 ml->lr_cutoff, ml->p_cutoff, ml->cutoff_alpha, ml->cutoff_lambda);
+  jam_dat_printf(d, "# fit lr_lognormal %.6g %.4g (the same against a discrete log-normal, "
+                    "Vuong's normalised p-value; mu %.4g, sigma %.4g)\n",
+                 ml->lr_lognormal, ml->p_lognormal, ml->lognormal_mu, ml->lognormal_sigma);
   jam_dat_columns(d, "tau_lo tau_hi tau_mid count n_tau pdf");
   const jam_stats_loghist *h = &r.h;
   for (int k = 0; k < h->nbins; k++) {
@@ -418,14 +454,34 @@ static int run_scan(const struct opts *o, const char *cmdline, jam_dat *d) {
   }
   if (code == JAM_EXIT_OK) {
     params_header(d, o, cmdline);
+    jam_dat_param(d, "boot", "%lld", (long long)o->boot);
+    jam_dat_param(d, "gof", "%lld", (long long)o->gof);
     jam_dat_printf(d, "# scan: one run of the replicas per row, with one parameter set to "
                       "value and the others as in the params above\n");
-    jam_dat_columns(d, "parameter value mle_alpha mle_err xmin ls_a ls_err intervals");
+    jam_dat_printf(d, "# mle_alpha, mle_err: the discrete power law by maximum likelihood and "
+                      "the sd over %lld bootstrap resamples of the replicas; xmin, ntail: its "
+                      "xmin (smallest KS distance) and the intervals >= it; p_value: from %lld "
+                      "synthetic sets re-fitted like the data (p < 0.1 rejects the law); "
+                      "xmin_at_bound: xmin is the largest candidate (%lld or the last with 50 "
+                      "intervals at or above); alpha_at_bound: alpha at its search limit (no measurement); "
+                      "lr_*, p_*: log-likelihood ratio against a power law with exponential "
+                      "cutoff and a log-normal (> 0 favours the power law) and the p-value of "
+                      "its sign; replicas_used: replicas with an interval >= xmin; ls_a, ls_err: "
+                      "least squares of n_tau over %g..%g; intervals: all of the replicas\n",
+                   (long long)o->boot, (long long)o->gof, (long long)o->xmin_max, o->fit_min,
+                   o->fit_max);
+    jam_dat_columns(d, "parameter value mle_alpha mle_err xmin ntail p_value xmin_at_bound "
+                       "alpha_at_bound lr_cutoff p_cutoff lr_lognormal p_lognormal "
+                       "replicas_used ls_a ls_err intervals");
     for (int k = 0; k < o->nscan; k++) {
       const struct scan_row *r = &rows[k];
-      jam_dat_printf(d, "%s %.15g %.6g %.6g %lld %.6g %.6g %lld\n",
-                     scan_names[o->scan[k].param], o->scan[k].value, r->ml.alpha,
-                     r->ml.alpha_err, (long long)r->ml.xmin, -r->ls.exponent,
+      const jam_stats_plfit_result *ml = &r->ml;
+      jam_dat_printf(d, "%s %.15g %.6g %.6g %lld %lld %.4g %d %d %.6g %.4g %.6g %.4g %lld %.6g "
+                        "%.6g %lld\n",
+                     scan_names[o->scan[k].param], o->scan[k].value, ml->alpha, ml->alpha_err,
+                     (long long)ml->xmin, (long long)ml->ntail, ml->p_value, ml->xmin_at_bound,
+                     ml->alpha_at_bound, ml->lr_cutoff, ml->p_cutoff, ml->lr_lognormal,
+                     ml->p_lognormal, (long long)ml->groups_used, -r->ls.exponent,
                      r->ls.exponent_err, (long long)r->n);
     }
   }

@@ -136,16 +136,18 @@ static const struct jam_figure figures[] = {
     {"fig12", "Fig. 12",
      "The distribution n(tau) of times between braking events of the last car, N = 190 and "
      "1900, with both fits.",
-     {{[D] = "platoon --cars 190 --replicas 32 --transient 100000 --steps 1000000 --seed 12"
-             " -o @fig12_190.dat",
-       [S] = "platoon --cars 190 --replicas 2 --transient 5000 --steps 40000 --boot 10 --seed 12"
-             " -o @fig12_190.dat"},
-      {[D] = "platoon --cars 1900 --replicas 16 --transient 100000 --steps 400000 --seed 12"
-             " -o @fig12_1900.dat",
-       [S] = "platoon --cars 1900 --replicas 2 --transient 5000 --steps 20000 --boot 10 --seed 12"
-             " -o @fig12_1900.dat",
-       [P] = "platoon --cars 1900 --replicas 256 --transient 300000 --steps 1100000 --seed 12"
-             " -o @fig12_1900.dat"}}},
+     {{[D] = "platoon --cars 190 --replicas 32 --transient 100000 --steps 1000000 --boot 200"
+             " --gof 250 --seed 12 -o @fig12_190.dat",
+       [S] = "platoon --cars 190 --replicas 2 --transient 5000 --steps 40000 --boot 10 --gof 10"
+             " --seed 12 -o @fig12_190.dat",
+       [P] = "platoon --cars 190 --replicas 64 --transient 100000 --steps 1000000 --boot 500"
+             " --gof 1000 --seed 12 -o @fig12_190.dat"},
+      {[D] = "platoon --cars 1900 --replicas 16 --transient 100000 --steps 400000 --boot 200"
+             " --gof 250 --seed 12 -o @fig12_1900.dat",
+       [S] = "platoon --cars 1900 --replicas 2 --transient 5000 --steps 20000 --boot 10 --gof 10"
+             " --seed 12 -o @fig12_1900.dat",
+       [P] = "platoon --cars 1900 --replicas 256 --transient 300000 --steps 1100000 --boot 500"
+             " --gof 1000 --seed 12 -o @fig12_1900.dat"}}},
     {"chaos", "Chaos against round-off",
      "Distance between float and double runs, and between rings of L and L + 1, over 32 pairs "
      "of independent starts branched after 20000 steps (chaos.dat, its curve chaos_curve.dat), "
@@ -164,10 +166,10 @@ static const struct jam_figure figures[] = {
              " --perturb 0.5 --seed 15 --chaos @chaos_start.dat"}}},
     {"robust", "Robustness",
      "The braking-interval exponent over the paper's parameter ranges, one parameter changed at "
-     "a time.",
-     {{[D] = "platoon --cars 190 --replicas 16 --transient 50000 --steps 500000 --boot 50"
-             " --seed 13" SCAN " -o @robust.dat",
-       [S] = "platoon --cars 40 --replicas 2 --transient 2000 --steps 20000 --boot 10"
+     "a time, each with its goodness-of-fit test.",
+     {{[D] = "platoon --cars 190 --replicas 16 --transient 50000 --steps 500000 --boot 100"
+             " --gof 100 --seed 13" SCAN " -o @robust.dat",
+       [S] = "platoon --cars 40 --replicas 2 --transient 2000 --steps 20000 --boot 10 --gof 10"
              " --seed 13" SCAN " -o @robust.dat"}}},
 };
 

@@ -30,7 +30,8 @@ static jam_platoon_histspec small_hist(void) {
                                 .fit_max = 3000,
                                 .min_tail = 50,
                                 .xmin_max = 300,
-                                .boot = 10};
+                                .boot = 10,
+                                .gof = 12};
 }
 
 START_TEST(braking_intervals_counted) {
@@ -161,7 +162,7 @@ START_TEST(histogram_fits_as_documented) {
     group_end[k] = off += one.n;
     free(one.tau);
   }
-  jam_stats_plfit_spec ps = {50, 300, 10, 10, 1, s.seed, NULL};
+  jam_stats_plfit_spec ps = {50, 300, 10, 12, 1, s.seed, NULL};
   jam_stats_plfit_result ml;
   ck_assert_int_eq(jam_stats_plfit(r.tau, r.n, group_end, hs.replicas, &ps, &ml), JAM_OK);
   ck_assert_int_eq(r.ml.xmin, ml.xmin);
@@ -170,6 +171,16 @@ START_TEST(histogram_fits_as_documented) {
   ck_assert_double_eq(r.ml.alpha_err, ml.alpha_err);
   ck_assert_double_eq(r.ml.ks, ml.ks);
   ck_assert_double_eq(r.ml.p_value, ml.p_value);
+  ck_assert_double_eq(r.ml.lr_cutoff, ml.lr_cutoff);
+  ck_assert_double_eq(r.ml.lr_lognormal, ml.lr_lognormal);
+  /* the replicas are the groups: 3 of them, the bootstrap and synthetic
+     sets as asked */
+  ck_assert_int_eq(r.ml.groups, 3);
+  ck_assert_int_le(r.ml.groups_used, 3);
+  ck_assert_int_eq(r.ml.boot, 10);
+  ck_assert_int_eq(r.ml.gof, 12);
+  ck_assert(r.ml.p_value >= 0 && r.ml.p_value <= 1);
+  ck_assert_int_le(r.ml.group_tail_min, r.ml.group_tail_max);
   jam_platoon_histogram_free(&r);
   /* a likelihood tail longer than all the data: no fit, and no error */
   hs.min_tail = 1000000;

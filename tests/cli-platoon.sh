@@ -4,7 +4,7 @@
 . "${srcdir:-.}/tests/cli-lib.sh"
 cd "$tmp" || exit 99
 
-args="platoon --cars 61 --transient 2000 --steps 20000 --replicas 6 --boot 20"
+args="platoon --cars 61 --transient 2000 --steps 20000 --replicas 6 --boot 20 --gof 20"
 OMP_NUM_THREADS=1 "$JAMLAB" $args > p1.dat || fail "platoon on 1 thread failed"
 OMP_NUM_THREADS=3 "$JAMLAB" $args > p3.dat || fail "platoon on 3 threads failed"
 checks=$((checks + 2))
@@ -12,6 +12,15 @@ cmp -s p1.dat p3.dat || fail "platoon differs between 1 and 3 threads"
 grep -q '^# columns: tau_lo tau_hi tau_mid count n_tau pdf$' p1.dat || fail "platoon: columns"
 grep -q '^# fit mle [0-9.]* [0-9.]* ' p1.dat || fail "platoon: no likelihood fit"
 grep -q '^# fit ls_n_tau [0-9.]* ' p1.dat || fail "platoon: no least-squares fit"
+# the header lines the report reads (Contract B)
+for k in mle_xmin mle_gof mle_bound replicas_used replica_tail lr_cutoff lr_lognormal; do
+  checks=$((checks + 1))
+  grep -q "^# fit $k [0-9.e-]* [0-9.e-]*\( \|$\)" p1.dat || fail "platoon: no '# fit $k V1 V2'"
+done
+checks=$((checks + 2))
+grep -q '^# fit replicas_used [0-6] 6 ' p1.dat || fail "platoon: not '# fit replicas_used USED 6'"
+grep -q '^# fit mle_gof [0-9.e-]* [0-9.e-]* (goodness-of-fit p-value from 20 synthetic sets' p1.dat ||
+  fail "platoon: the p-value is not from 20 synthetic sets"
 rerun_from_header p1.dat
 # the counts add up to the number of intervals
 total=$(sed -n 's/.*intervals: \([0-9]*\),.*/\1/p' p1.dat)
@@ -66,7 +75,7 @@ cmp -s cl.dat cl.first || fail "closed: re-running its command gives other bytes
 
 # --scan: each row is the run with that one parameter changed, other
 # parameters as given (the same fits as separate runs), in the order given.
-sargs="platoon --cars 30 --transient 1000 --steps 20000 --replicas 2 --boot 10"
+sargs="platoon --cars 30 --transient 1000 --steps 20000 --replicas 2 --boot 10 --gof 10"
 "$JAMLAB" $sargs --scan alpha=0.3,0.5 --scan v-lead=4.9 > scan.dat || fail "scan failed"
 expect_status 0 "scan: the alpha run alone" -- $sargs --alpha 0.3 -o a03.dat
 expect_status 0 "scan: the v-lead run alone" -- $sargs --v-lead 4.9 -o v49.dat
@@ -79,6 +88,15 @@ for pair in "alpha 0.3:a03.dat" "v-lead 4.9:v49.dat"; do
   alone=$(awk '/^# fit mle / { x = $10; sub(/,/, "", x); print $4, $5, x }' "${pair#*:}")
   [ -n "$row" ] && [ "$row" = "$alone" ] || fail "scan: ${pair%%:*} row '$row' is not the run alone '$alone'"
 done
+checks=$((checks + 1))
+grep -q '^# columns: parameter value mle_alpha mle_err xmin ntail p_value xmin_at_bound alpha_at_bound lr_cutoff p_cutoff lr_lognormal p_lognormal replicas_used ls_a ls_err intervals$' scan.dat ||
+  fail "scan: columns"
+# a row's p-value and likelihood ratios are those of the run alone
+row=$(awk '!/^#/ && $1 == "alpha" && $2 == 0.3 { print $6, $7, $10, $11, $14 }' scan.dat)
+alone=$(awk '/^# fit mle_xmin / { n = $5 } /^# fit mle_gof / { p = $4 } /^# fit lr_cutoff / { r = $4; q = $5 }
+  /^# fit replicas_used / { u = $4 } END { print n, p, r, q, u }' a03.dat)
+checks=$((checks + 1))
+[ "$row" = "$alone" ] || fail "scan: alpha 0.3 row '$row' is not the run alone '$alone'"
 rerun_from_header scan.dat
 
 # --vmax takes the integer model's syntax (a number or 'inf'); the
