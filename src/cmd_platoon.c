@@ -384,11 +384,13 @@ static int run_histogram(const struct opts *o, const char *cmdline, jam_dat *d) 
                     "which is ~ tau n(tau): its slope is 1 - a)\n",
                  -r.ls_count.exponent, r.ls_count.exponent_err);
   const jam_stats_plfit_result *ml = &r.ml;
-  jam_dat_printf(d, "# fit mle %.6g %.6g (discrete power law, xmin %lld, %lld intervals >= xmin; "
-                    "alpha by maximum likelihood, its error the sd over %d bootstrap resamples "
-                    "of the replicas with xmin re-fitted in each; Clauset, Shalizi and Newman "
-                    "2009)\n",
-                 ml->alpha, ml->alpha_err, (long long)ml->xmin, (long long)ml->ntail, ml->boot);
+  jam_dat_printf(d, "# fit mle %.6g %.6g (discrete power law, xmin %lld, %lld intervals >= xmin, "
+                    "KS distance %.4g, p-value %.3g from %d synthetic sets re-fitted like the "
+                    "data; alpha by maximum likelihood, its error the sd over %d bootstrap "
+                    "resamples of the replicas with xmin re-fitted in each; Clauset, Shalizi "
+                    "and Newman 2009)\n",
+                 ml->alpha, ml->alpha_err, (long long)ml->xmin, (long long)ml->ntail, ml->ks,
+                 ml->p_value, ml->gof, ml->boot);
   jam_dat_printf(d, "# fit mle_xmin %lld %lld (xmin by the smallest KS distance, candidates with "
                     ">= %d intervals at or above and <= %lld; intervals >= xmin)\n",
                  (long long)ml->xmin, (long long)ml->ntail, (int)hist_spec(o).min_tail,
