@@ -128,9 +128,7 @@ static const struct jam_figure figures[] = {
       {[D] = "platoon --cars 61 --steps 100000 --perturb 0.5 --seed 14" CLOSED_LENGTHS
              " --starts 8 --closed @closed.dat",
        [S] = "platoon --cars 61 --steps 4000 --perturb 0.5 --seed 14 --lengths 400,630,1024"
-             " --starts 2 --closed @closed.dat",
-       [P] = "platoon --cars 61 --steps 1000000 --perturb 0.5 --seed 14" CLOSED_LENGTHS
-             " --starts 16 --closed @closed.dat"}}},
+             " --starts 2 --closed @closed.dat"}}},
     {"fig11", "Fig. 11", "The first 4200 steps in the frame of the leading car.",
      {{[D] = "platoon --cars 61 --length 1024 --steps 4200 --trace-every 3 --trace @fig11.dat"}}},
     {"fig12", "Fig. 12",
@@ -139,9 +137,7 @@ static const struct jam_figure figures[] = {
      {{[D] = "platoon --cars 190 --replicas 32 --transient 100000 --steps 1000000 --boot 200"
              " --gof 250 --seed 12 -o @fig12_190.dat",
        [S] = "platoon --cars 190 --replicas 2 --transient 5000 --steps 40000 --boot 10 --gof 10"
-             " --seed 12 -o @fig12_190.dat",
-       [P] = "platoon --cars 190 --replicas 64 --transient 100000 --steps 1000000 --boot 500"
-             " --gof 1000 --seed 12 -o @fig12_190.dat"},
+             " --seed 12 -o @fig12_190.dat"},
       {[D] = "platoon --cars 1900 --replicas 16 --transient 100000 --steps 400000 --boot 200"
              " --gof 250 --seed 12 -o @fig12_1900.dat",
        [S] = "platoon --cars 1900 --replicas 2 --transient 5000 --steps 20000 --boot 10 --gof 10"
@@ -149,20 +145,16 @@ static const struct jam_figure figures[] = {
        [P] = "platoon --cars 1900 --replicas 256 --transient 300000 --steps 1100000 --boot 500"
              " --gof 1000 --seed 12 -o @fig12_1900.dat"}}},
     {"chaos", "Chaos against round-off",
-     "Distance between float and double runs, and between rings of L and L + 1, over 32 pairs "
+     "Distance between float and double runs, and between rings of L and L + 1, over 256 pairs "
      "of independent starts branched after 20000 steps (chaos.dat, its curve chaos_curve.dat), "
      "and the same from the paper's start (chaos_start.dat).",
-     {{[D] = "platoon --cars 61 --length 1024 --transient 20000 --steps 800 --pairs 32"
+     {{[D] = "platoon --cars 61 --length 1024 --transient 20000 --steps 800 --pairs 256"
              " --perturb 0.5 --seed 15 --chaos @chaos.dat --chaos-curve @chaos_curve.dat",
        [S] = "platoon --cars 61 --length 1024 --transient 2000 --steps 600 --pairs 4"
-             " --perturb 0.5 --seed 15 --chaos @chaos.dat --chaos-curve @chaos_curve.dat",
-       [P] = "platoon --cars 61 --length 1024 --transient 20000 --steps 800 --pairs 256"
              " --perturb 0.5 --seed 15 --chaos @chaos.dat --chaos-curve @chaos_curve.dat"},
-      {[D] = "platoon --cars 61 --length 1024 --transient 0 --steps 800 --pairs 32"
+      {[D] = "platoon --cars 61 --length 1024 --transient 0 --steps 800 --pairs 256"
              " --perturb 0.5 --seed 15 --chaos @chaos_start.dat",
        [S] = "platoon --cars 61 --length 1024 --transient 0 --steps 600 --pairs 4"
-             " --perturb 0.5 --seed 15 --chaos @chaos_start.dat",
-       [P] = "platoon --cars 61 --length 1024 --transient 0 --steps 800 --pairs 256"
              " --perturb 0.5 --seed 15 --chaos @chaos_start.dat"}}},
     {"robust", "Robustness",
      "The braking-interval exponent over the paper's parameter ranges, one parameter changed at "
