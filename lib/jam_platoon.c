@@ -108,18 +108,21 @@ static int bins_fit(const jam_stats_loghist *h, double lo, double hi, int per_un
   return st;
 }
 
-/* The fits of Fig. 12 on the n intervals of out (sorted ascending in all). */
+/* The fits of Fig. 12 on the n intervals of out (sorted ascending in all;
+   in replica order in out->tau, replica g ending at group_end[g]). */
 static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
-                         const int64_t *all, int64_t n, jam_platoon_histogram *out) {
+                         const int64_t *all, int64_t n, const int64_t *group_end,
+                         int threads, const volatile sig_atomic_t *stop,
+                         jam_platoon_histogram *out) {
   int st = jam_stats_loghist_make(&out->h, all, n, n ? all[n - 1] : 1, hs->per_decade);
   if (st == JAM_OK)
     st = bins_fit(&out->h, hs->fit_min, hs->fit_max, 1, &out->ls);
   if (st == JAM_OK)
     st = bins_fit(&out->h, hs->fit_min, hs->fit_max, 0, &out->ls_count);
   if (st == JAM_OK && n > 0) {
-    jam_rng rng;
-    jam_rng_init(&rng, spec->seed, UINT64_C(0xB007));
-    st = jam_stats_plfit(all, n, hs->min_tail, hs->xmin_max, hs->boot, &rng, &out->ml);
+    jam_stats_plfit_spec ps = {hs->min_tail, hs->xmin_max, hs->boot, hs->gof,
+                               jam_ensemble_threads(threads), spec->seed, stop};
+    st = jam_stats_plfit(out->tau, n, group_end, hs->replicas, &ps, &out->ml);
     st = st == JAM_EINVAL ? JAM_OK : st; /* no tail long enough: ml holds NaNs */
   }
   return st;
@@ -131,8 +134,9 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
                               jam_platoon_histogram *out) {
   *out = (jam_platoon_histogram){.ls = {0, NAN, NAN, NAN, NAN},
                                  .ls_count = {0, NAN, NAN, NAN, NAN},
-                                 .ml = {0, 0, NAN, NAN, NAN, NAN}};
-  if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0)
+                                 .ml = {.alpha = NAN, .alpha_err = NAN, .ks = NAN,
+                                        .p_value = NAN}};
+  if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0 || hs->gof < 0)
     return JAM_EINVAL;
   jam_platoon_result *res = calloc((size_t)hs->replicas, sizeof *res);
   if (!res)
@@ -149,24 +153,29 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
   }
   if (st == JAM_OK && !(out->tau = malloc((size_t)(n + 1) * sizeof *out->tau)))
     st = JAM_ENOMEM;
+  int64_t *group_end = st == JAM_OK ? malloc((size_t)hs->replicas * sizeof *group_end) : NULL;
+  if (st == JAM_OK && !group_end)
+    st = JAM_ENOMEM;
   if (st == JAM_OK) {
     for (int64_t k = 0; k < hs->replicas; k++) {
       memcpy(out->tau + out->n, res[k].tau, (size_t)res[k].n * sizeof *out->tau);
       out->n += res[k].n;
+      group_end[k] = out->n;
     }
   }
   for (int64_t k = 0; k < hs->replicas; k++)
     free(res[k].tau);
   free(res);
   if (st != JAM_OK)
-    return st;
+    return free(group_end), st;
   int64_t *all = malloc((size_t)(n + 1) * sizeof *all);
   if (!all)
-    return JAM_ENOMEM;
+    return free(group_end), JAM_ENOMEM;
   memcpy(all, out->tau, (size_t)n * sizeof *all);
   qsort(all, (size_t)n, sizeof *all, cmp_i64);
-  st = histogram_fit(spec, hs, all, n, out);
+  st = histogram_fit(spec, hs, all, n, group_end, threads, stop, out);
   free(all);
+  free(group_end);
   return st;
 }
 
@@ -176,43 +185,62 @@ void jam_platoon_histogram_free(jam_platoon_histogram *h) {
   memset(h, 0, sizeof *h);
 }
 
-jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t every,
-                           const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
-  *out = (jam_platoon_closed){.every = every, .settled_at = -1};
-  if (every < 1 || s->steps < 0)
+double jam_platoon_interaction_distance(const jam_cont_params *p) {
+  return fmax(fmax(p->vmax + 1 + p->alpha, p->vmax + p->beta), 1 / p->gamma);
+}
+
+/* Whether the gaps shaped the next speeds of the cars at x, v (ring L,
+   car N-1 behind car 0 across the ring): adds the car-steps to *brake and
+   *gap and lowers *min_gap. */
+static void closed_observe(int32_t N, double L, const jam_cont_params *p, const double *x,
+                           const double *v, double *min_gap, int64_t *brake, int64_t *gap) {
+  for (int32_t i = 0; i < N; i++) {
+    double dx = x[i + 1 < N ? i + 1 : 0] - x[i];
+    dx += dx < 0 ? L : 0;
+    int b = v[i] > dx - p->alpha;
+    int g = b || (v[i] < p->vmax && (v[i] >= dx - p->beta || p->gamma * dx < 1));
+    *min_gap = fmin(*min_gap, dx);
+    *brake += b;
+    *gap += g;
+  }
+}
+
+jam_status jam_platoon_closed_follow(jam_cont *c, const jam_cont_params *p, int64_t steps,
+                                     int64_t every, const volatile sig_atomic_t *stop,
+                                     jam_platoon_closed *out) {
+  *out = (jam_platoon_closed){.every = every,
+                              .settled_at = -1,
+                              .final_spread = NAN,
+                              .final_mean_speed = NAN,
+                              .min_gap = HUGE_VAL};
+  if (every < 0 || steps < 0)
     return JAM_EINVAL;
-  jam_cont *c = NULL;
-  int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
-  if (st != JAM_OK)
-    return st;
-  int64_t rows = s->steps / every + 1, k = 0, settled = -1;
-  double *v = malloc((size_t)s->N * sizeof *v), *w = calloc((size_t)s->N, sizeof *w);
-  out->spread = malloc((size_t)rows * sizeof *out->spread);
-  out->mean_speed = malloc((size_t)rows * sizeof *out->mean_speed);
-  if (!v || !w || !out->spread || !out->mean_speed) {
+  int32_t N = jam_cont_n(c);
+  int64_t rows = every ? steps / every + 1 : 0, k = 0, settled = -1;
+  double *x = malloc((size_t)N * sizeof *x), *v = malloc((size_t)N * sizeof *v);
+  if (rows) {
+    out->spread = malloc((size_t)rows * sizeof *out->spread);
+    out->mean_speed = malloc((size_t)rows * sizeof *out->mean_speed);
+  }
+  int st = JAM_OK;
+  if (!x || !v || (rows && (!out->spread || !out->mean_speed))) {
     st = JAM_ENOMEM;
     goto done;
   }
-  jam_cont_release_leader(c);
-  for (int32_t i = 0; i < s->N; i++) /* evenly spaced, at rest */
-    v[i] = (double)i * s->L / s->N;
-  jam_cont_set(c, v, w);
-  if (s->eps > 0) {
-    jam_rng rng;
-    jam_rng_init(&rng, s->seed, 0);
-    jam_cont_perturb(c, &rng, s->eps);
-  }
-  for (int64_t t = 0; t <= s->steps; t++) {
+  double L = jam_cont_length(c), lo = 0, hi = 0, sum = 0;
+  for (int64_t t = 0; t <= steps; t++) {
     if ((t & 1023) == 0 && stop && *stop) {
       st = JAM_ECANCELED;
       break;
     }
     int ok;
-    if (t > 0)
+    if (t > 0) {
+      closed_observe(N, L, p, x, v, &out->min_gap, &out->braking_steps, &out->gap_steps);
       jam_cont_step(c, &ok); /* on a closed ring the leader meets the tail by design */
-    jam_cont_get(c, NULL, v);
-    double lo = v[0], hi = v[0], sum = 0;
-    for (int32_t i = 0; i < s->N; i++) {
+    }
+    jam_cont_get(c, x, v);
+    lo = v[0], hi = v[0], sum = 0;
+    for (int32_t i = 0; i < N; i++) {
       lo = fmin(lo, v[i]);
       hi = fmax(hi, v[i]);
       sum += v[i];
@@ -221,20 +249,77 @@ jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t every,
       settled = -1;
     else if (settled < 0)
       settled = t;
-    if (t % every == 0) {
+    if (every && t % every == 0) {
       out->spread[k] = hi - lo;
-      out->mean_speed[k++] = sum / s->N;
+      out->mean_speed[k++] = sum / N;
     }
   }
   if (st == JAM_OK) {
     out->rows = k;
     out->settled_at = settled;
+    out->final_spread = hi - lo;
+    out->final_mean_speed = sum / N;
   }
 done:
-  jam_cont_free(c);
+  free(x);
   free(v);
+  return st;
+}
+
+jam_status jam_platoon_closed_run(const jam_platoon_spec *s, int64_t start, int64_t every,
+                                  const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
+  *out = (jam_platoon_closed){.every = every, .settled_at = -1};
+  if (every < 0 || s->steps < 0 || start < 0)
+    return JAM_EINVAL;
+  jam_cont *c = NULL;
+  int st = jam_cont_alloc(&c, s->N, s->L, s->prec, &s->p);
+  if (st != JAM_OK)
+    return st;
+  double *x = malloc((size_t)s->N * sizeof *x), *w = calloc((size_t)s->N, sizeof *w);
+  if (!x || !w)
+    st = JAM_ENOMEM;
+  if (st == JAM_OK) {
+    jam_cont_release_leader(c);
+    for (int32_t i = 0; i < s->N; i++) /* evenly spaced, at rest */
+      x[i] = (double)i * s->L / s->N;
+    jam_cont_set(c, x, w);
+    if (s->eps > 0) {
+      jam_rng rng;
+      jam_rng_init(&rng, s->seed, (uint64_t)start);
+      jam_cont_perturb(c, &rng, s->eps);
+    }
+    st = jam_platoon_closed_follow(c, &s->p, s->steps, every, stop, out);
+  }
+  jam_cont_free(c);
+  free(x);
   free(w);
   return st;
+}
+
+struct closed_ctx {
+  const jam_platoon_spec *spec;
+  const double *lengths;
+  int64_t starts, every;
+  const volatile sig_atomic_t *stop;
+};
+
+static int closed_task(void *ctx, int64_t i, void *result) {
+  const struct closed_ctx *c = ctx;
+  jam_platoon_spec s = *c->spec;
+  s.L = c->lengths[i / c->starts];
+  return jam_platoon_closed_run(&s, i % c->starts, c->every, c->stop, result);
+}
+
+jam_status jam_platoon_closed_runs(const jam_platoon_spec *spec, const double *lengths,
+                                   int nlengths, int64_t starts, int64_t every, int threads,
+                                   const volatile sig_atomic_t *stop, jam_platoon_closed *out) {
+  if (nlengths < 1 || starts < 1)
+    return JAM_EINVAL;
+  int64_t n = nlengths * starts;
+  memset(out, 0, (size_t)n * sizeof *out);
+  struct closed_ctx ctx = {spec, lengths, starts, every, stop};
+  return jam_ensemble_run_stoppable(n, threads, closed_task, &ctx, out, sizeof *out, NULL, NULL,
+                                    stop);
 }
 
 void jam_platoon_closed_free(jam_platoon_closed *c) {
