@@ -39,7 +39,7 @@
 #define FLAT_NSE 3     /* row 25: tau_d(L) counts as flat within FLAT_NSE combined errors */
 #define READ_NSE 3     /* row 19: standard errors of the slope added to MLE_TOL */
 #define NEAR_32 0.5    /* row 19: "near 3.2" */
-#define FACTOR 1.5     /* row 20: times and rates agree within this factor */
+#define CHAOS_NSE 3    /* row 20: rates positive, and equal, within this many standard errors */
 #define SLOW_LEAD 4.99 /* row 21: leaders below this are judged apart */
 
 /* One table a row reads, with the columns and header lines it reads. */
@@ -1159,38 +1159,42 @@ static void m_axis(struct ctx *c, struct sb *m, struct sb *v) {
 }
 
 static void m_chaos(struct ctx *c, struct sb *m, struct sb *v) {
-  struct file *f = tab(c, "chaos.dat");
-  struct fitline op, mp, gp, ol, ml, gl;
-  fit(c, f, "onset_precision", &op);
-  fit(c, f, "macro_precision", &mp);
-  fit(c, f, "growth_precision", &gp);
-  fit(c, f, "onset_length", &ol);
-  fit(c, f, "macro_length", &ml);
-  fit(c, f, "growth_length", &gl);
-  double L = param_num(c, f, "length"), dL = param_num(c, f, "delta_length");
-  double tp = mp.v[0] - op.v[0], tl = ml.v[0] - ol.v[0];
+  struct file *f = tab(c, "chaos.dat"), *g = tab(c, "chaos_start.dat");
+  struct fitline rp, rl, rd, pr, w, sp, sl, sd;
+  fit(c, f, "rate_precision", &rp);
+  fit(c, f, "rate_length", &rl);
+  fit(c, f, "rate_diff", &rd);
+  fit(c, f, "pairs", &pr);
+  fit(c, f, "window", &w);
+  fit(c, g, "rate_precision", &sp);
+  fit(c, g, "rate_length", &sl);
+  fit(c, g, "rate_diff", &sd);
+  double L = param_num(c, f, "length"), dL = param_num(c, f, "delta_length"),
+         T0 = param_num(c, f, "transient");
   sb_printf(m,
-            "float vs double: first differ at step %.0f, exceed 0.1 at step %.0f (%.0f steps "
-            "later), log growth %.3f per step; L = %g vs %g: first differ at step %.0f (the "
-            "first wrap), exceed 0.1 at step %.0f (%.0f steps later), log growth %.3f per step",
-            whole(op.v[0]), whole(mp.v[0]), whole(tp), gp.v[0], L, L + dL, whole(ol.v[0]),
-            whole(ml.v[0]), whole(tl), gl.v[0]);
-  double rt = tp > tl ? tp / tl : tl / tp,
-         rg = gp.v[0] > gl.v[0] ? gp.v[0] / gl.v[0] : gl.v[0] / gp.v[0];
-  if (rt <= FACTOR)
-    sb_printf(v,
-              "agrees in the time from the first difference to a macroscopic one (within a "
-              "factor %g)",
-              FACTOR);
+            "%.0f pairs of runs (%.0f with both rates), each from its own shifted start, after "
+            "%.0f steps: divergence rate (least-squares slope of ln d over %g < d < %g cells, "
+            "mean ± standard error over the pairs) float vs double %.4f ± %.4f per step, L = %g "
+            "vs %g %.4f ± %.4f; paired difference %.4f ± %.4f. From the cars at rest (the "
+            "paper's start): %.4f ± %.4f and %.4f ± %.4f, difference %.4f ± %.4f",
+            whole(pr.v[0]), whole(pr.v[1]), T0, w.v[0], w.v[1], rp.v[0], rp.v[1], L, L + dL,
+            rl.v[0], rl.v[1], rd.v[0], rd.v[1], sp.v[0], sp.v[1], sl.v[0], sl.v[1], sd.v[0],
+            sd.v[1]);
+  int pos = rp.v[0] > CHAOS_NSE * rp.v[1] && rl.v[0] > CHAOS_NSE * rl.v[1];
+  int same = fabs(rd.v[0]) <= CHAOS_NSE * rd.v[1];
+  double rel = fabs(rd.v[0]) / fmax(rp.v[0], rl.v[0]);
+  if (!pos)
+    sb_printf(v, "differs: the rates are not both positive beyond %d standard errors",
+              CHAOS_NSE);
+  else if (same)
+    sb_printf(v, "agrees: both perturbations grow exponentially at rates equal within %d "
+                 "standard errors",
+              CHAOS_NSE);
   else
-    sb_printf(v,
-              "differs: the times from the first difference to a macroscopic one differ by "
-              "more than a factor %g",
-              FACTOR);
-  sb_printf(v, "%s",
-            rg <= FACTOR ? ", and in the exponential rates"
-                         : "; the exponential rates differ (float round-off enters at "
-                           "every step, the L difference once)");
+    sb_printf(v, "differs in the strict sense: both grow exponentially (chaos), but the rates "
+                 "differ by %.0f%% (%.1f standard errors); from the paper's start they differ "
+                 "by a factor %.1f (the L difference appears only at the leader's first wrap)",
+              100 * rel, fabs(rd.v[0]) / rd.v[1], fmax(sp.v[0], sl.v[0]) / fmin(sp.v[0], sl.v[0]));
 }
 
 static void m_robust(struct ctx *c, struct sb *m, struct sb *v) {
@@ -1311,9 +1315,11 @@ static void m_dv1(struct ctx *c, struct sb *m, struct sb *v) {
   sb_printf(m,
             ", %ld grid points, %.0f disturbed steady states: a loss of 1 after the move leaves "
             "the next configuration the undisturbed one in a fraction %.4g of them (at least), "
-            "tau_d %.4g–%.4g (largest %.0f, the one step the disturbed configuration needs). "
+            "mean tau_d %.4g to %.4g (largest %.0f: the one step the disturbed configuration "
+            "needs). "
             "The paper's loss of 2 (fig04_dv2.dat): recovered at once in a fraction %.4g at "
-            "most, tau_d %.4g–%.4g, the new steady state a translation of the old in a fraction "
+            "most, mean tau_d %.4g to %.4g, the new steady state a translation of the old in a "
+            "fraction "
             "%.4g at least",
             nrows(f1), whole(dist), rmin, t1lo, t1hi, whole(tmax1), r2max, t2lo, t2hi, same2);
   int ok = nrows(f1) > 0 && rmin == 1 && dist > 0;
@@ -1369,7 +1375,7 @@ static void m_taud_L(struct ctx *c, struct sb *m, struct sb *v) {
               whole(get(f, last, cl)), get(f, first, cg), get(f, last, cg));
     if (from < last) {
       sb_printf(m, ", flat from L = %.0f", whole(get(f, from, cl)));
-      sb_printf(&ok, "%srho = %.3g (from L = %.0f)", nok++ ? ", " : "", dens[k],
+      sb_printf(&ok, "%srho = %.3g from L = %.0f", nok++ ? ", " : "", dens[k],
                 whole(get(f, from, cl)));
     } else {
       sb_printf(m, ", still growing at the largest L");
@@ -1382,7 +1388,7 @@ static void m_taud_L(struct ctx *c, struct sb *m, struct sb *v) {
                "a random car's does not",
             match);
   if (!nbad)
-    sb_printf(v, "agrees: tau_d is independent of L for large L at every density (%s)",
+    sb_printf(v, "agrees: tau_d is independent of L for large L at every density: %s",
               sb_str(&ok));
   else if (nok)
     sb_printf(v, "agrees only at %s; at %s tau_d still grows at the largest L (the length "
@@ -1426,36 +1432,47 @@ static void steps_text(struct sb *m, const char *s) {
     sb_printf(m, "%s", s);
 }
 
-/* One closed ring: whether it settled. Returns 1 if it did not. */
-static int closed_ring(struct ctx *c, struct sb *m, const char *name, const char *sep) {
-  struct file *f = tab(c, name);
-  struct fitline s;
-  fit(c, f, "settled_at", &s);
-  int cs = col(c, f, "spread");
-  const char *L = param(c, f, "length");
-  if (s.v[0] >= 0)
-    sb_printf(m, "%sL = %s: every speed within 1e-9 of the others from step %s on", sep, L,
-              s.tok[0]);
-  else
-    sb_printf(m, "%sL = %s: not settled, speed spread %.3g at the end", sep, L,
-              get(f, nrows(f) - 1, cs));
-  return !(s.v[0] >= 0);
-}
-
 static void m_closed(struct ctx *c, struct sb *m, struct sb *v) {
-  struct file *f = tab(c, "closed_1024.dat");
-  const char *N = param(c, f, "cars"), *steps = param(c, f, "steps");
-  double eps = param_num(c, f, "perturb");
-  sb_printf(m, "closed ring of %s cars, evenly spaced at rest and shifted by up to ±%g, ", N,
-            eps / 2);
+  struct file *f = tab(c, "closed.dat");
+  int cl = col(c, f, "length"), cs = col(c, f, "settled_at"), cg = col(c, f, "min_gap"),
+      ci = col(c, f, "interacting"), cf = col(c, f, "final_spread"), cn = col(c, f, "cars");
+  const char *steps = param(c, f, "steps");
+  double dist = param_num(c, f, "interaction_distance");
+  long n = nrows(f), is = 0, in = 0;
+  sb_printf(m, "%.0f cars on closed rings, no car held, started at rest evenly spaced and "
+               "shifted, ",
+            whole(n ? get(f, 0, cn) : NAN));
   steps_text(m, steps);
-  sb_printf(m, " steps: ");
-  int n = closed_ring(c, m, "closed_1024.dat", "");
-  n += closed_ring(c, m, "closed_400.dat", "; ");
-  sb_printf(v, "%s",
-            n == 0   ? "agrees"
-            : n == 2 ? "differs: neither ring settles"
-                     : "agrees only for one of the two rings");
+  sb_printf(m, " steps; cars interact below %.3g cells (the table's interaction_distance). ",
+            dist);
+  for (long r = 0; r < n;) {
+    double L = get(f, r, cl), gmin = HUGE_VAL, sp = 0;
+    long k = 0, set = 0, inter = 0;
+    for (; r < n && get(f, r, cl) == L; r++, k++) {
+      set += get(f, r, cs) >= 0;
+      inter += get(f, r, ci) != 0;
+      gmin = fmin(gmin, get(f, r, cg));
+      sp = fmax(sp, get(f, r, cf));
+      if (get(f, r, ci) != 0) {
+        in++;
+        is += get(f, r, cs) >= 0;
+      }
+    }
+    sb_printf(m, "%sL = %.0f: %ld of %ld starts settle, %ld interact, smallest gap %.3g, final "
+                 "speed spread up to %.3g",
+              r == k ? "" : "; ", whole(L), set, k, inter,
+              gmin, sp);
+  }
+  if (in == 0)
+    sb_printf(v, "differs: no start made the cars interact, so the table cannot test the claim");
+  else if (is == in)
+    sb_printf(v, "agrees: every one of the %ld starts whose cars interact settles", in);
+  else if (is == 0)
+    sb_printf(v, "differs: none of the %ld starts whose cars interact settles (persistent jams); "
+                 "only rings whose cars never meet settle, trivially",
+              in);
+  else
+    sb_printf(v, "agrees only for %ld of the %ld starts whose cars interact", is, in);
 }
 
 /* clang-format off */
@@ -1580,13 +1597,17 @@ static const struct claim claims[] = {
      "fig12", "fig12_1900.dat", {{"fig12_1900.dat", NULL, "fit:ls_count fit:mle"}}, m_axis},
     {20, "float and double runs (and runs of slightly different L) diverge at the same speed: "
          "chaos, not round-off",
-     "agrees when the steps from the first difference to one above 0.1 of the two comparisons "
-     "are within a factor " STR(FACTOR) " of each other; the growth rates are compared with the "
-     "same factor",
+     "the divergence rate of a pair is the least-squares slope of ln d (d: the RMS difference of "
+     "the cars' distances behind the leader) over its first stretch inside the table's window; "
+     "agrees when, over the ensemble of pairs of chaos.dat (started from a settled platoon), "
+     "both mean rates are positive beyond " STR(CHAOS_NSE) " standard errors and their paired "
+     "difference is within " STR(CHAOS_NSE) " standard errors of 0; chaos_start.dat (from the "
+     "paper's start) is shown, not judged",
      "chaos", "chaos.dat",
      {{"chaos.dat", NULL,
-       "fit:onset_precision fit:macro_precision fit:growth_precision fit:onset_length "
-       "fit:macro_length fit:growth_length param:length param:delta_length"}},
+       "fit:rate_precision fit:rate_length fit:rate_diff fit:pairs fit:window param:length "
+       "param:delta_length param:transient"},
+      {"chaos_start.dat", NULL, "fit:rate_precision fit:rate_length fit:rate_diff"}},
      m_chaos},
     {21, "the behaviour is the same for 0.1 ≤ alpha ≤ 0.6, 2 ≤ beta ≤ 5, 0.08 ≤ gamma ≤ 0.12, "
          "4.5 ≤ v_lead ≤ 4.99999",
@@ -1601,12 +1622,13 @@ static const struct claim claims[] = {
        "param:cars param:alpha param:beta param:gamma param:v_lead"}},
      m_robust},
     {22, "closed systems without a slow car settle to an 'imitate your leader' state",
-     "agrees when both rings settle (settled_at ≥ 0: every speed within 1e-9 of the others "
-     "from then on), agrees only for one when one does, differs when neither does",
-     "-", "closed_1024.dat, closed_400.dat",
-     {{"closed_1024.dat", "spread", "fit:settled_at param:length param:cars param:steps "
-                                    "param:perturb"},
-      {"closed_400.dat", "spread", "fit:settled_at param:length"}},
+     "a start settles when its speeds stay within 1e-9 of each other to the end (settled_at ≥ "
+     "0); only starts whose cars interact (interacting = 1: some car's new speed depended on its "
+     "gap) test the claim; agrees when all of them settle, differs when none does, agrees only "
+     "for a count otherwise",
+     "-", "closed.dat",
+     {{"closed.dat", "length cars settled_at min_gap interacting final_spread",
+       "param:steps param:interaction_distance"}},
      m_closed},
     {23, "left circular, v_max = 5: clusters moving at maximum velocity at every density",
      "agrees when at every density the steady mean speed (speed = flow / density) is exactly 5 "
@@ -1658,7 +1680,7 @@ static const struct claim sec_fig01 = {
 static const char *const command_tables[] = {
     "fig03", "fig03L", "fig04", "fig06", "fss", "left5", "flow_p5", "flow_r5", "flow_l5",
     "flow_pi", "flow_li", "fig07", "fig08", "fig09", "open_variants", "fig12_190", "fig12_1900",
-    "chaos", "robust", "closed_1024", "closed_400", "fig04_dv1", "fig04_dv2", "fig06_L"};
+    "chaos", "chaos_start", "robust", "closed", "fig04_dv1", "fig04_dv2", "fig06_L"};
 
 /* The verdict thresholds, for the header: every one the rows use. */
 static const char *const thresholds[] = {
@@ -1683,12 +1705,13 @@ static const char *const thresholds[] = {
     "paper scale",
     "row 19: the slope within " STR(READ_NSE) " standard errors + " STR(MLE_TOL)
     " of a reading's value; the MLE is near 3.2 within " STR(NEAR_32),
-    "row 20: times, and rates, within a factor " STR(FACTOR) " of each other",
+    "row 20: both mean divergence rates positive beyond " STR(CHAOS_NSE) " standard errors and "
+    "their paired difference within " STR(CHAOS_NSE) " standard errors of 0",
     "row 21: in every scan row the law not rejected (p ≥ " STR(PL_P) "), no parameter at its "
     "bound, and the exponent within " STR(SAME_NSE) " combined standard errors of the base "
     "case; leaders slower than v_lead = " STR(SLOW_LEAD) " judged apart",
-    "row 22: a ring settles when its speeds stay within 1e-9 of each other (the table's "
-    "settled_at)",
+    "row 22: every start whose cars interact settles (speeds within 1e-9 of each other from "
+    "settled_at on)",
     "row 23: the mean speed exactly 5 at every density",
     "row 24: recovered = 1 in every row (the loss of 1 changes nothing)",
     "row 25: tau_d(L) flat within " STR(FLAT_NSE) " combined standard errors from some L on, at "
