@@ -1,9 +1,12 @@
-/* cmd_fit.c -- `jamlab fit`: power-law fits y = A x^b to the columns of a .dat file. */
+/* cmd_fit.c -- `jamlab fit`: least-squares power laws y = A x^b, or the discrete power-law MLE of samples. */
 /* SPDX-License-Identifier: MIT */
+#define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
+#include <sys/stat.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +14,7 @@
 #include "jam_cli.h"
 #include "jam_cmd.h"
 #include "jam_dat.h"
+#include "jam_ensemble.h"
 #include "jam_gridcli.h"
 #include "jam_opt.h"
 #include "jam_out.h"
@@ -24,27 +28,53 @@
 #define MAX_COLUMN_NAME 255
 
 struct opts {
-  const char *x, *y, *yerr, *group, *input, *output;
+  const char *x, *y, *yerr, *group, *count, *input, *output;
   char where_col[MAX_WHERE][MAX_COLUMN_NAME + 1];
   double where_val[MAX_WHERE];
   int nwhere;
   double xmin, xmax;
+  int xmin_seen, xmax_seen;
+  /* --mle */
+  int mle, threads;
+  int64_t boot, gof, xmin_max, min_tail;
+  uint64_t seed;
 };
 
 static void usage(void) {
   printf("Usage: jamlab fit --x COL --y COL [OPTION]... FILE\n"
-         "Fit y = prefactor * x^exponent to two columns of a jamlab .dat table by\n"
-         "least squares on log y against log x (weighted by the error column when\n"
-         "given), one fit per value of the --group column. Writes a .dat with the\n"
-         "columns: group n exponent exponent_err prefactor chi2_dof xmin xmax.\n"
-         "FILE '-' is standard input.\n\n"
-         "  -x, --x=COL            the column of x\n"
+         "  or:  jamlab fit --mle [--x COL [--count COL] [--group COL]] [OPTION]... FILE\n"
+         "Least squares: fit y = prefactor * x^exponent to two columns of a jamlab\n"
+         ".dat table by least squares on log y against log x (weighted by the error\n"
+         "column when given), one fit per value of the --group column. Columns:\n"
+         "group n exponent exponent_err exponent_err_raw prefactor chi2_dof xmin xmax;\n"
+         "exponent_err = exponent_err_raw * sqrt(max(1, chi2_dof)) when weighted.\n"
+         "--mle: fit the discrete power law x^-alpha / zeta(alpha, xmin) to integer\n"
+         "samples >= 1 by maximum likelihood (Clauset, Shalizi and Newman 2009):\n"
+         "xmin by the smallest KS distance, a bootstrap over the groups for\n"
+         "alpha_err, a KS goodness-of-fit p (xmin re-fitted to each synthetic set)\n"
+         "and likelihood ratios against a cutoff and a log-normal. FILE holds one\n"
+         "integer per line ('#' lines and blank lines skipped), or, with --x, a .dat\n"
+         "table. FILE '-' is standard input.\n\n"
+         "  -x, --x=COL            the column of x (--mle: of the values)\n"
          "  -y, --y=COL            the column of y\n"
          "  -e, --yerr=COL         the column of the error of y (weights 1/(yerr/y)^2)\n"
-         "  -g, --group=COL        one fit per distinct value of COL\n"
+         "  -g, --group=COL        one fit per distinct value of COL; --mle: the\n"
+         "                         group (replica) of each value, a group's rows\n"
+         "                         consecutive; the bootstrap resamples groups\n"
+         "                         (default: every value its own group)\n"
          "  -w, --where=COL=VALUE  keep rows with COL equal to VALUE (to 1e-9); repeatable\n"
          "      --xmin=A           keep rows with x >= A\n"
          "      --xmax=B           keep rows with x <= B\n"
+         "      --mle              the discrete power-law fit of samples\n"
+         "      --count=COL        --mle: each row is a value and its count (>= 0)\n"
+         "      --boot=B           --mle: bootstrap resamples (default 100; 0: none)\n"
+         "      --gof=G            --mle: synthetic sets for p (default 100; 0: none)\n"
+         "      --xmin-max=X       --mle: largest xmin tried (default 0: no bound)\n"
+         "      --min-tail=M       --mle: values an xmin needs at or above it\n"
+         "                         (default 50, at least 2)\n"
+         "  -s, --seed=S           --mle: seed of the resamples (default 1)\n"
+         "  -j, --threads=N        --mle: threads (default: all; the output does not\n"
+         "                         depend on it)\n"
          "  -o, --output=FILE      write the fits to FILE (default: standard output)\n"
          "  -h, --help             show this help and exit\n"
          "  -V, --version          show the version and exit\n");
@@ -79,20 +109,46 @@ static const struct jam_opt options[] = {
      .field = offsetof(struct opts, group)},
     {.name = "where", .short_name = 'w', .type = JAM_OPT_CUSTOM, .parse = parse_where},
     {.name = "xmin", .type = JAM_OPT_REAL, .field = offsetof(struct opts, xmin), .lo = -HUGE_VAL,
-     .hi = HUGE_VAL},
+     .hi = HUGE_VAL, .seen = JAM_OPT_SEEN(struct opts, xmin_seen)},
     {.name = "xmax", .type = JAM_OPT_REAL, .field = offsetof(struct opts, xmax), .lo = -HUGE_VAL,
-     .hi = HUGE_VAL},
+     .hi = HUGE_VAL, .seen = JAM_OPT_SEEN(struct opts, xmax_seen)},
+    {.name = "mle", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, mle)},
+    {.name = "count", .type = JAM_OPT_STRING, .field = offsetof(struct opts, count)},
+    {.name = "boot", .type = JAM_OPT_INT, .field = offsetof(struct opts, boot), .lo = 0,
+     .hi = 1000000},
+    {.name = "gof", .type = JAM_OPT_INT, .field = offsetof(struct opts, gof), .lo = 0,
+     .hi = 1000000},
+    {.name = "xmin-max", .type = JAM_OPT_INT, .field = offsetof(struct opts, xmin_max), .lo = 0,
+     .hi = 1e15},
+    {.name = "min-tail", .type = JAM_OPT_INT, .field = offsetof(struct opts, min_tail), .lo = 2,
+     .hi = 1e15},
+    JAM_OPT_SEED(struct opts, seed),
+    JAM_OPT_THREADS_OPT(struct opts, threads),
     JAM_OPT_OUTPUT(struct opts, output),
     JAM_OPT_END};
 
 static int parse(int argc, char **argv, struct opts *o) {
-  *o = (struct opts){.xmin = -HUGE_VAL, .xmax = HUGE_VAL};
+  *o = (struct opts){.xmin = -HUGE_VAL, .xmax = HUGE_VAL, .boot = 100, .gof = 100,
+                     .min_tail = 50, .seed = 1};
   int first;
   int code = jam_opt_parse(CMD, argc, argv, options, o, usage, &first);
   if (code >= 0)
     return code;
-  if (!o->x || !o->y) {
-    jam_cli_error(CMD, "--x and --y are required");
+  if (o->mle) {
+    if (o->y || o->yerr || o->nwhere || o->xmin_seen || o->xmax_seen) {
+      jam_cli_error(CMD, "--y, --yerr, --where, --xmin and --xmax are not for --mle");
+      return JAM_EXIT_USAGE;
+    }
+    if ((o->count || o->group) && !o->x) {
+      jam_cli_error(CMD, "--%s needs --x (a column of a .dat table)",
+                    o->count ? "count" : "group");
+      return JAM_EXIT_USAGE;
+    }
+  } else if (!o->x || !o->y) {
+    jam_cli_error(CMD, "--x and --y are required (or --mle)");
+    return JAM_EXIT_USAGE;
+  } else if (o->count) {
+    jam_cli_error(CMD, "--count is for --mle");
     return JAM_EXIT_USAGE;
   }
   if (argc - first != 1) {
@@ -137,6 +193,273 @@ static int keep(const jam_table *t, const struct opts *o, const int *col, long r
   return 1;
 }
 
+/* Whether jam_stats_powerfit uses the point (x, y) with error *yerr (NULL:
+   unweighted): x > 0, y > 0, all finite, the error >= 0. */
+static int fitted(double x, double y, const double *yerr) {
+  if (!(x > 0 && y > 0 && isfinite(x) && isfinite(y)))
+    return 0;
+  return !yerr || (*yerr / y >= 0 && isfinite(*yerr / y));
+}
+
+/* The samples of --mle: n values in group order; with groups, group g
+   ends at group_end[g] and has the value gval[g] of the --group column. */
+struct samples {
+  int64_t *x, n, cap;
+  int64_t *group_end, ngroups, gcap;
+  double *gval;
+};
+
+/* Append count copies of v; 0, or -1 out of memory. */
+static int push_value(struct samples *s, int64_t v, int64_t count) {
+  if (s->n + count > s->cap) {
+    int64_t cap = 2 * (s->n + count) + 1024, *x = realloc(s->x, (size_t)cap * sizeof *x);
+    if (!x)
+      return -1;
+    s->x = x;
+    s->cap = cap;
+  }
+  for (int64_t k = 0; k < count; k++)
+    s->x[s->n++] = v;
+  return 0;
+}
+
+/* Start a new group of value g; 0, or -1 out of memory. */
+static int push_group(struct samples *s, double g) {
+  if (s->ngroups == s->gcap) {
+    int64_t cap = 2 * s->gcap + 64;
+    int64_t *e = realloc(s->group_end, (size_t)cap * sizeof *e);
+    if (e)
+      s->group_end = e;
+    double *v = realloc(s->gval, (size_t)cap * sizeof *v);
+    if (v)
+      s->gval = v;
+    if (!e || !v)
+      return -1;
+    s->gcap = cap;
+  }
+  s->gval[s->ngroups] = g;
+  s->group_end[s->ngroups++] = s->n;
+  return 0;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The largest number of values --mle reads (after --count). */
+#define MLE_MAX_VALUES INT64_C(2000000000)
+
+/* One integer per line from f ('#' lines and blank lines skipped) into s.
+   -1, or the exit status after the message. */
+static int read_lines(FILE *f, const char *shown, struct samples *s) {
+  char *line = NULL;
+  size_t size = 0;
+  long no = 0;
+  int code = -1;
+  errno = 0;
+  while (code < 0 && getline(&line, &size, f) >= 0) {
+    no++;
+    char *p = line;
+    while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')
+      p++;
+    if (*p == '\0' || *p == '#')
+      continue;
+    char *end;
+    errno = 0;
+    long long v = strtoll(p, &end, 10);
+    int bad = end == p || errno == ERANGE || v < 1 || v > (long long)9e15;
+    while (*end == ' ' || *end == '\t' || *end == '\r' || *end == '\n')
+      end++;
+    if (bad || *end != '\0') {
+      size_t len = strcspn(p, "\r\n");
+      jam_cli_error(CMD, "%s line %ld: '%.*s' is not one integer >= 1", shown, no,
+                    (int)(len > 40 ? 40 : len), p);
+      code = JAM_EXIT_USAGE;
+    } else if (s->n >= MLE_MAX_VALUES) {
+      jam_cli_error(CMD, "%s: more than %lld values", shown, (long long)MLE_MAX_VALUES);
+      code = JAM_EXIT_USAGE;
+    } else if (push_value(s, v, 1)) {
+      jam_cli_error(CMD, "out of memory");
+      code = JAM_EXIT_FAILURE;
+    }
+  }
+  if (code < 0 && ferror(f)) {
+    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(errno));
+    code = JAM_EXIT_FAILURE;
+  }
+  free(line);
+  return code;
+}
+
+/* The --x (--count, --group) columns of table t into s. -1, or the exit
+   status after the message. */
+static int read_columns(const jam_table *t, const struct opts *o, const char *shown,
+                        struct samples *s) {
+  const char *names[3] = {o->x, o->count, o->group};
+  int col[3];
+  for (int k = 0; k < 3; k++) {
+    col[k] = names[k] ? jam_table_column(t, names[k]) : -1;
+    if (names[k] && col[k] < 0) {
+      jam_cli_error(CMD, "%s has no column '%s'", shown, names[k]);
+      return JAM_EXIT_USAGE;
+    }
+  }
+  for (long r = 0; r < t->nrows; r++) {
+    double v = jam_table_get(t, r, col[0]), c = col[1] >= 0 ? jam_table_get(t, r, col[1]) : 1;
+    if (!(v >= 1 && v <= 9e15 && v == floor(v))) {
+      jam_cli_error(CMD, "%s row %ld: %s = %g is not an integer >= 1", shown, r + 1, o->x, v);
+      return JAM_EXIT_USAGE;
+    }
+    if (!(c >= 0 && c <= (double)MLE_MAX_VALUES && c == floor(c))) {
+      jam_cli_error(CMD, "%s row %ld: %s = %g is not a count (an integer >= 0)", shown, r + 1,
+                    o->count, c);
+      return JAM_EXIT_USAGE;
+    }
+    if ((double)s->n + c > (double)MLE_MAX_VALUES) {
+      jam_cli_error(CMD, "%s: more than %lld values", shown, (long long)MLE_MAX_VALUES);
+      return JAM_EXIT_USAGE;
+    }
+    if (col[2] >= 0) {
+      double g = jam_table_get(t, r, col[2]);
+      if (s->ngroups > 0)
+        s->group_end[s->ngroups - 1] = s->n;
+      if ((s->ngroups == 0 || g != s->gval[s->ngroups - 1]) && push_group(s, g)) {
+        jam_cli_error(CMD, "out of memory");
+        return JAM_EXIT_FAILURE;
+      }
+    }
+    if (push_value(s, (int64_t)v, (int64_t)c)) {
+      jam_cli_error(CMD, "out of memory");
+      return JAM_EXIT_FAILURE;
+    }
+  }
+  if (s->ngroups > 0) {
+    s->group_end[s->ngroups - 1] = s->n;
+    /* a group's rows must be consecutive: no value in two runs */
+    double *g = malloc((size_t)s->ngroups * sizeof *g);
+    if (!g) {
+      jam_cli_error(CMD, "out of memory");
+      return JAM_EXIT_FAILURE;
+    }
+    memcpy(g, s->gval, (size_t)s->ngroups * sizeof *g);
+    qsort(g, (size_t)s->ngroups, sizeof *g, cmp_double);
+    for (int64_t k = 1; k < s->ngroups; k++)
+      if (g[k] == g[k - 1]) {
+        jam_cli_error(CMD, "%s: the rows of %s = %g are not consecutive", shown, o->group, g[k]);
+        free(g);
+        return JAM_EXIT_USAGE;
+      }
+    free(g);
+  }
+  return -1;
+}
+
+/* --mle: read the samples (all checked before the fit), fit, write one row. */
+static int exec_mle(const struct opts *o, const char *cmdline, const char *shown, jam_dat *d,
+                    const volatile sig_atomic_t *stop) {
+  struct samples s = {0};
+  jam_table *t = NULL;
+  int code = -1;
+  int from_stdin = strcmp(o->input, "-") == 0;
+  struct stat sb;
+  if (!from_stdin && stat(o->input, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(EISDIR));
+    return JAM_EXIT_FAILURE;
+  }
+  FILE *f = from_stdin ? stdin : fopen(o->input, "r");
+  if (!f) {
+    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(errno));
+    return JAM_EXIT_FAILURE;
+  }
+  if (o->x) {
+    long line;
+    int st = jam_table_read(f, &t, &line);
+    if (st != JAM_OK) {
+      jam_cli_error(CMD, "%s line %ld: %s", shown, line,
+                    st == JAM_EINVAL ? "not a jamlab table (a '# columns:' line, then rows)"
+                                     : jam_status_string(st));
+      code = JAM_EXIT_FAILURE; /* as for the least-squares fits */
+    } else {
+      code = read_columns(t, o, shown, &s);
+    }
+  } else {
+    code = read_lines(f, shown, &s);
+  }
+  if (!from_stdin)
+    fclose(f);
+  if (code < 0 && *stop)
+    code = jam_cli_stopped(CMD);
+  if (code < 0 && s.n < o->min_tail) {
+    jam_cli_error(CMD, "%s: %lld values, fewer than --min-tail %lld", shown, (long long)s.n,
+                  (long long)o->min_tail);
+    code = JAM_EXIT_FAILURE;
+  }
+  jam_stats_plfit_result r;
+  if (code < 0) {
+    jam_stats_plfit_spec spec = {o->min_tail, o->xmin_max, (int)o->boot, (int)o->gof,
+                                 jam_ensemble_threads(o->threads), o->seed, stop};
+    int st = jam_stats_plfit(s.x, s.n, o->group ? s.group_end : NULL, s.ngroups, &spec, &r);
+    if (st == JAM_ECANCELED) {
+      code = jam_cli_stopped(CMD);
+    } else if (st == JAM_EINVAL) {
+      jam_cli_error(CMD, "%s: no xmin candidate (no value <= --xmin-max %lld has --min-tail "
+                    "%lld values at or above it)", shown, (long long)o->xmin_max,
+                    (long long)o->min_tail);
+      code = JAM_EXIT_FAILURE;
+    } else if (st != JAM_OK) {
+      jam_cli_error(CMD, "the fit failed: %s", jam_status_string(st));
+      code = JAM_EXIT_FAILURE;
+    }
+  }
+  if (code < 0) {
+    jam_dat_provenance(d, PACKAGE_STRING, cmdline, o->seed);
+    jam_dat_param(d, "input", "%s", o->input);
+    jam_dat_param(d, "x", "%s", o->x ? o->x : "none (one integer per line)");
+    jam_dat_param(d, "count", "%s", o->count ? o->count : "none");
+    jam_dat_param(d, "group", "%s", o->group ? o->group : "none (every value its own group)");
+    jam_dat_param(d, "min_tail", "%lld", (long long)o->min_tail);
+    jam_dat_param(d, "xmin_max", "%lld", (long long)o->xmin_max);
+    jam_dat_param(d, "boot", "%lld", (long long)o->boot);
+    jam_dat_param(d, "gof", "%lld", (long long)o->gof);
+    jam_dat_printf(d, "# fit: discrete power law p(x) = x^-alpha / zeta(alpha, xmin), x >= xmin, "
+                      "by maximum likelihood (Clauset, Shalizi and Newman 2009); xmin: the "
+                      "candidate with the smallest KS distance ks; alpha_err: sd of alpha over "
+                      "boot resamples of the groups, xmin re-fitted; p: fraction of gof "
+                      "synthetic sets (tail from the fitted law, body from the data, xmin and "
+                      "alpha re-fitted) with a KS distance >= ks\n");
+    jam_dat_printf(d, "# fit: lr_cutoff, lr_lognormal: log-likelihood ratio of the tail, power "
+                      "law minus the alternative (> 0 favours the power law); p_cutoff: "
+                      "chi2 with 1 dof (nested); p_lognormal: Vuong, two-sided; "
+                      "xmin_at_bound: xmin is the largest candidate; alpha_at_bound: alpha at "
+                      "its search limit %g or %g\n",
+                   JAM_STATS_PL_ALPHA_LO, JAM_STATS_PL_ALPHA_HI);
+    jam_dat_printf(d, "# alternatives: cutoff_alpha %.10g cutoff_lambda %.10g lognormal_mu "
+                      "%.10g lognormal_sigma %.10g\n",
+                   r.cutoff_alpha, r.cutoff_lambda, r.lognormal_mu, r.lognormal_sigma);
+    jam_dat_printf(d, "# groups: values >= xmin per group: min %lld max %lld\n",
+                   (long long)r.group_tail_min, (long long)r.group_tail_max);
+    jam_dat_columns(d, "alpha alpha_err xmin ntail p ks lr_cutoff p_cutoff lr_lognormal "
+                       "p_lognormal n groups groups_used boot gof xmin_at_bound alpha_at_bound");
+    jam_dat_printf(d, isnan(r.alpha) ? "nan" : "%.10g", r.alpha);
+    jam_gridcli_num(d, r.alpha_err);
+    jam_dat_printf(d, " %lld %lld", (long long)r.xmin, (long long)r.ntail);
+    jam_gridcli_num(d, r.p_value);
+    jam_gridcli_num(d, r.ks);
+    jam_gridcli_num(d, r.lr_cutoff);
+    jam_gridcli_num(d, r.p_cutoff);
+    jam_gridcli_num(d, r.lr_lognormal);
+    jam_gridcli_num(d, r.p_lognormal);
+    jam_dat_printf(d, " %lld %lld %lld %d %d %d %d\n", (long long)r.n, (long long)r.groups,
+                   (long long)r.groups_used, r.boot, r.gof, r.xmin_at_bound, r.alpha_at_bound);
+  }
+  jam_table_free(t);
+  free(s.x);
+  free(s.group_end);
+  free(s.gval);
+  return code;
+}
+
 /* The fits: the output (-o or standard output) is opened (jam_out) before
    the input is read, committed after the fits, or removed after a failure
    or a stop (a signal while reading a slow standard input). */
@@ -160,6 +483,14 @@ static int exec_fit(int argc, char **argv) {
     goto out;
   code = JAM_EXIT_FAILURE;
   const volatile sig_atomic_t *stop = jam_cli_catch_stop();
+  if (o.mle) {
+    code = exec_mle(&o, cmdline, shown, d, stop);
+    if (code < 0) {
+      code = jam_out_commit(out);
+      out = NULL;
+    }
+    goto out;
+  }
   int from_stdin = strcmp(o.input, "-") == 0;
   FILE *f = from_stdin ? stdin : fopen(o.input, "r");
   if (!f) {
@@ -198,9 +529,17 @@ static int exec_fit(int argc, char **argv) {
   jam_dat_param(d, "x", "%s", o.x);
   jam_dat_param(d, "y", "%s", o.y);
   jam_dat_param(d, "yerr", "%s", o.yerr ? o.yerr : "none");
-  jam_dat_printf(d, "# fit: least squares of ln y on ln x%s; exponent_err: its standard error\n",
-                 o.yerr ? ", weights (y/yerr)^2" : ", unweighted (error from the scatter)");
-  jam_dat_columns(d, "group n exponent exponent_err prefactor chi2_dof xmin xmax");
+  if (o.yerr)
+    jam_dat_printf(d, "# fit: least squares of ln y on ln x, weights (y/yerr)^2; "
+                      "exponent_err_raw: the standard error from the weights; exponent_err = "
+                      "exponent_err_raw * sqrt(max(1, chi2_dof)) (chi2_dof nan: not scaled); "
+                      "xmin, xmax: of the points fitted\n");
+  else
+    jam_dat_printf(d, "# fit: least squares of ln y on ln x, unweighted; exponent_err_raw: "
+                      "the standard error from the scatter (chi2_dof: the residual variance of "
+                      "ln y), which already holds the scatter: exponent_err = exponent_err_raw; "
+                      "xmin, xmax: of the points fitted\n");
+  jam_dat_columns(d, "group n exponent exponent_err exponent_err_raw prefactor chi2_dof xmin xmax");
   /* one fit per group value, in the order the groups first appear */
   for (long r0 = 0; r0 < t->nrows && !*stop; r0++) {
     if (done[r0] || !keep(t, &o, col, r0))
@@ -217,15 +556,20 @@ static int exec_fit(int argc, char **argv) {
       x[n] = jam_table_get(t, r, col[0]);
       y[n] = jam_table_get(t, r, col[1]);
       e[n] = col[2] >= 0 ? jam_table_get(t, r, col[2]) : 1;
-      lo = fmin(lo, x[n]);
-      hi = fmax(hi, x[n]);
+      if (fitted(x[n], y[n], col[2] >= 0 ? &e[n] : NULL)) {
+        lo = fmin(lo, x[n]);
+        hi = fmax(hi, x[n]);
+      }
       n++;
     }
     jam_stats_powerfit_result fit;
     jam_stats_powerfit(x, y, col[2] >= 0 ? e : NULL, n, &fit);
+    if (fit.n == 0)
+      lo = hi = NAN;
     jam_gridcli_num(d, g);
     jam_dat_printf(d, " %d", fit.n);
     jam_gridcli_num(d, fit.exponent);
+    jam_gridcli_num(d, o.yerr ? jam_stats_powerfit_err_scaled(&fit) : fit.exponent_err);
     jam_gridcli_num(d, fit.exponent_err);
     jam_gridcli_num(d, fit.prefactor);
     jam_gridcli_num(d, fit.chi2_dof);
@@ -250,5 +594,5 @@ out:
   return code;
 }
 
-const struct jam_cmd jam_cmd_fit = {"fit", "power-law fits to the columns of a .dat file",
+const struct jam_cmd jam_cmd_fit = {"fit", "power-law fits: least squares on columns, or --mle",
                                     exec_fit};

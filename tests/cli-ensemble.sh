@@ -58,11 +58,11 @@ grep -q '^# columns: L cars density samples flow flow_err speed speed_err flow_p
 "$JAMLAB" transient --vmax 5 --length 120,240,480 --density 0.16666666666666666 --samples 20 > fss.dat
 "$JAMLAB" fit --x L --y tau_d --yerr tau_d_err fss.dat > fit1.dat
 checks=$((checks + 1))
-awk '!/^#/ { if ($2 != 3 || ($3 - 1)^2 > 1e-12 || ($5 - 1/6)^2 > 1e-12) exit 1 }' fit1.dat || fail "fit of tau_d = L/6: $(cat fit1.dat)"
+awk '!/^#/ { if ($2 != 3 || ($3 - 1)^2 > 1e-12 || ($6 - 1/6)^2 > 1e-12) exit 1 }' fit1.dat || fail "fit of tau_d = L/6: $(cat fit1.dat)"
 "$JAMLAB" fit --x density --y flow --xmax 0.15 --where L=300 flow.dat > fit2.dat
 checks=$((checks + 1))
-awk '!/^#/ { if (($3 - 1)^2 > 1e-12 || ($5 - 5)^2 > 1e-9) exit 1 }' fit2.dat || fail "fit of the 5 rho branch: $(cat fit2.dat)"
-grep -q '^# columns: group n exponent exponent_err prefactor chi2_dof xmin xmax$' fit2.dat || fail "fit: columns line"
+awk '!/^#/ { if (($3 - 1)^2 > 1e-12 || ($6 - 5)^2 > 1e-9) exit 1 }' fit2.dat || fail "fit of the 5 rho branch: $(cat fit2.dat)"
+grep -q '^# columns: group n exponent exponent_err exponent_err_raw prefactor chi2_dof xmin xmax$' fit2.dat || fail "fit: columns line"
 expect_status 2 "fit without --y" -- fit --x L fss.dat
 expect_status 2 "fit of a missing column" -- fit --x L --y nope fss.dat
 expect_status 1 "fit of a missing file" -- fit --x L --y tau_t nofile.dat

@@ -15,7 +15,8 @@ CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-ensemble.sh tests/cli-open.sh tests/cli-platoon.sh \
 	tests/cli-signals.sh tests/cli-valgrind.sh tests/cli-reproducible.sh \
 	tests/cli-writes.sh tests/cli-datload.sh tests/cli-figure.sh tests/cli-readme.sh \
-	tests/cli-examples.sh tests/cli-options.sh tests/cli-report.sh
+	tests/cli-examples.sh tests/cli-options.sh tests/cli-report.sh \
+	tests/cli-fit.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh tests/same-dat.sh
 AM_TESTS_ENVIRONMENT = \

@@ -1,0 +1,136 @@
+#!/bin/sh
+# SPDX-License-Identifier: MIT
+# cli-fit.sh -- jamlab fit: the least-squares error columns, and --mle on each input form, its header, thread-count reproducibility and bad input.
+. "${srcdir:-.}/tests/cli-lib.sh"
+cd "$tmp" || exit 99
+
+# A sample: the 3000 quantiles of a Pareto law of exponent 2.5, rounded
+# down, in ascending order (the same numbers on any awk), as one integer
+# per line, as a .dat column with a replica column (10 replicas of 300
+# consecutive values, so very unequal), and as a histogram (value, count).
+awk 'BEGIN { for (i = 3000; i >= 1; i--) print int(((i - 0.5) / 3000) ^ (-1 / 1.5)) }' > s.txt
+{ echo '# columns: tau replica'; awk '{ print $1, int((NR - 1) / 300) }' s.txt; } > s.dat
+{ echo '# columns: tau count'; uniq -c s.txt | awk '{ print $2, $1 }'; } > h.dat
+mle="--boot 30 --gof 30"
+
+"$JAMLAB" fit --mle $mle s.txt > a.dat || fail "fit --mle of lines failed"
+checks=$((checks + 1))
+cols='alpha alpha_err xmin ntail p ks lr_cutoff p_cutoff lr_lognormal p_lognormal n groups groups_used boot gof xmin_at_bound alpha_at_bound'
+grep -q "^# columns: $cols\$" a.dat || fail "fit --mle: columns line"
+for h in '^# jamlab ' '^# command: jamlab fit --mle ' '^# seed: 1$' '^# param boot = 30$' \
+  '^# param gof = 30$' '^# param min_tail = 50$' '^# param xmin_max = 0$' '^# fit: ' \
+  '^# alternatives: cutoff_alpha ' '^# groups: values >= xmin per group: min 0 max 1$'; do
+  checks=$((checks + 1))
+  grep -q "$h" a.dat || fail "fit --mle: no header line $h"
+done
+# one row of 17 numbers: alpha near 2.5, n 3000, every value its own
+# group, all resamples and synthetic sets used
+checks=$((checks + 1))
+awk '!/^#/ { rows++; if (NF != 17 || $1 < 2.2 || $1 > 2.8 || !($2 > 0) || $3 < 1 ||
+     !($5 >= 0 && $5 <= 1) || $11 != 3000 || $12 != 3000 || $14 != 30 || $15 != 30) exit 1 }
+     END { exit rows != 1 }' a.dat || fail "fit --mle row: $(grep -v '^#' a.dat)"
+rerun_from_header a.dat
+
+# The same values as a .dat column and as a histogram: the same row. With
+# the replicas as groups: the same fit, a larger bootstrap error.
+"$JAMLAB" fit --mle $mle --x tau s.dat > b.dat || fail "fit --mle --x failed"
+"$JAMLAB" fit --mle $mle --x tau --count count h.dat > c.dat || fail "fit --mle --count failed"
+"$JAMLAB" fit --mle $mle --x tau --group replica s.dat > g.dat || fail "fit --mle --group failed"
+checks=$((checks + 3))
+[ "$(grep -v '^#' a.dat)" = "$(grep -v '^#' b.dat)" ] || fail "--x tau: not the fit of the lines"
+[ "$(grep -v '^#' a.dat)" = "$(grep -v '^#' c.dat)" ] || fail "--count: not the fit of the lines"
+grep -q '^# param group = replica$' g.dat || fail "--group: no param line"
+paste a.dat g.dat | awk '!/^#/ { if ($1 != $18 || $3 != $20 || $12 != 3000 || $29 != 10 ||
+    !($19 > 2 * $2)) exit 1 }' || fail "--group: $(grep -v '^#' g.dat) against $(grep -v '^#' a.dat)"
+
+# The bytes do not depend on the thread count (OMP_NUM_THREADS, or -j but
+# for the command line); '-o -' and standard input
+OMP_NUM_THREADS=1 "$JAMLAB" fit --mle $mle --x tau --group replica s.dat > t1.dat
+OMP_NUM_THREADS=2 "$JAMLAB" fit --mle $mle --x tau --group replica s.dat > t2.dat
+"$JAMLAB" fit --mle $mle -j 1 s.txt | grep -v '^# command:' > j1.dat
+"$JAMLAB" fit --mle $mle -j 2 s.txt -o - | grep -v '^# command:' > j2.dat
+"$JAMLAB" fit --mle $mle -o f.dat - < s.txt
+checks=$((checks + 3))
+cmp -s t1.dat t2.dat || fail "fit --mle: OMP_NUM_THREADS 1 and 2 differ"
+cmp -s j1.dat j2.dat || fail "fit --mle: -j1 and -j2 differ"
+[ "$(grep -v '^#' f.dat)" = "$(grep -v '^#' a.dat)" ] || fail "fit --mle -o f.dat -: not the fit"
+
+# A sample with a cutoff (the quantiles of x^-1.5 e^(-x/50), approximately):
+# the alternative is preferred
+awk 'BEGIN { for (i = 1; i <= 3000; i++) { u = (i - 0.5) / 3000;
+  x = int(u ^ (-1 / 0.5)); if (x > 0 && u < exp(-x / 50) ) print x } }' > cut.txt
+"$JAMLAB" fit --mle --boot 0 --gof 0 --xmin-max 10 cut.txt > cut.dat || fail "fit --mle of a cutoff failed"
+checks=$((checks + 1))
+awk '!/^#/ { if (!($7 < 0 && $8 < 0.05) || $14 != 0 || $15 != 0 || $5 != "nan") exit 1 }' cut.dat ||
+  fail "fit --mle of a cutoff: $(grep -v '^#' cut.dat)"
+
+# Bad input: exit 2, one line, no file
+printf '3\nabc\n' > word.txt
+printf '3\n0\n' > zero.txt
+printf '3\n2.5\n' > real.txt
+printf '# columns: tau count\n3 2\n4 -1\n' > negcount.dat
+printf '# columns: tau count\n3 2\n4.5 1\n' > realx.dat
+printf '# columns: tau replica\n3 0\n4 1\n5 0\n' > split.dat
+expect_bad_inputs <<EOF_CASES
+a word|fit --mle word.txt
+a zero|fit --mle zero.txt
+not an integer|fit --mle real.txt
+a negative count|fit --mle --x tau --count count negcount.dat
+not an integer column|fit --mle --x tau realx.dat
+an unknown column|fit --mle --x nope s.dat
+an unknown count column|fit --mle --x tau --count nope s.dat
+--count without --x|fit --mle --count count h.dat
+--group without --x|fit --mle --group replica s.dat
+--mle with --y|fit --mle --y b s.txt
+a group in two runs|fit --mle --x tau --group replica split.dat
+min-tail below 2|fit --mle --min-tail 1 s.txt
+negative boot|fit --mle --boot -1 s.txt
+--count without --mle|fit --x a --y b --count c s.dat
+EOF_CASES
+# run-time failures: exit 1 with one line, no file
+mkdir adir
+printf '1\n2\n3\n' > few.txt
+seq 5 104 > big.txt
+for c in "fewer values than min-tail|few.txt" "a directory|adir" "a missing file|nofile.txt" \
+  "no xmin candidate|--xmin-max 3 big.txt" \
+  "not a table|--x tau s.txt"; do
+  what=${c%%|*} args=${c#*|}
+  checks=$((checks + 1))
+  # shellcheck disable=SC2086
+  "$JAMLAB" fit --mle $args -o bad.dat > out 2> err
+  got=$?
+  [ "$got" -eq 1 ] || fail "$what: exit $got, want 1"
+  [ "$(wc -l < err)" -eq 1 ] || fail "$what: stderr is not one line: $(cat err)"
+  [ -e bad.dat ] && fail "$what: wrote bad.dat"
+  rm -f bad.dat
+done
+"$JAMLAB" fit --mle adir 2> err
+checks=$((checks + 1))
+grep -q "cannot read 'adir': Is a directory" err || fail "a directory: $(cat err)"
+
+# Least squares: y = 3 x^-1.5 with +-10% alternating scatter and 1% errors:
+# chi2_dof >> 1, so exponent_err = exponent_err_raw * sqrt(chi2_dof); the
+# point with y = 0 at x = 100 is not fitted, so xmax is 20
+{ echo '# columns: x y yerr'
+  awk 'BEGIN { for (x = 1; x <= 20; x++) { y = 3 * x ^ -1.5 * (1 + 0.1 * (x % 2 ? 1 : -1)); print x, y, 0.01 * y }
+    print 100, 0, 1 }'; } > ls.dat
+"$JAMLAB" fit --x x --y y --yerr yerr ls.dat > ls1.dat || fail "fit of ls.dat failed"
+"$JAMLAB" fit --x x --y y ls.dat > ls2.dat || fail "unweighted fit of ls.dat failed"
+checks=$((checks + 4))
+grep -q '^# columns: group n exponent exponent_err exponent_err_raw prefactor chi2_dof xmin xmax$' ls1.dat ||
+  fail "fit: columns line"
+grep -q '^# fit: .*exponent_err = exponent_err_raw \* sqrt(max(1, chi2_dof))' ls1.dat ||
+  fail "fit: the comment line does not say how exponent_err is scaled"
+awk '!/^#/ { r = $4 / ($5 * sqrt($7)); if ($2 != 20 || !($7 > 10) || (r - 1)^2 > 1e-12 ||
+    $8 != 1 || $9 != 20) exit 1 }' ls1.dat || fail "fit: scaled error: $(grep -v '^#' ls1.dat)"
+awk '!/^#/ { if ($4 != $5 || $9 != 20) exit 1 }' ls2.dat || fail "fit: unweighted error: $(grep -v '^#' ls2.dat)"
+
+# --help: within 80 columns, every --mle option with its default
+"$JAMLAB" fit --help > help.txt
+checks=$((checks + 2))
+awk 'length > 80 { exit 1 }' help.txt || fail "fit --help: a line longer than 80 columns"
+for o in '--mle' '--count=COL' '--boot=B .*default 100' '--gof=G .*default 100' \
+  '--xmin-max=X .*default 0' '--min-tail=M' '--seed=S .*default 1' '--threads=N' '--output=FILE'; do
+  grep -q -- "$o" help.txt || fail "fit --help does not document $o"
+done
+finish
