@@ -462,11 +462,27 @@ static double ln_phi_diff(double a, double b) {
   return log1p(-0.5 * erfc(b / sqrt(2.0)) - 0.5 * erfc(-a / sqrt(2.0)));
 }
 
+/* ln(Phi(a + w) - Phi(a)), w > 0: for a narrow interval (w (|a| + w + 1)
+   < 1e-3, where the difference of the two tails loses its digits) the
+   integral of the density by the midpoint m with its first correction,
+   ln(w phi(m) (1 + w^2 (m^2 - 1) / 24)) (relative error below 1e-15). */
+static double ln_phi_int(double a, double w) {
+  if (w * (fabs(a) + w + 1) < 1e-3) {
+    double m = a + 0.5 * w;
+    return log(w) - 0.5 * m * m - 0.91893853320467274178 + log1p(w * w * (m * m - 1) / 24);
+  }
+  return ln_phi_diff(a, a + w);
+}
+
+/* ln p(x) of the discrete log-normal (the bin [x, x + 1) of the density). */
+static double lognormal_lp(double x, double mu, double sigma, double lq) {
+  return ln_phi_int((log(x) - mu) / sigma, log1p(1 / x) / sigma) - lq;
+}
+
 double jam_stats_lognormal_logpmf(int64_t x, int64_t xmin, double mu, double sigma) {
   if (x < xmin || !(sigma > 0))
     return NAN;
-  return ln_phi_diff((log((double)x) - mu) / sigma, (log((double)x + 1) - mu) / sigma) -
-         ln_q((log((double)xmin) - mu) / sigma);
+  return lognormal_lp((double)x, mu, sigma, ln_q((log((double)xmin) - mu) / sigma));
 }
 
 /* Nelder-Mead minimisation of f over 2 parameters from p[] with initial
@@ -543,16 +559,16 @@ static double cut_negll(const double *p, void *arg) {
   return -pl_cut_loglik(t->n, t->s1, t->s2, t->xmin, t->lnx, p[0], exp(p[1]));
 }
 
-/* -L of the discrete log-normal at (mu, ln sigma). */
+/* -L of the discrete log-normal at (mu, ln sigma), |mu| < 1e6, sigma in (e^-10, e^10):
+   for a tail that is a power law the optimum runs off to mu -> -inf (a
+   log-normal that is locally a power law), and R then is its limit. */
 static double lognormal_negll(const double *p, void *arg) {
   const struct pl_tail *t = arg;
-  if (!(fabs(p[0]) < 1e3 && p[1] > -10 && p[1] < 5))
+  if (!(fabs(p[0]) < 1e6 && p[1] > -10 && p[1] < 10))
     return HUGE_VAL;
   double sigma = exp(p[1]), lq = ln_q((log((double)t->xmin) - p[0]) / sigma), ll = 0;
   for (int64_t i = 0; i < t->d; i++)
-    ll += (double)t->c[i] * ln_phi_diff((log((double)t->u[i]) - p[0]) / sigma,
-                                        (log((double)t->u[i] + 1) - p[0]) / sigma);
-  ll -= t->n * lq;
+    ll += (double)t->c[i] * lognormal_lp((double)t->u[i], p[0], sigma, lq);
   return isfinite(ll) ? -ll : HUGE_VAL;
 }
 
@@ -617,8 +633,7 @@ jam_status jam_stats_plcompare(const int64_t *u, const int64_t *c, int64_t d, in
   double lq = ln_q((log((double)xmin) - mu) / sigma), r = 0, r2 = 0;
   for (int64_t i = 0; i < d; i++) { /* pointwise ratios l_i, weighted by the counts */
     double lp = -alpha * log((double)u[i]) - lz;
-    double la = ln_phi_diff((log((double)u[i]) - mu) / sigma,
-                            (log((double)u[i] + 1) - mu) / sigma) - lq;
+    double la = lognormal_lp((double)u[i], mu, sigma, lq);
     r += (double)c[i] * (lp - la);
     r2 += (double)c[i] * (lp - la) * (lp - la);
   }

@@ -198,7 +198,8 @@ double jam_stats_lognormal_logpmf(int64_t x, int64_t xmin, double mu, double sig
 
 /* An exact sampler of the discrete power law x^-alpha / zeta(alpha, xmin),
    x >= xmin: inversion of its CDF, tabulated (with a guide table) where
-   P(X >= x) >= 1e-4 and by bisection on Hurwitz zeta values beyond. */
+   P(X >= x) >= 1e-4 and by bisection on Hurwitz zeta values beyond (a
+   draw beyond 2^62, possible only for alpha near 1, returns 2^62). */
 typedef struct jam_stats_plsampler jam_stats_plsampler;
 
 /* jam_stats_plsampler_alloc: *s gets a sampler for alpha in (1, 8], xmin
