@@ -394,12 +394,15 @@ int64_t jam_stats_plsampler_draw(const jam_stats_plsampler *s, jam_rng *r) {
 /* ---- the alternatives of CSN section 5 ---- */
 
 /* The direct part of the cutoff normaliser: terms xmin .. xmin + PL_CUT_DIRECT - 1. */
-#define PL_CUT_DIRECT 4096
+#define PL_CUT_DIRECT 1024
 
 /* ln C(a, lambda) = ln sum_{x >= xmin} x^-a e^(-lambda x): the first
-   PL_CUT_DIRECT terms directly (lnx[k] = ln(xmin + k)), the rest as the
-   integral from M - 1/2 (the midpoint rule, error ~ f'(M)/24) by Simpson's
-   rule in y = ln x, where f is smooth. NaN when the sum diverges. */
+   PL_CUT_DIRECT terms directly (lnx[k] = ln(xmin + k)), the rest, from M,
+   by Euler-Maclaurin about the midpoints: the integral from m = M - 1/2
+   (Simpson's rule in y = ln x, where f is smooth) plus f'(m)/24, f'(m) =
+   -f(m) (a/m + lambda) (the midpoint rule's error; the next term,
+   -7 f'''(m)/5760, is below 1e-9 of the tail for m > 1000). NaN when the
+   sum diverges. */
 static double pl_cut_lognorm(int64_t xmin, const double *lnx, double a, double lambda) {
   if (!(lambda > 0) && !(a > 1))
     return NAN;
@@ -421,6 +424,8 @@ static double pl_cut_lognorm(int64_t xmin, const double *lnx, double a, double l
     }
     tail *= h / 3;
   }
+  if (lambda * m < 700) /* the midpoint rule's first correction */
+    tail -= exp(-a * y0 - lambda * m) * (a / m + lambda) / 24;
   return log(sum + tail);
 }
 

@@ -351,20 +351,28 @@ START_TEST(plfit_threads_give_the_same_result) {
 }
 END_TEST
 
+/* ln C of the cutoff law (a, lambda) over x >= xmin, from its ln p at xmin. */
+static double cut_lnc(int64_t xmin, double a, double lambda) {
+  return -a * log((double)xmin) - lambda * (double)xmin -
+         jam_stats_pl_cutoff_logpmf(xmin, xmin, a, lambda);
+}
+
 START_TEST(alternatives_hand_checked) {
   /* discrete log-normal, mu 0, sigma 1, xmin 1: p(1) = [Phi(ln 2) -
      Phi(0)] / [1 - Phi(0)] = (0.755891 - 0.5) / 0.5 = 0.511782 */
   ck_assert_double_eq_tol(exp(jam_stats_lognormal_logpmf(1, 1, 0, 1)), 0.511782, 1e-6);
-  /* both alternatives sum to 1 over x >= xmin; the cutoff law with
+  /* both alternatives sum to 1 over x >= xmin (the cutoff law's
+     normaliser ln C, from its ln p at one x, against the sum of its terms
+     up to x = 20000, where they are below e^-40); the cutoff law with
      lambda = 0 is the power law: ln p = -a ln x - ln zeta(a, xmin) */
   double s1 = 0, s2 = 0;
   for (int64_t x = 2; x < 200000; x++) {
     s1 += exp(jam_stats_lognormal_logpmf(x, 2, 1, 1.5));
     if (x < 20000)
-      s2 += exp(jam_stats_pl_cutoff_logpmf(x, 2, 1.5, 0.002));
+      s2 += pow((double)x, -1.5) * exp(-0.002 * x);
   }
   ck_assert_double_eq_tol(s1, 1, 1e-6);
-  ck_assert_double_eq_tol(s2, 1, 1e-9);
+  ck_assert_double_eq_tol(s2, exp(cut_lnc(2, 1.5, 0.002)), 1e-9 * s2);
   ck_assert_double_eq_tol(jam_stats_pl_cutoff_logpmf(7, 3, 2.5, 0),
                           -2.5 * log(7) - log(jam_stats_hurwitz_zeta(2.5, 3)), 1e-10);
   /* the comparisons on a cutoff sample: each R equals the sum of the
@@ -385,15 +393,19 @@ START_TEST(alternatives_hand_checked) {
   double alpha = jam_stats_plfit_alpha(x, 3000, 1, NULL);
   ck_assert_int_eq(jam_stats_plcompare(u, c, d, 1, alpha, &f), JAM_OK);
   double lz = log(jam_stats_hurwitz_zeta(alpha, 1)), rc = 0, rl = 0;
-  double lc[5] = {0}, ll[5] = {0};
+  double lc[5] = {0}, ll[5] = {0}, ca[5], cl[5], cn[5];
   const double dd[5][2] = {{0, 0}, {0.01, 0}, {-0.01, 0}, {0, 0.01}, {0, -0.01}};
+  for (int k = 0; k < 5; k++) {
+    ca[k] = f.cutoff_alpha * (1 + dd[k][0]);
+    cl[k] = f.cutoff_lambda * (1 + dd[k][1]);
+    cn[k] = cut_lnc(1, ca[k], cl[k]);
+  }
   for (int64_t i = 0; i < d; i++) {
-    double lp = -alpha * log((double)u[i]) - lz;
+    double lp = -alpha * log((double)u[i]) - lz, lu = log((double)u[i]);
     rc += c[i] * (lp - jam_stats_pl_cutoff_logpmf(u[i], 1, f.cutoff_alpha, f.cutoff_lambda));
     rl += c[i] * (lp - jam_stats_lognormal_logpmf(u[i], 1, f.lognormal_mu, f.lognormal_sigma));
     for (int k = 0; k < 5; k++) {
-      lc[k] += c[i] * jam_stats_pl_cutoff_logpmf(u[i], 1, f.cutoff_alpha * (1 + dd[k][0]),
-                                                 f.cutoff_lambda * (1 + dd[k][1]));
+      lc[k] += c[i] * (-ca[k] * lu - cl[k] * (double)u[i] - cn[k]);
       ll[k] += c[i] * jam_stats_lognormal_logpmf(u[i], 1, f.lognormal_mu + dd[k][0],
                                                  f.lognormal_sigma * (1 + dd[k][1]));
     }
