@@ -24,8 +24,8 @@ awk -F ' [|] ' '
     if ($3 !~ /[0-9]/) printf "row %d: no measured value\n", n
     if ($4 !~ /^(agrees|differs|not judged|the 2[.]2 is|neither reading)/) printf "row %d: no verdict (%s)\n", n, $4 }
   rules && /^[|] [0-9]/ { r++; sub(/^[|] /, "");
-    if ($1 != r || NF != 3 || length($2) < 20 || $3 !~ /`[a-z_0-9]+[.]dat`/) printf "claims table row %d: %s\n", r, $0 }
-  END { if (n != 23) printf "%d claim rows, want 23\n", n; if (r != 23) printf "%d claims-table rows, want 23\n", r }
+    if ($1 != r || NF != 3 || length($2) < 20 || $3 !~ /`[A-Za-z_0-9]+[.](dat|gp)`/) printf "claims table row %d: %s\n", r, $0 }
+  END { if (n != 26) printf "%d claim rows, want 26\n", n; if (r != 26) printf "%d claims-table rows, want 26\n", r }
 ' orig/REPORT.md > rows.bad
 [ -s rows.bad ] && fail "report rows: $(cat rows.bad)"
 grep -q '^| [0-9]* | .*\(nan\|inf\) ' orig/REPORT.md && fail "report: a claim row shows nan or inf"
@@ -64,7 +64,9 @@ left5_fit.dat group exponent
 fss.dat L tau_d_sd
 fig07_m.dat exit_flow headway_min
 fig09_m.dat wave_speed gap_speed
-closed_400.dat t spread
+closed.dat start min_gap
+fig06_L.dat L chain_match
+fig04_dv1.dat recovered tau_d
 EOF_SWAPS
 
 # (c) A column a verdict reads, renamed; a parameter and a header line
@@ -99,7 +101,7 @@ no rows|fss_fit_t.dat|/^[^#]/d|no rows
 EOF_CASES
 
 # (d) A missing table or script, or no data directory at all: exit 1, one line.
-for gone in chaos.dat closed_400.dat fig03.gp fig01.txt; do
+for gone in chaos.dat closed.dat fig06_L.dat fig03.gp fig01.txt; do
   checks=$((checks + 3))
   copy bad
   rm "bad/data/$gone"
