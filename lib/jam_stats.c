@@ -908,6 +908,7 @@ jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end
   int failed = 0, stopped = 0;
   const int boot = spec->boot, gof = spec->gof;
   const int threads = spec->threads > 1 ? spec->threads : 1;
+  (void)threads; /* a serial build has no pragma to use it */
   if (boot + gof > 0) {
     PL_OMP(omp parallel num_threads(threads) reduction(| : failed, stopped))
     {
