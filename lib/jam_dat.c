@@ -107,6 +107,10 @@ void jam_dat_provenance(jam_dat *d, const char *package_version,
                  cmdline, (unsigned long long)seed);
 }
 
+void jam_dat_provenance_unseeded(jam_dat *d, const char *package_version, const char *cmdline) {
+  jam_dat_printf(d, "# %s\n# command: %s\n", package_version, cmdline);
+}
+
 void jam_dat_param(jam_dat *d, const char *name, const char *fmt, ...) {
   va_list ap;
   jam_dat_printf(d, "# param %s = ", name);

@@ -44,6 +44,10 @@ void jam_dat_printf(jam_dat *d, const char *fmt, ...)
 void jam_dat_provenance(jam_dat *d, const char *package_version,
                         const char *cmdline, uint64_t seed);
 
+/* jam_dat_provenance_unseeded: the same for a table that draws no random
+   number: "# <package> <version>" and "# command: <cmdline>", no seed line. */
+void jam_dat_provenance_unseeded(jam_dat *d, const char *package_version, const char *cmdline);
+
 /* jam_dat_param: one "# param <name> = <value>" header line. */
 void jam_dat_param(jam_dat *d, const char *name, const char *fmt, ...)
     JAM_PRINTF(3, 4);

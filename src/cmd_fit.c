@@ -492,13 +492,19 @@ static int exec_fit(int argc, char **argv) {
     goto out;
   }
   int from_stdin = strcmp(o.input, "-") == 0;
+  struct stat sb;
+  if (!from_stdin && stat(o.input, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(EISDIR));
+    goto out;
+  }
   FILE *f = from_stdin ? stdin : fopen(o.input, "r");
   if (!f) {
     jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(errno));
     goto out;
   }
   long line;
-  int st = jam_table_read(f, &t, &line);
+  const char *why;
+  int st = jam_table_read_why(f, &t, &line, &why);
   if (!from_stdin)
     fclose(f);
   if (*stop) {
@@ -507,8 +513,7 @@ static int exec_fit(int argc, char **argv) {
   }
   if (st != JAM_OK) {
     jam_cli_error(CMD, "%s line %ld: %s", shown, line,
-                  st == JAM_EINVAL ? "not a jamlab table (a '# columns:' line, then rows)"
-                                   : jam_status_string(st));
+                  st == JAM_EINVAL ? why : jam_status_string(st));
     goto out;
   }
   int col[4 + MAX_WHERE];
@@ -524,23 +529,17 @@ static int exec_fit(int argc, char **argv) {
     code = JAM_EXIT_USAGE;
     goto out;
   }
-  jam_dat_provenance(d, PACKAGE_STRING, cmdline, 0);
-  jam_dat_param(d, "input", "%s", o.input);
-  jam_dat_param(d, "x", "%s", o.x);
-  jam_dat_param(d, "y", "%s", o.y);
-  jam_dat_param(d, "yerr", "%s", o.yerr ? o.yerr : "none");
-  if (o.yerr)
-    jam_dat_printf(d, "# fit: least squares of ln y on ln x, weights (y/yerr)^2; "
-                      "exponent_err_raw: the standard error from the weights; exponent_err = "
-                      "exponent_err_raw * sqrt(max(1, chi2_dof)) (chi2_dof nan: not scaled); "
-                      "xmin, xmax: of the points fitted\n");
-  else
-    jam_dat_printf(d, "# fit: least squares of ln y on ln x, unweighted; exponent_err_raw: "
-                      "the standard error from the scatter (chi2_dof: the residual variance of "
-                      "ln y), which already holds the scatter: exponent_err = exponent_err_raw; "
-                      "xmin, xmax: of the points fitted\n");
-  jam_dat_columns(d, "group n exponent exponent_err exponent_err_raw prefactor chi2_dof xmin xmax");
-  /* one fit per group value, in the order the groups first appear */
+  /* one fit per group value, in the order the groups first appear; all of
+     them first, so that nothing is written when none can be made */
+  struct group_fit {
+    double g, lo, hi;
+    jam_stats_powerfit_result fit;
+  } *fits = malloc((size_t)(t->nrows + 1) * sizeof *fits);
+  if (!fits) {
+    jam_cli_error(CMD, "out of memory");
+    goto out;
+  }
+  int nfits = 0, ngroups = 0;
   for (long r0 = 0; r0 < t->nrows && !*stop; r0++) {
     if (done[r0] || !keep(t, &o, col, r0))
       continue;
@@ -562,25 +561,58 @@ static int exec_fit(int argc, char **argv) {
       }
       n++;
     }
-    jam_stats_powerfit_result fit;
-    jam_stats_powerfit(x, y, col[2] >= 0 ? e : NULL, n, &fit);
-    if (fit.n == 0)
-      lo = hi = NAN;
-    jam_gridcli_num(d, g);
-    jam_dat_printf(d, " %d", fit.n);
-    jam_gridcli_num(d, fit.exponent);
-    jam_gridcli_num(d, o.yerr ? jam_stats_powerfit_err_scaled(&fit) : fit.exponent_err);
-    jam_gridcli_num(d, fit.exponent_err);
-    jam_gridcli_num(d, fit.prefactor);
-    jam_gridcli_num(d, fit.chi2_dof);
-    jam_gridcli_num(d, lo);
-    jam_gridcli_num(d, hi);
-    jam_dat_printf(d, "\n");
+    struct group_fit *gf = &fits[ngroups++];
+    jam_stats_powerfit(x, y, col[2] >= 0 ? e : NULL, n, &gf->fit);
+    gf->g = g;
+    gf->lo = gf->fit.n == 0 ? NAN : lo;
+    gf->hi = gf->fit.n == 0 ? NAN : hi;
+    nfits += gf->fit.n > 0;
   }
   if (*stop) {
+    free(fits);
     code = jam_cli_stopped(CMD);
     goto out;
   }
+  if (nfits == 0) { /* every row invalid or outside the selection: nothing was fitted */
+    free(fits);
+    jam_cli_error(CMD, "%s: no fit: no group has 2 rows with x > 0 and y > 0 (finite, %s) in "
+                       "the selection",
+                  shown, o.yerr ? "with a finite error >= 0" : "no error column");
+    goto out;
+  }
+  jam_dat_provenance_unseeded(d, PACKAGE_STRING, cmdline); /* least squares draws nothing */
+  jam_dat_param(d, "input", "%s", o.input);
+  jam_dat_param(d, "x", "%s", o.x);
+  jam_dat_param(d, "y", "%s", o.y);
+  jam_dat_param(d, "yerr", "%s", o.yerr ? o.yerr : "none");
+  if (o.yerr)
+    jam_dat_printf(d, "# fit: least squares of ln y on ln x, weights (y/yerr)^2; "
+                      "exponent_err_raw: the standard error from the weights; exponent_err = "
+                      "exponent_err_raw * sqrt(max(1, chi2_dof)) (chi2_dof nan: not scaled); "
+                      "xmin, xmax: of the points fitted\n");
+  else
+    jam_dat_printf(d, "# fit: least squares of ln y on ln x, unweighted; exponent_err_raw: "
+                      "the standard error from the scatter (chi2_dof: the residual variance of "
+                      "ln y), which already holds the scatter: exponent_err = exponent_err_raw; "
+                      "xmin, xmax: of the points fitted\n");
+  jam_dat_columns(d, "group n exponent exponent_err exponent_err_raw prefactor chi2_dof xmin xmax");
+  for (int k = 0; k < ngroups; k++) {
+    const struct group_fit *gf = &fits[k];
+    if (isnan(gf->g))
+      jam_dat_printf(d, "nan"); /* the first column: no leading space */
+    else
+      jam_dat_printf(d, "%.10g", gf->g);
+    jam_dat_printf(d, " %d", gf->fit.n);
+    jam_gridcli_num(d, gf->fit.exponent);
+    jam_gridcli_num(d, o.yerr ? jam_stats_powerfit_err_scaled(&gf->fit) : gf->fit.exponent_err);
+    jam_gridcli_num(d, gf->fit.exponent_err);
+    jam_gridcli_num(d, gf->fit.prefactor);
+    jam_gridcli_num(d, gf->fit.chi2_dof);
+    jam_gridcli_num(d, gf->lo);
+    jam_gridcli_num(d, gf->hi);
+    jam_dat_printf(d, "\n");
+  }
+  free(fits);
   code = jam_out_commit(out);
   out = NULL;
 out:

@@ -73,7 +73,8 @@ static void usage(void) {
       "  -r, --density=R        density of the random start (default 0.5)\n"
       "  -t, --steps=T          steps (default 100)\n"
       "      --measure-from=T0  first measured step (default T/2)\n"
-      "      --point=P          the cell of the flow and headway measurement (default L/2)\n"
+      "      --point=P          the cell of the flow and headway measurement\n"
+      "                         (default L/2)\n"
       "      --disturb=T        at step T the first car at or right of cell P loses 1\n"
       "  -s, --seed=S           seed of the random start (default 1)\n"
       "      --text=FILE        the diagram to FILE instead of standard output\n"
@@ -84,8 +85,10 @@ static void usage(void) {
       "                         headway count fraction)\n"
       "      --variants         instead: every inject and forced rule over --samples\n"
       "                         random starts (density 0.3-1), the table to -o/stdout\n"
-      "  -n, --samples=S        random starts per rule pair with --variants (default 20)\n"
-      "  -j, --threads=N        threads for --variants (the output does not depend on it)\n"
+      "  -n, --samples=S        random starts per rule pair with --variants\n"
+      "                         (default 20)\n"
+      "  -j, --threads=N        threads for --variants (the output does not depend on\n"
+      "                         it)\n"
       "  -h, --help             show this help and exit\n"
       "  -V, --version          show the version and exit\n"
       "A FILE '-' is standard output; each output needs its own file.\n");
@@ -249,7 +252,7 @@ static void header(jam_dat *d, const struct opts *o, const char *cmdline) {
 }
 
 static void result_row(jam_dat *d, const jam_openrun_result *r) {
-  jam_gridcli_num(d, r->exit_flow);
+  jam_gridcli_first(d, r->exit_flow);
   jam_gridcli_num(d, r->point_flow);
   jam_gridcli_num(d, r->bulk_density);
   jam_gridcli_num(d, r->headway_mean);

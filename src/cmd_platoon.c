@@ -114,8 +114,8 @@ static void usage(void) {
       "      --transient=T0     steps discarded (default 100000)\n"
       "  -t, --steps=T          steps measured (default 100000)\n"
       "  -R, --replicas=R       replicas (default 8)\n"
-      "      --perturb=EPS      shift the initial positions by EPS (u - 1/2), u from the\n"
-      "                         replica's stream (default 0: the paper's start)\n"
+      "      --perturb=EPS      shift the initial positions by EPS (u - 1/2), u from\n"
+      "                         the replica's stream (default 0: the paper's start)\n"
       "  -s, --seed=S           seed of the perturbations and bootstraps (default 1)\n"
       "      --per-decade=K     logarithmic bins per decade (default 10)\n"
       "      --fit-min=A --fit-max=B  the least-squares window in tau (default 3, 3000)\n"
@@ -124,8 +124,9 @@ static void usage(void) {
       "      --gof=G            synthetic sets for the p-value (default 100)\n"
       "  -j, --threads=N        threads (the output does not depend on it)\n"
       "  -o, --output=FILE      the histogram table (default: standard output)\n"
-      "      --trace=FILE       instead: replica 0's positions every --trace-every steps\n"
-      "                         (columns t car x x_lead), for Figs 10 and 11\n"
+      "      --trace=FILE       instead: replica 0's positions every --trace-every\n"
+      "                         steps\n"
+      "                         (columns t car x behind), for Figs 10 and 11\n"
       "      --trace-every=K    (default 1)\n"
       "      --chaos=FILE       instead: an ensemble of --pairs starts, each run for\n"
       "                         --transient steps in double (default 0 here), then on\n"
@@ -135,8 +136,8 @@ static void usage(void) {
       "                         first range 1e-10 < d < 0.01) and their means\n"
       "      --pairs=K          pairs of --chaos (default 32); pair k starts from the\n"
       "                         positions shifted by --perturb from stream k\n"
-      "      --chaos-curve=FILE with --chaos: the mean and spread of ln d over the pairs\n"
-      "                         every --trace-every steps\n"
+      "      --chaos-curve=FILE with --chaos: the mean and spread of ln d over the\n"
+      "                         pairs every --trace-every steps\n"
       "      --scan=NAME=LIST   instead: one histogram run per value of LIST for the\n"
       "                         parameter NAME (alpha, beta, gamma, vmax, v-lead), the\n"
       "                         others as given; repeatable; one row per run (the\n"
@@ -474,15 +475,17 @@ static int run_scan(const struct opts *o, const char *cmdline, jam_dat *d) {
                       "least squares of n_tau over %g..%g; intervals: all of the replicas\n",
                    (long long)o->boot, (long long)o->gof, (long long)o->xmin_max, o->fit_min,
                    o->fit_max);
+    for (int k = 0; scan_names[k]; k++) /* the parameter column is a code: numpy reads it */
+      jam_dat_printf(d, "# parameter %d = %s\n", k, scan_names[k]);
     jam_dat_columns(d, "parameter value mle_alpha mle_err xmin ntail p_value xmin_at_bound "
                        "alpha_at_bound lr_cutoff p_cutoff lr_lognormal p_lognormal "
                        "replicas_used ls_a ls_err intervals");
     for (int k = 0; k < o->nscan; k++) {
       const struct scan_row *r = &rows[k];
       const jam_stats_plfit_result *ml = &r->ml;
-      jam_dat_printf(d, "%s %.15g %.6g %.6g %lld %lld %.4g %d %d %.6g %.4g %.6g %.4g %lld %.6g "
+      jam_dat_printf(d, "%d %.15g %.6g %.6g %lld %lld %.4g %d %d %.6g %.4g %.6g %.4g %lld %.6g "
                         "%.6g %lld\n",
-                     scan_names[o->scan[k].param], o->scan[k].value, ml->alpha, ml->alpha_err,
+                     o->scan[k].param, o->scan[k].value, ml->alpha, ml->alpha_err,
                      (long long)ml->xmin, (long long)ml->ntail, ml->p_value, ml->xmin_at_bound,
                      ml->alpha_at_bound, ml->lr_cutoff, ml->p_cutoff, ml->lr_lognormal,
                      ml->p_lognormal, (long long)ml->groups_used, -r->ls.exponent,

@@ -78,7 +78,10 @@ int jam_cli_real(const char *cmd, const char *opt, const char *arg, double lo,
   double x = strtod(arg, &end);
   if (end == arg || *end != '\0' || errno == ERANGE || !isfinite(x) ||
       (lo_open ? x <= lo : x < lo) || x > hi) {
-    if (end == arg || *end != '\0' || !isfinite(x))
+    if ((end == arg || *end != '\0' || !isfinite(x)) && isinf(lo) && isinf(hi))
+      jam_cli_error(cmd, "%s: '%s' is not a finite number (allowed: any finite number)", opt,
+                    arg);
+    else if (end == arg || *end != '\0' || !isfinite(x))
       jam_cli_error(cmd, "%s: '%s' is not a finite number (allowed: %s%g, %g])", opt, arg,
                     lo_open ? "(" : "[", lo, hi);
     else

@@ -285,3 +285,10 @@ void jam_gridcli_num(jam_dat *d, double x) {
   else
     jam_dat_printf(d, " %.10g", x);
 }
+
+void jam_gridcli_first(jam_dat *d, double x) {
+  if (isnan(x))
+    jam_dat_printf(d, "nan");
+  else
+    jam_dat_printf(d, "%.10g", x);
+}

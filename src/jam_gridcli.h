@@ -64,7 +64,10 @@ int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default
                      const char *default_densities, int64_t default_samples,
                      void (*cmd_usage)(void), int damage, jam_gridcli_rows rows);
 
-/* jam_gridcli_num: print x to d as %.10g, or "nan". */
+/* jam_gridcli_num: print " x" to d, x as %.10g or "nan". */
 void jam_gridcli_num(jam_dat *d, double x);
+
+/* jam_gridcli_first: the same without the leading space (a row's first value). */
+void jam_gridcli_first(jam_dat *d, double x);
 
 #endif

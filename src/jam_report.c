@@ -49,6 +49,7 @@ struct read {
   const char *columns; /* column names, space-separated, or NULL */
   const char *header;  /* header lines, space-separated: param:NAME ("# param NAME = V"),
                           fit:NAME ("# fit NAME V ..."), rules ("# inject/forced K = NAME"),
+                          names:KIND ("# KIND K = NAME", the legend of a coded column),
                           version ("# jamlab V"), scale ("# scale: S"), text (the whole file) */
 };
 
@@ -107,8 +108,7 @@ static const char *sb_str(const struct sb *b) {
 }
 
 /* A file of the data directory: its text, its '#' lines and, for a .dat,
-   the parsed table. A word column (robust.dat's parameter) is read as the
-   index into words. */
+   the parsed table. */
 struct file {
   char *name, *path;
   char *text, *lines; /* the file, and a copy cut into lines */
@@ -116,8 +116,6 @@ struct file {
   char **hdr; /* the '#' lines (into lines) */
   int nhdr;
   jam_table *t; /* NULL until the table is needed */
-  char **words;
-  int nwords;
 };
 
 #define MAX_FILES 48
@@ -133,9 +131,6 @@ struct ctx {
   char *err;
   size_t errsize;
 };
-
-/* The columns that hold words instead of numbers. */
-static const struct { const char *table, *column; } word_columns[] = {{"robust.dat", "parameter"}};
 
 static void fail(struct ctx *c, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
@@ -306,74 +301,6 @@ static struct file *load(struct ctx *c, const char *name) {
   return f;
 }
 
-/* The table's text with the words of column col replaced by their index in
-   f->words, so that jam_table_read reads it. */
-static char *number_words(struct ctx *c, struct file *f, const char *column) {
-  int k = -1;
-  for (int i = 0; i < f->nhdr && k < 0; i++)
-    if (strncmp(f->hdr[i], "# columns:", 10) == 0) {
-      int j = 0;
-      for (const char *p = f->hdr[i] + 10; *p; j++) {
-        p += strspn(p, " \t");
-        size_t n = strcspn(p, " \t");
-        if (!n)
-          break;
-        if (n == strlen(column) && memcmp(p, column, n) == 0)
-          k = j;
-        p += n;
-      }
-      break;
-    }
-  if (k < 0) {
-    fail(c, JAM_EINVAL, "%s: no column '%s'", f->path, column);
-    return NULL;
-  }
-  struct sb out = {0};
-  for (const char *p = f->text; *p;) {
-    size_t n = strcspn(p, "\n");
-    const char *s = p + strspn(p, " \t");
-    if (*s == '#' || s >= p + n) {
-      sb_printf(&out, "%.*s\n", (int)n, p);
-    } else {
-      const char *q = p;
-      for (int j = 0; q < p + n; j++) {
-        q += strspn(q, " \t\r");
-        size_t w = strcspn(q, " \t\r\n");
-        if (!w)
-          break;
-        if (j == k) {
-          int i = 0;
-          while (i < f->nwords && (strlen(f->words[i]) != w || memcmp(f->words[i], q, w)))
-            i++;
-          if (i == f->nwords) {
-            char **nw = realloc(f->words, (size_t)(f->nwords + 1) * sizeof *nw);
-            char *word = nw ? strndup(q, w) : NULL;
-            if (nw)
-              f->words = nw;
-            if (!word) {
-              out.oom = 1;
-              break;
-            }
-            f->words[f->nwords++] = word;
-          }
-          sb_printf(&out, "%s%d", j ? " " : "", i);
-        } else {
-          sb_printf(&out, "%s%.*s", j ? " " : "", (int)w, q);
-        }
-        q += w;
-      }
-      sb_printf(&out, "\n");
-    }
-    p += n + (p[n] == '\n');
-  }
-  if (out.oom) {
-    free(out.s);
-    fail(c, JAM_ENOMEM, "out of memory");
-    return NULL;
-  }
-  return out.s;
-}
-
 /* The .dat file name as a table with rows: declared by the row, read and
    parsed (once). NULL on failure. */
 static struct file *tab(struct ctx *c, const char *name) {
@@ -395,18 +322,12 @@ static struct file *tab(struct ctx *c, const char *name) {
   if (!f || f->t)
     return f;
   char *text = f->text;
-  for (size_t i = 0; i < sizeof word_columns / sizeof word_columns[0]; i++)
-    if (strcmp(word_columns[i].table, name) == 0 &&
-        !(text = number_words(c, f, word_columns[i].column)))
-      return NULL;
   FILE *in = *text ? fmemopen(text, strlen(text), "r") : NULL;
   long line = 0;
   const char *why = "no rows";
   int st = in ? jam_table_read_why(in, &f->t, &line, &why) : *text ? JAM_ENOMEM : JAM_EINVAL;
   if (in)
     fclose(in);
-  if (text != f->text)
-    free(text);
   if (st == JAM_EINVAL)
     fail(c, st, "%s line %ld: not a jamlab table: %s", f->path, line, why);
   else if (st != JAM_OK)
@@ -434,10 +355,6 @@ static double get(const struct file *f, long r, int j) {
   return f && f->t && j >= 0 && r >= 0 && r < f->t->nrows ? jam_table_get(f->t, r, j) : NAN;
 }
 
-/* The word of a word column's value. */
-static const char *word(const struct file *f, double x) {
-  return f && x >= 0 && x < f->nwords ? f->words[(int)x] : "?";
-}
 
 /* The rest of the first header line of f that starts with prefix, or NULL. */
 static const char *header_line(const struct file *f, const char *prefix) {
@@ -505,6 +422,19 @@ static void fit(struct ctx *c, struct file *f, const char *name, struct fitline 
     p += n;
   }
   out->text = p;
+}
+
+/* The name of code K of a coded column: "# KIND K = NAME", declared as names:KIND. */
+static const char *code_name(struct ctx *c, struct file *f, const char *kind, double code) {
+  char prefix[64], tok[48];
+  snprintf(prefix, sizeof prefix, "# %s %.0f = ", kind, code);
+  snprintf(tok, sizeof tok, "names:%s", kind);
+  if (!f || !declared(c, f->name, 1, tok))
+    return "";
+  const char *v = header_line(f, prefix);
+  if (!v)
+    fail(c, JAM_EINVAL, "%s: no '# %s %.0f = NAME' line", f->path, kind, code);
+  return v ? v : "";
 }
 
 /* The names of the open-road rules: "# inject K = NAME" (kind inject or forced). */
@@ -1212,7 +1142,8 @@ static void m_robust(struct ctx *c, struct sb *m, struct sb *v) {
   long b = -1;
   for (long r = 0; r < nrows(f) && b < 0; r++)
     for (int k = 0; k < 4; k++)
-      if (strcmp(word(f, get(f, r, cp)), names[k]) == 0 && get(f, r, cv) == base[k])
+      if (strcmp(code_name(c, f, "parameter", get(f, r, cp)), names[k]) == 0 &&
+          get(f, r, cv) == base[k])
         b = r;
   if (c->status != JAM_OK)
     return;
@@ -1228,7 +1159,7 @@ static void m_robust(struct ctx *c, struct sb *m, struct sb *v) {
   struct sb bad = {0}, badslow = {0};
   int nbad = 0, nslow = 0;
   for (long r = 0; r < nrows(f); r++) {
-    const char *name = word(f, get(f, r, cp));
+    const char *name = code_name(c, f, "parameter", get(f, r, cp));
     double x = get(f, r, cv), a = get(f, r, ca), e = get(f, r, ce), p = get(f, r, cpv);
     int atb = get(f, r, cxb) != 0 || get(f, r, cab) != 0;
     int same = fabs(a - ab) <= SAME_NSE * sqrt(e * e + eb * eb);
@@ -1619,7 +1550,7 @@ static const struct claim claims[] = {
      "robust", "robust.dat",
      {{"robust.dat",
        "parameter value mle_alpha mle_err p_value xmin_at_bound alpha_at_bound xmin",
-       "param:cars param:alpha param:beta param:gamma param:v_lead"}},
+       "param:cars param:alpha param:beta param:gamma param:v_lead names:parameter"}},
      m_robust},
     {22, "closed systems without a slow car settle to an 'imitate your leader' state",
      "a start settles when its speeds stay within 1e-9 of each other to the end (settled_at ≥ "
@@ -1793,6 +1724,8 @@ static void write_reads(FILE *out, const struct claim *cl) {
           fprintf(out, "%s`# fit %.*s`", sep, n - 4, p + 4);
         else if (strncmp(p, "rules", 5) == 0)
           fprintf(out, "%s`# inject K = NAME`, `# forced K = NAME`", sep);
+        else if (strncmp(p, "names:", 6) == 0)
+          fprintf(out, "%s`# %.*s K = NAME`", sep, n - 6, p + 6);
         else if (strncmp(p, "version", 7) == 0)
           fprintf(out, "%s`# jamlab VERSION`", sep);
         else if (strncmp(p, "scale", 5) == 0)
@@ -1957,9 +1890,6 @@ int jam_report_write(FILE *out, const char *datadir, char *err, size_t errsize) 
     free(f->lines);
     free(f->hdr);
     jam_table_free(f->t);
-    for (int k = 0; k < f->nwords; k++)
-      free(f->words[k]);
-    free(f->words);
   }
   free(c);
   return status;

@@ -46,7 +46,7 @@ checks=$((checks + 1))
 [ -z "$bad" ] || fail "left circular tau_d differs from 3 - 1/N: $bad"
 
 # Parallel vmax = 5: the steady flow equals min(5 rho, 1 - rho) at every density.
-"$JAMLAB" flow --vmax 5 --length 300 --density 0.05:0.95:0.15 --samples 5 > flow.dat
+"$JAMLAB" flow --vmax 5 --length 300 --density 0.05,0.1,0.15,0.2:0.95:0.15 --samples 5 > flow.dat
 bad=$(awk '!/^#/ { d = $5 - $9; if (d < 0) d = -d; if (d > 1e-9) print }' flow.dat)
 checks=$((checks + 1))
 [ -z "$bad" ] || fail "flow differs from min(5 rho, 1 - rho): $bad"
@@ -61,7 +61,7 @@ checks=$((checks + 1))
 awk '!/^#/ { if ($2 != 3 || ($3 - 1)^2 > 1e-12 || ($6 - 1/6)^2 > 1e-12) exit 1 }' fit1.dat || fail "fit of tau_d = L/6: $(cat fit1.dat)"
 "$JAMLAB" fit --x density --y flow --xmax 0.15 --where L=300 flow.dat > fit2.dat
 checks=$((checks + 1))
-awk '!/^#/ { if (($3 - 1)^2 > 1e-12 || ($6 - 5)^2 > 1e-9) exit 1 }' fit2.dat || fail "fit of the 5 rho branch: $(cat fit2.dat)"
+awk '!/^#/ { if ($2 != 3 || ($3 - 1)^2 > 1e-12 || ($6 - 5)^2 > 1e-9) exit 1 }' fit2.dat || fail "fit of the 5 rho branch: $(cat fit2.dat)"
 grep -q '^# columns: group n exponent exponent_err exponent_err_raw prefactor chi2_dof xmin xmax$' fit2.dat || fail "fit: columns line"
 expect_status 2 "fit without --y" -- fit --x L fss.dat
 expect_status 2 "fit of a missing column" -- fit --x L --y nope fss.dat

@@ -137,4 +137,34 @@ for o in '--mle' '--count=COL' '--boot=B .*default 100' '--gof=G .*default 100' 
   '--xmin-max=X .*default 0' '--min-tail=M' '--seed=S .*default 1' '--threads=N' '--output=FILE'; do
   grep -q -- "$o" help.txt || fail "fit --help does not document $o"
 done
+# Least squares: rows without a leading space, no seed line (nothing is
+# drawn), no fit at all is an error (exit 1, no output), a directory and
+# --xmin inf get their own messages
+printf '# columns: a b\n1 2\n2 4\n3 9\n' > three.dat
+printf '# columns: a b\n-1 2\n0 4\n' > invalid.dat
+checks=$((checks + 6))
+"$JAMLAB" fit --x a --y b three.dat > t3.dat || fail "fit three.dat: exit $?"
+grep -q '^ ' t3.dat && fail "fit: a row starts with a space"
+grep -q '^# seed' t3.dat && fail "fit (least squares): a seed line, but nothing is drawn"
+for sel in "invalid.dat" "--xmin 10 three.dat"; do
+  # shellcheck disable=SC2086
+  "$JAMLAB" fit --x a --y b -o nofit.dat $sel > out 2> err
+  got=$?
+  [ "$got" -eq 1 ] || fail "fit $sel: no row fitted, exit $got, want 1"
+  grep -q "no fit: no group has 2 rows" err || fail "fit $sel: message '$(cat err)'"
+  [ -e nofit.dat ] && fail "fit $sel: wrote its output"
+  [ -s out ] && fail "fit $sel: wrote to standard output"
+done
+mkdir -p adir
+"$JAMLAB" fit --x a --y b adir 2> err
+[ $? -eq 1 ] && grep -q "^jamlab fit: cannot read 'adir': Is a directory$" err ||
+  fail "fit on a directory: $(cat err)"
+"$JAMLAB" fit --x a --y b --xmin inf three.dat 2> err
+[ $? -eq 2 ] && grep -q "^jamlab fit: --xmin: 'inf' is not a finite number (allowed: any finite number)$" err ||
+  fail "fit --xmin inf: $(cat err)"
+printf '# columns: a b\n1 2\n2\n' > short.dat
+"$JAMLAB" fit --x a --y b short.dat 2> err
+grep -q "short.dat' line 3: a short row" err || fail "fit on a short row: $(cat err)"
+head -c 3000000 /dev/zero | "$JAMLAB" fit --x a --y b - 2> err
+grep -q "line 1: a NUL byte" err || fail "fit on /dev/zero: $(cat err)"
 finish

@@ -27,7 +27,7 @@ printf '# columns: a b\n1 3\n2 12\n4 48\n8 192\n16 1\n' > "$tmp/t.dat"
 "$JAMLAB" fit --x a --y b --xmax 10 "$tmp/t.dat" | nocmd > "$tmp/a"
 "$JAMLAB" fit --x=a --y=b --xma=10 "$tmp/t.dat" | nocmd > "$tmp/b"
 checks=$((checks + 1))
-grep -q '^ nan 4 2 ' "$tmp/a" && cmp -s "$tmp/a" "$tmp/b" ||
+grep -q '^nan 4 2 ' "$tmp/a" && cmp -s "$tmp/a" "$tmp/b" ||
   fail "fit: --opt=value or an abbreviation changed the fits: $(cat "$tmp/b")"
 (cd "$tmp" && "$JAMLAB" fit --x a --y b --xmax 10 -o - - < t.dat) | nocmd |
   sed 's|^# param input = -$|# param input = '"$tmp"'/t.dat|' > "$tmp/c"
@@ -106,12 +106,18 @@ for cmd in "" spacetime transient flow figure bench open platoon fit; do
 done
 
 # --help fits 80 columns on every level
-for cmd in "" transient flow figure bench fit report; do
+for cmd in "" spacetime transient flow figure bench open platoon fit report; do
   expect_status 0 "$cmd --help" -- $cmd --help
   awk -v c="$cmd" 'length($0) > 80 { printf "%s --help line %d: %d columns\n", c, NR, length($0) }' \
     "$tmp/out" > "$tmp/wide"
   [ -s "$tmp/wide" ] && fail "$(cat "$tmp/wide")"
 done
+
+# The columns --help names for platoon --trace are the file's
+expect_status 0 "platoon --trace" -- platoon --cars 5 --length 100 --steps 3 --trace "$tmp/tr.dat"
+"$JAMLAB" platoon --help | sed -n 's/.*(columns \([a-z_ ]*\)), for Figs 10 and 11/\1/p' > "$tmp/want"
+grep -q "^# columns: $(cat "$tmp/want")\$" "$tmp/tr.dat" ||
+  fail "platoon --help names the --trace columns '$(cat "$tmp/want")', the file has: $(grep '^# columns' "$tmp/tr.dat")"
 
 # A density may be a fraction: 1/6 is the double nearest 1/6, the same rows
 for cmd in transient flow; do

@@ -80,9 +80,12 @@ sargs="platoon --cars 30 --transient 1000 --steps 20000 --replicas 2 --boot 10 -
 expect_status 0 "scan: the alpha run alone" -- $sargs --alpha 0.3 -o a03.dat
 expect_status 0 "scan: the v-lead run alone" -- $sargs --v-lead 4.9 -o v49.dat
 checks=$((checks + 3))
-[ "$(grep -v '^#' scan.dat | awk '{print $1, $2}' | tr '\n' ' ')" = "alpha 0.3 alpha 0.5 v-lead 4.9 " ] ||
-  fail "scan: rows are not alpha 0.3, alpha 0.5, v-lead 4.9"
-for pair in "alpha 0.3:a03.dat" "v-lead 4.9:v49.dat"; do
+# the parameter column is a code with its legend, so numpy.loadtxt reads the table
+[ "$(grep -v '^#' scan.dat | awk '{print $1, $2}' | tr '\n' ' ')" = "0 0.3 0 0.5 4 4.9 " ] ||
+  fail "scan: rows are not alpha 0.3, alpha 0.5, v-lead 4.9 (codes 0, 0, 4)"
+[ "$(sed -n 's/^# parameter \([0-9]\) = \(.*\)$/\1=\2/p' scan.dat | tr '\n' ' ')" = \
+  "0=alpha 1=beta 2=gamma 3=vmax 4=v-lead " ] || fail "scan: the parameter legend"
+for pair in "0 0.3:a03.dat" "4 4.9:v49.dat"; do
   row=$(awk -v p="${pair%% *}" -v v="${pair#* }" 'BEGIN { split(v, a, ":"); v = a[1] }
     !/^#/ && $1 == p && $2 == v { print $3, $4, $5 }' scan.dat)
   alone=$(awk '/^# fit mle / { x = $10; sub(/,/, "", x); print $4, $5, x }' "${pair#*:}")
@@ -92,7 +95,7 @@ checks=$((checks + 1))
 grep -q '^# columns: parameter value mle_alpha mle_err xmin ntail p_value xmin_at_bound alpha_at_bound lr_cutoff p_cutoff lr_lognormal p_lognormal replicas_used ls_a ls_err intervals$' scan.dat ||
   fail "scan: columns"
 # a row's p-value and likelihood ratios are those of the run alone
-row=$(awk '!/^#/ && $1 == "alpha" && $2 == 0.3 { print $6, $7, $10, $11, $14 }' scan.dat)
+row=$(awk '!/^#/ && $1 == 0 && $2 == 0.3 { print $6, $7, $10, $11, $14 }' scan.dat)
 alone=$(awk '/^# fit mle_xmin / { n = $5 } /^# fit mle_gof / { p = $4 } /^# fit lr_cutoff / { r = $4; q = $5 }
   /^# fit replicas_used / { u = $4 } END { print n, p, r, q, u }' a03.dat)
 checks=$((checks + 1))
