@@ -206,7 +206,8 @@ static int make_figure(const struct jam_figure *f, const struct opts *o,
   }
   if (code != JAM_EXIT_OK && !o->print && !o->script_only) {
     remove_outputs(f, o);
-    jam_cli_error(CMD, "%s not made", f->name);
+    if (!*stop) /* a stopped run has said so in its one line */
+      jam_cli_error(CMD, "%s not made", f->name);
   }
   free(header);
   return code;

@@ -34,7 +34,8 @@ struct opts {
   int32_t vmax;
   int init; /* index into init_names: enum jam_openrun_init */
   uint64_t seed;
-  int variants, have_measure, have_density, have_jam, have_point;
+  int variants, have_measure, have_density, have_jam, have_point, have_samples, have_threads;
+  int quiet;
   int64_t samples;
   int threads;
   const char *text, *dat, *gnuplot, *output, *headways;
@@ -77,7 +78,9 @@ static void usage(void) {
       "                         (default L/2)\n"
       "      --disturb=T        at step T the first car at or right of cell P loses 1\n"
       "  -s, --seed=S           seed of the random start (default 1)\n"
-      "      --text=FILE        the diagram to FILE instead of standard output\n"
+      "      --text=FILE        the diagram to FILE (default: standard output, unless\n"
+      "                         --dat, -o or --headways write files)\n"
+      "  -q, --quiet            no diagram at all\n"
       "      --dat=FILE         one row per car and step: t car x v\n"
       "      --gnuplot=FILE     a gnuplot script that draws the --dat file\n"
       "  -o, --output=FILE      the measurements as a .dat table\n"
@@ -145,8 +148,11 @@ static const struct jam_opt options[] = {
     JAM_OPT_OUTPUT(struct opts, output),
     {.name = "variants", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, variants)},
     {.name = "samples", .short_name = 'n', .type = JAM_OPT_INT,
-     .field = offsetof(struct opts, samples), .lo = 1, .hi = 1000000},
-    JAM_OPT_THREADS_OPT(struct opts, threads),
+     .field = offsetof(struct opts, samples), .lo = 1, .hi = 1000000,
+     .seen = JAM_OPT_SEEN(struct opts, have_samples)},
+    {.name = "threads", .short_name = 'j', .type = JAM_OPT_THREADS,
+     .field = offsetof(struct opts, threads), .seen = JAM_OPT_SEEN(struct opts, have_threads)},
+    {.name = "quiet", .short_name = 'q', .type = JAM_OPT_FLAG, .field = offsetof(struct opts, quiet)},
     {.name = "headways", .type = JAM_OPT_STRING, .field = offsetof(struct opts, headways)},
     JAM_OPT_END};
 
@@ -192,10 +198,27 @@ static int parse(int argc, char **argv, struct opts *o) {
     jam_cli_error(CMD, "--gnuplot needs --dat (the script draws that file)");
     return JAM_EXIT_USAGE;
   }
-  if (o->variants && (o->text || o->dat || o->gnuplot || o->headways)) {
-    jam_cli_error(CMD, "--variants writes a table only: no --text, --dat, --gnuplot or --headways");
+  if (o->variants && (o->text || o->dat || o->gnuplot || o->headways || o->quiet)) {
+    jam_cli_error(CMD, "--variants writes a table only: no --text, --dat, --gnuplot, "
+                       "--headways or --quiet");
     return JAM_EXIT_USAGE;
   }
+  if (!o->variants && (o->have_samples || o->have_threads)) {
+    jam_cli_error(CMD, "%s is for --variants only (one run draws one start)",
+                  o->have_samples ? "--samples" : "--threads");
+    return JAM_EXIT_USAGE;
+  }
+  if (o->quiet && o->text) {
+    jam_cli_error(CMD, "--quiet and --text: give one (--quiet writes no diagram)");
+    return JAM_EXIT_USAGE;
+  }
+  /* the diagram: to --text, else to standard output only when no file is written */
+  int diagram = !o->variants && !o->quiet && (o->text || !(o->dat || o->output || o->headways));
+  double bytes = (double)(L + 1) * (double)T;
+  if (diagram && bytes > 1e9)
+    jam_cli_error(CMD, "note: the diagram is (L + 1) x T = %.3g GB of text%s; --quiet leaves it "
+                       "out",
+                  bytes / 1e9, o->text ? "" : " on standard output");
   o->spec.L = (int32_t)L;
   o->spec.vmax = o->vmax;
   o->spec.init = (enum jam_openrun_init)o->init;
@@ -223,8 +246,10 @@ static int draw(void *arg, const jam_open *o) {
       d->x[k] = o->x_old[i];
       d->v[k++] = o->v_old[i];
     }
-  jam_diagram_line(d->line, o->L, k, d->x, d->v);
-  fprintf(d->out, "%s\n", d->line);
+  if (d->out) {
+    jam_diagram_line(d->line, o->L, k, d->x, d->v);
+    fprintf(d->out, "%s\n", d->line);
+  }
   if (d->dat) {
     FILE *f = jam_dat_stream(d->dat);
     for (int32_t i = 0; i < k; i++)
@@ -304,7 +329,8 @@ static int run_single(const struct opts *o, const char *cmdline) {
   jam_openrun_result r = {0}; /* before any goto out: out frees its histogram */
   jam_dat *text = NULL, *gp = NULL, *table = NULL, *head = NULL;
   jam_out *out = jam_out_new(CMD);
-  int code = out ? jam_out_open(out, o->text, &text) : JAM_EXIT_FAILURE;
+  int diagram = !o->quiet && (o->text || !(o->dat || o->output || o->headways));
+  int code = !out ? JAM_EXIT_FAILURE : diagram ? jam_out_open(out, o->text, &text) : -1;
   if (code < 0 && o->dat)
     code = jam_out_open(out, o->dat, &d.dat);
   if (code < 0 && o->gnuplot)
@@ -316,7 +342,7 @@ static int run_single(const struct opts *o, const char *cmdline) {
   if (code >= 0)
     goto out;
   code = JAM_EXIT_FAILURE;
-  d.out = jam_dat_stream(text);
+  d.out = text ? jam_dat_stream(text) : NULL; /* NULL: no diagram */
   d.line = malloc((size_t)o->spec.L + 1);
   d.x = malloc(((size_t)o->spec.L + 2) * sizeof *d.x);
   d.v = malloc(((size_t)o->spec.L + 2) * sizeof *d.v);
@@ -324,9 +350,10 @@ static int run_single(const struct opts *o, const char *cmdline) {
     jam_cli_error(CMD, "out of memory");
     goto out;
   }
-  fprintf(d.out, "# %s: inject=%s forced=%s L=%d vmax=%d\n", cmdline,
-          jam_open_inject_name(o->spec.inject), jam_open_forced_name(o->spec.forced), o->spec.L,
-          o->spec.vmax);
+  if (d.out)
+    fprintf(d.out, "# %s: inject=%s forced=%s L=%d vmax=%d\n", cmdline,
+            jam_open_inject_name(o->spec.inject), jam_open_forced_name(o->spec.forced),
+            o->spec.L, o->spec.vmax);
   if (d.dat) {
     header(d.dat, o, cmdline);
     jam_dat_printf(d.dat, "# t: step (1 = first); car: label from the left in that step; x: cell"
@@ -346,11 +373,12 @@ static int run_single(const struct opts *o, const char *cmdline) {
     jam_cli_error(CMD, "%s", jam_status_string(st));
     goto out;
   }
-  fprintf(d.out, "# exit flow %.6g, flow at cell %d %.6g, density in cells %d..%d %.6g, "
-                 "headway at cell %d: mean %.6g, mode %d\n",
-          r.exit_flow, o->spec.point, r.point_flow, o->spec.L / 4, 3 * o->spec.L / 4 - 1,
-          r.bulk_density, o->spec.point, r.headway_mean, r.headway_mode);
-  if (o->spec.disturb_at >= 0)
+  if (d.out)
+    fprintf(d.out, "# exit flow %.6g, flow at cell %d %.6g, density in cells %d..%d %.6g, "
+                   "headway at cell %d: mean %.6g, mode %d\n",
+            r.exit_flow, o->spec.point, r.point_flow, o->spec.L / 4, 3 * o->spec.L / 4 - 1,
+            r.bulk_density, o->spec.point, r.headway_mean, r.headway_mode);
+  if (d.out && o->spec.disturb_at >= 0)
     fprintf(d.out, "# disturbance at step %lld: slow-down wave %.6g cells/step, gap %.6g "
                    "cells/step\n",
             (long long)o->spec.disturb_at, r.wave_speed, r.gap_speed);

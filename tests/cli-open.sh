@@ -88,4 +88,25 @@ vmax inf|open --vmax inf
 vmax above its limit|open --vmax 2000000
 the space-time rows and the table in one file|open --dat bad.dat
 EOF_CASES
+# Standard output gets the diagram only when no file is written (or with
+# --text -); --quiet writes none; options of --variants alone are refused;
+# a diagram of more than 1 GB is announced before the run
+checks=$((checks + 5))
+"$JAMLAB" open --length 50 --steps 20 -o m.dat > out || fail "open -o: exit $?"
+[ -s out ] && fail "open -o FILE: printed the diagram too"
+[ -s m.dat ] || fail "open -o FILE: no table"
+"$JAMLAB" open --length 50 --steps 20 > out
+[ "$(grep -vc '^#' out)" -eq 20 ] || fail "open alone: not 20 diagram lines"
+"$JAMLAB" open --length 50 --steps 20 --quiet > out
+[ -s out ] && fail "open --quiet: printed"
+"$JAMLAB" open --length 50 --steps 20 --text - -o m2.dat > out
+[ "$(grep -vc '^#' out)" -eq 20 ] || fail "open --text - -o FILE: not the diagram on standard output"
+for a in "--samples 3" "--threads 2"; do
+  # shellcheck disable=SC2086
+  "$JAMLAB" open --length 50 --steps 20 $a > out 2> err
+  [ $? -eq 2 ] && grep -q "is for --variants only" err || fail "open $a without --variants: $(cat err)"
+done
+timeout -s INT 2 "$JAMLAB" open --length 100000 --steps 99999999 > /dev/null 2> err
+head -n 1 err | grep -q '^jamlab open: note: the diagram is (L + 1) x T = 1e+04 GB of text on standard output; --quiet leaves it out$' ||
+  fail "open: no note before a huge diagram: $(head -n 2 err)"
 finish

@@ -33,6 +33,13 @@ stop_run INT 130 -- open --variants --length 20000 --steps 200000 --samples 100
 expect_stop spacetime 'out\.' 2000 -- spacetime --length 300 --steps 1000000000 \
   --dat out.dat --text out.txt
 expect_stop bench 'out\.' 2000 -- bench --reps 20 -o out.dat
+# The open road's diagram, and the platoon's trace and chaos modes, as well.
+expect_stop "open diagram" 'out\.' 2000 -- open --length 2000 --steps 1000000000 --dat out.dat \
+  --text out.txt
+expect_stop "platoon --trace" 'out\.' 2000 -- platoon --cars 190 --length 7600 \
+  --steps 1000000000 --trace out.dat
+expect_stop "platoon --chaos" 'out\.' 2000 -- platoon --cars 61 --length 1024 \
+  --steps 100000000 --pairs 64 --chaos out.dat
 
 # A figure stopped in one of its runs removes the files it had written.
 checks=$((checks + 1))
@@ -45,4 +52,5 @@ got=$?
 [ "$got" -eq 130 ] || fail "INT to jamlab figure: exit $got, want 130"
 [ -z "$(ls sig 2>/dev/null)" ] || fail "INT to jamlab figure: left $(ls sig)"
 grep -q "stopped by SIGINT" err || fail "INT to jamlab figure: no message"
+[ "$(wc -l < err)" -eq 1 ] || fail "INT to jamlab figure: not one line: $(cat err)"
 finish

@@ -94,7 +94,7 @@ done <<'EOF_CASES'
 open dat and table|open --length 30 --steps 20 --text o.txt --dat x.dat -o x.dat
 open text and headways, spelt apart|open --length 30 --steps 20 --text ../out/x.dat --headways ./x.dat
 open gnuplot and dat|open --length 30 --steps 20 --dat x.dat --gnuplot x.dat
-open diagram and table on standard output|open --length 30 --steps 20 -o -
+open diagram and table on standard output|open --length 30 --steps 20 --text - -o -
 EOF_CASES
 # A file name with a newline or a tab keeps the '# command:' header one line
 # ($'...' quoting), and the header re-runs to the same bytes.
