@@ -268,7 +268,7 @@ static void header(jam_dat *d, const struct opts *o, const char *cmdline) {
     jam_dat_param(d, "forced", "%s", jam_open_forced_name(s->forced));
     jam_dat_param(d, "init", "%s", init_names[s->init]);
     jam_dat_param(d, "jam", "%d", s->jam);
-    jam_dat_param(d, "density", "%g", s->density);
+    jam_dat_param_num(d, "density", s->density);
     jam_dat_param(d, "disturb", "%lld", (long long)s->disturb_at);
   }
   jam_dat_param(d, "steps", "%lld", (long long)s->steps);

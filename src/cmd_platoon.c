@@ -319,18 +319,18 @@ static void params_header(jam_dat *d, const struct opts *o, const char *cmdline)
   const jam_platoon_spec *s = &o->spec;
   jam_dat_provenance(d, PACKAGE_STRING, cmdline, s->seed);
   jam_dat_param(d, "cars", "%d", s->N);
-  jam_dat_param(d, "length", "%.17g", s->L);
-  jam_dat_param(d, "delta_length", "%.17g", s->dL);
-  jam_dat_param(d, "alpha", "%.17g", s->p.alpha);
-  jam_dat_param(d, "beta", "%.17g", s->p.beta);
-  jam_dat_param(d, "gamma", "%.17g", s->p.gamma);
-  jam_dat_param(d, "vmax", "%.17g", s->p.vmax);
-  jam_dat_param(d, "v_lead", "%.17g", s->p.v_lead);
+  jam_dat_param_num(d, "length", s->L);
+  jam_dat_param_num(d, "delta_length", s->dL);
+  jam_dat_param_num(d, "alpha", s->p.alpha);
+  jam_dat_param_num(d, "beta", s->p.beta);
+  jam_dat_param_num(d, "gamma", s->p.gamma);
+  jam_dat_param_num(d, "vmax", s->p.vmax);
+  jam_dat_param_num(d, "v_lead", s->p.v_lead);
   jam_dat_param(d, "precision", "%s", prec_names[s->prec]);
   jam_dat_param(d, "transient", "%lld", (long long)s->transient);
   jam_dat_param(d, "steps", "%lld", (long long)s->steps);
   jam_dat_param(d, "replicas", "%lld", (long long)o->replicas);
-  jam_dat_param(d, "perturb", "%.17g", s->eps);
+  jam_dat_param_num(d, "perturb", s->eps);
 }
 
 /* The binning and fits of a histogram run, from the options. */
@@ -645,7 +645,7 @@ static int run_closed(const struct opts *o, const char *cmdline, jam_dat *d) {
     double D = jam_platoon_interaction_distance(&o->spec.p);
     params_header(d, o, cmdline);
     jam_dat_param(d, "starts", "%lld", (long long)o->starts);
-    jam_dat_param(d, "interaction_distance", "%.17g", D);
+    jam_dat_param_num(d, "interaction_distance", D);
     jam_dat_printf(d,
                    "# closed rings: no car is held; start k: car i at i L / N at rest, every "
                    "position shifted by perturb (u - 1/2), u from stream k of the seed\n"

@@ -260,7 +260,7 @@ static void write_header(struct run *s, const char *cmdline) {
   jam_dat_param(d, "update", "%s", o->rule->name);
   jam_dat_param(d, "length", "%lld", (long long)o->L);
   jam_dat_param(d, "cars", "%lld", (long long)o->N);
-  jam_dat_param(d, "density", "%.17g", (double)o->N / (double)o->L);
+  jam_dat_param_num(d, "density", (double)o->N / (double)o->L);
   jam_dat_param(d, "vmax", "%s", vmax);
   jam_dat_param(d, "init_speed", "%s", o->vinit == JAM_RING_VINIT_RING ? "ring" : "vmax");
   jam_dat_param(d, "until_steady", "%d", o->until_steady);

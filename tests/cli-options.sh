@@ -119,6 +119,12 @@ expect_status 0 "platoon --trace" -- platoon --cars 5 --length 100 --steps 3 --t
 grep -q "^# columns: $(cat "$tmp/want")\$" "$tmp/tr.dat" ||
   fail "platoon --help names the --trace columns '$(cat "$tmp/want")', the file has: $(grep '^# columns' "$tmp/tr.dat")"
 
+# Numbers in headers in the shortest form that reads back
+expect_status 0 "platoon header numbers" -- platoon --cars 10 --steps 100 --replicas 1
+for want in 'gamma = 0.1' 'v_lead = 4.99999' 'alpha = 0.5' 'length = 400'; do
+  grep -q "^# param $want\$" "$tmp/out" || fail "platoon header: no '# param $want' ($(grep '^# param' "$tmp/out" | tr '\n' ' '))"
+done
+
 # A density may be a fraction: 1/6 is the double nearest 1/6, the same rows
 for cmd in transient flow; do
   expect_status 0 "$cmd --density 1/6" -- $cmd --length 60,120 --density 1/6,1/3 --samples 3
