@@ -123,10 +123,25 @@ static double median_time(struct work *w, int threads, int64_t reps,
   return reps % 2 ? t[reps / 2] : 0.5 * (t[reps / 2 - 1] + t[reps / 2]);
 }
 
+/* The kernel and workload columns are codes (numpy reads the table), with
+   their legends in the header: "# kernel K = NAME", "# workload K = NAME". */
+static const char *const kernel_names[] = {"parallel", "right", "left", "continuous-double",
+                                           "continuous-float", NULL};
+static const char *const workload_names[] = {"rings64", "ring1e6", "transient-L1000",
+                                             "transient-rhoc-L6000", "platoons16-N1900", NULL};
+
+static int code_of(const char *const *names, const char *name) {
+  int k = 0;
+  while (names[k] && strcmp(names[k], name) != 0)
+    k++;
+  return names[k] ? k : -1;
+}
+
 static void row(jam_dat *d, const struct opts *o, const char *kernel, const char *workload,
                 int threads, int64_t reps, double updates, double seconds, double overhead) {
-  jam_dat_printf(d, "%s %s %d %lld %.4g %.4g", kernel, workload, threads, (long long)reps,
-                 updates / seconds, seconds);
+  jam_dat_printf(d, "%d %d %d %lld %.4g %.4g", code_of(kernel_names, kernel),
+                 code_of(workload_names, workload), threads, (long long)reps, updates / seconds,
+                 seconds);
   jam_gridcli_num(d, overhead);
   jam_dat_printf(d, "\n");
   ++*o->rows_done;
@@ -339,6 +354,10 @@ static int exec_bench(int argc, char **argv) {
                     "platoons16-N1900: 16 platoons of 1900 cars (continuous model) over the threads; "
                     "transient-*: transient runs (drawing the start included), detect_overhead "
                     "= time with detection / time of plain stepping of the same steps - 1\n");
+  for (int k = 0; kernel_names[k]; k++)
+    jam_dat_printf(d, "# kernel %d = %s\n", k, kernel_names[k]);
+  for (int k = 0; workload_names[k]; k++)
+    jam_dat_printf(d, "# workload %d = %s\n", k, workload_names[k]);
   jam_dat_columns(d, "kernel workload threads reps car_updates_per_s median_seconds "
                      "detect_overhead");
   kernel_rows(d, &o, "rings64", small, 0, 1000, all);
