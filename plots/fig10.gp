@@ -11,5 +11,6 @@ set yrange [*:*] reverse
 set xrange [0:1024]
 set title "Fig. 10: continuous model, N = 61, L = 1024, 5600 steps (every 4th drawn); v_{lead} = 4.99999"
 width = 900; height = 1200
-plotcmd = "plot f using 3:1 with dots lc 'black'"
+# every car a small black square, as the paper's caption says
+plotcmd = "plot f using 3:1 with points pt 5 ps 0.25 lc 'black'"
 load scriptdir . "render.gp"

@@ -16,7 +16,7 @@ code,pre{font-size:85%;background:#f4f4f4;padding:0 .2em}pre{white-space:pre-wra
 <h1>jamlab figures</h1>
 <p>Made by <code>make figures</code> ($version) from the program's figure table; every figure
 can be made alone with <code>jamlab figure NAME</code>. The numbers behind them, claim by claim:
-<a href="REPORT.md">the reproduction report</a>. The data and the gnuplot scripts are in
+<a href="REPORT.html">the reproduction report</a> (also as Markdown, <a href="REPORT.md">REPORT.md</a>). The data and the gnuplot scripts are in
 <code>../data/</code>.</p>
 <p id="status">(image check runs when the page has loaded)</p>
 HEAD

@@ -21,8 +21,8 @@ dist_pkgdata_DATA = $(PLOT_GP_FILES) plots/gallery.sh
 
 .PHONY: figures figures-data jam-force
 figures-data: $(FIG_DATA_STAMPS)
-figures: $(FIG_IMAGE_FILES) $(FIG_F)/REPORT.md $(FIG_F)/index.html
-	@echo "figures ($(SCALE) scale): data in $(FIG_D)/, images, REPORT.md and the gallery index.html in $(FIG_F)/"
+figures: $(FIG_IMAGE_FILES) $(FIG_F)/REPORT.md $(FIG_F)/REPORT.html $(FIG_F)/index.html
+	@echo "figures ($(SCALE) scale): data in $(FIG_D)/, images, REPORT.md (and .html) and the gallery index.html in $(FIG_F)/"
 
 # The scale of the data in FIG_D: rewritten only when it changes, so that a
 # new SCALE remakes every figure and the same one remakes none.
@@ -56,6 +56,9 @@ $(FIG_F)/%.png: $(FIG_D)/%.gp
 # or parameter it fails and writes no REPORT.md.
 $(FIG_F)/REPORT.md: $(FIG_DATA_STAMPS) $(FIG_GP_OUT) jamlab$(EXEEXT)
 	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && $(JAMLAB_RUN) report $(FIG_D) -o $@
+# the same as a page of its own, which the gallery links to
+$(FIG_F)/REPORT.html: $(FIG_DATA_STAMPS) $(FIG_GP_OUT) jamlab$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) $(FIG_F) && $(JAMLAB_RUN) report --html $(FIG_D) -o $@
 
 # The gallery: every image with its caption and the commands behind it.
 $(FIG_F)/index.html: $(srcdir)/plots/gallery.sh $(FIG_IMAGE_FILES)

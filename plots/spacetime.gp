@@ -24,7 +24,9 @@ set xlabel "cell (cars move to the right)"
 set ylabel "time step t"
 set cblabel "speed v (cells/step)"
 set title plottitle noenhanced
-set palette defined (0 "#08306b", 1 "#2171b5", 2 "#6baed6", 3 "#fd8d3c", 4 "#e6550d", 5 "#a50f15")
+# positions are speeds (cbrange 0..10): every speed up to vmax = 5 dark enough to
+# stand out against the white road, 5 a saturated dark red, faster ones to black
+set palette defined (0 "#08306b", 1 "#2171b5", 2 "#238b45", 3 "#b8860b", 4 "#e6550d", 5 "#a50f15", 10 "#000000")
 set cbrange [0:10]
 set cbtics 0, 1, 9
 set cbtics add ("*" 10)

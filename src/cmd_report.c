@@ -12,6 +12,7 @@
 #include "jam_cli.h"
 #include "jam_cmd.h"
 #include "jam_dat.h"
+#include "jam_mdhtml.h"
 #include "jam_opt.h"
 #include "jam_out.h"
 #include "jam_report.h"
@@ -21,6 +22,7 @@
 
 struct opts {
   const char *output, *datadir;
+  int html;
 };
 
 static void usage(void) {
@@ -33,6 +35,8 @@ static void usage(void) {
          "status 1, nothing written), never a verdict.\n\n"
          "  -o, --output=FILE      write the report to FILE (default: standard output;\n"
          "                         '-' is standard output too)\n"
+         "      --html             a standalone HTML page instead of Markdown (the\n"
+         "                         gallery links to it)\n"
          "  -h, --help             show this help and exit\n"
          "  -V, --version          show the version and exit\n");
 }
@@ -40,6 +44,7 @@ static void usage(void) {
 static const struct jam_opt options[] = {
     {.name = "output", .short_name = 'o', .type = JAM_OPT_STRING,
      .field = offsetof(struct opts, output), .nonempty = 1},
+    {.name = "html", .type = JAM_OPT_FLAG, .field = offsetof(struct opts, html)},
     JAM_OPT_END};
 
 static int parse(int argc, char **argv, struct opts *o) {
@@ -55,18 +60,27 @@ static int parse(int argc, char **argv, struct opts *o) {
   return -1;
 }
 
-/* Make the whole report in memory first, so that a failure writes nothing,
-   not even to standard output; then write it in one go. */
+/* The output is opened before the work (a bad path fails at once); the
+   whole report is made in memory, so that a failure writes nothing, not even
+   to standard output, then written in one go (as HTML with --html). */
 static int exec_report(int argc, char **argv) {
   struct opts o;
   int code = parse(argc, argv, &o);
   if (code >= 0)
     return code;
+  jam_dat *d;
+  jam_out *out = jam_out_new(CMD);
+  code = out ? jam_out_open(out, o.output, &d) : JAM_EXIT_FAILURE;
+  if (code >= 0) {
+    jam_out_abort(out);
+    return code;
+  }
   char *text = NULL, err[1024];
   size_t len = 0;
   FILE *m = open_memstream(&text, &len);
   if (!m) {
     jam_cli_error(CMD, "out of memory");
+    jam_out_abort(out);
     return JAM_EXIT_FAILURE;
   }
   int st = jam_report_write(m, o.datadir, err, sizeof err);
@@ -77,18 +91,14 @@ static int exec_report(int argc, char **argv) {
   if (st != JAM_OK) {
     jam_cli_error(CMD, "%s", err);
     free(text);
+    jam_out_abort(out);
     return JAM_EXIT_FAILURE;
   }
-  jam_dat *d;
-  jam_out *out = jam_out_new(CMD);
-  code = out ? jam_out_open(out, o.output, &d) : JAM_EXIT_FAILURE;
-  if (code >= 0) {
-    free(text);
-    jam_out_abort(out);
-    return code;
-  }
   /* a short write sets the stream's error flag, which the commit reports */
-  (void)fwrite(text, 1, len, jam_dat_stream(d));
+  if (o.html)
+    (void)jam_mdhtml_write(jam_dat_stream(d), text, "jamlab reproduction report");
+  else
+    (void)fwrite(text, 1, len, jam_dat_stream(d));
   free(text);
   return jam_out_commit(out);
 }

@@ -987,9 +987,10 @@ static void lr_text(struct sb *m, double rc, double pc, double rl, double pl, st
             rc, pc, rl, pl);
   int n = 0;
   if (rc < 0 && pc < PL_P)
-    sb_printf(worse, "%sa power law with exponential cutoff", n++ ? " and " : "");
+    sb_printf(worse, "%sa power law with exponential cutoff (R = %.3g, p = %.2g)",
+              n++ ? " and " : "", rc, pc);
   if (rl < 0 && pl < PL_P)
-    sb_printf(worse, "%sa log-normal", n++ ? " and " : "");
+    sb_printf(worse, "%sa log-normal (R = %.3g, p = %.2g)", n++ ? " and " : "", rl, pl);
 }
 
 /* Rows 17, 18: the fits of one platoon table; judged unless judge is 0 (then the
@@ -1034,12 +1035,12 @@ static void platoon_fits(struct ctx *c, struct sb *m, struct sb *v, const char *
                   "not 2.2 ± 0.1",
               gof.v[0], a, e);
   else
-    sb_printf(&w, "agrees%s: a power law is not rejected (p = %.2g) and |alpha - 2.2| = %.2f, %.1f "
-                  "bootstrap errors",
+    sb_printf(&w, "agrees%s: a power law is not rejected (p = %.2g) and alpha is %.2f from 2.2, "
+                  "%.1f bootstrap errors",
               d > MLE_NSE * e ? ", loosely (within the paper's ± 0.1, not within 2 errors)" : "",
               gof.v[0], d, e > 0 ? d / e : NAN);
   if (worse.len)
-    sb_printf(&w, "; %s fits better", sb_str(&worse));
+    sb_printf(&w, "; the likelihood ratio favours %s", sb_str(&worse));
   if (judge)
     sb_printf(v, "%s", sb_str(&w));
   else

@@ -8,7 +8,7 @@ jamlab_SOURCES = \
 	src/jam_progress.c src/jam_progress.h \
 	src/jam_gpscript.c src/jam_gpscript.h \
 	src/jam_figure.c src/jam_figure.h \
-	src/jam_report.c src/jam_report.h \
+	src/jam_report.c src/jam_report.h src/jam_mdhtml.c src/jam_mdhtml.h \
 	src/cmd_spacetime.c src/cmd_transient.c src/cmd_flow.c \
 	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c src/cmd_figure.c \
 	src/cmd_report.c

@@ -38,5 +38,18 @@ if [ "$magic" != "211PNG" ] || [ "$size" -lt 20000 ]; then
   echo "gallery-browser: FAIL: screenshot missing or blank ($size bytes)" >&2
   exit 1
 fi
+# The gallery's link to the report leads to it rendered: a page whose DOM
+# holds the verdict table with every claim row (header row + rows).
+report=$(cd "$dir" && pwd)/REPORT.html
+grep -q 'href="REPORT.html"' "$page" || { echo "gallery-browser: FAIL: no link to REPORT.html" >&2; exit 1; }
+# shellcheck disable=SC2086
+timeout 120 "$browser" $flags --dump-dom "file://$report" > "$tmp/report.html" 2>> "$tmp/err.log"
+rows=$(grep -c '^<tr><td>[0-9][0-9]*</td>' "$tmp/report.html")
+claims=$(grep -c '^| [0-9][0-9]* | ' "$dir/REPORT.md")
+if ! grep -q '<h1>jamlab reproduction report</h1>' "$tmp/report.html" || [ "$rows" -lt "$claims" ] ||
+  [ "$claims" -lt 2 ]; then
+  echo "gallery-browser: FAIL: REPORT.html does not render the report ($rows table rows, $claims claims)" >&2
+  exit 1
+fi
 mkdir -p "$dir" && cp "$tmp/shot.png" "$dir/gallery-screenshot.png"
-echo "gallery-browser: $browser: $ok of $all images loaded; screenshot $size bytes ($dir/gallery-screenshot.png)"
+echo "gallery-browser: $browser: $ok of $all images loaded; screenshot $size bytes ($dir/gallery-screenshot.png); REPORT.html renders $rows table rows"
