@@ -110,7 +110,11 @@ static int take(const char *cmd, const struct jam_opt *o, const char *arg, void 
 
 /* The message for an option getopt refused (unknown, ambiguous, or a
    value where none belongs), as GNU tools word them. */
-static void refused(const char *cmd, const char *word, const struct jam_opt *table) {
+static void refused(const char *cmd, const char *word, int in_short, const struct jam_opt *table) {
+  if (in_short) { /* a short option, alone or in a cluster such as -qz: its letter */
+    jam_cli_error(cmd, "unknown option '-%c' (try 'jamlab %s --help')", optopt, cmd);
+    return;
+  }
   if (strncmp(word, "--", 2) == 0 && word[2]) {
     const char *name = word + 2;
     size_t len = strcspn(name, "=");
@@ -176,7 +180,13 @@ int jam_opt_parse(const char *cmd, int argc, char **argv, const struct jam_opt *
   strcpy(s, "hV");
   int code = -1, c;
   jam_cli_getopt_reset();
+  int before = optind > 0 ? optind : 1; /* a reset getopt (optind 0) starts at 1 */
   while (code < 0 && (c = getopt_long(argc, argv, so, lo, NULL)) != -1) {
+    /* the word getopt was on: still argv[optind] inside a cluster of short
+       options, else the one it has just passed */
+    const char *word = optind == before ? argv[optind] : argv[optind - 1];
+    int in_short = word[0] == '-' && word[1] != '-' && optopt > 0 && optopt < 128;
+    before = optind;
     int k = -1;
     if (c >= BASE && c < BASE + n)
       k = c - BASE;
@@ -201,10 +211,13 @@ int jam_opt_parse(const char *cmd, int argc, char **argv, const struct jam_opt *
       jam_cli_version();
       code = jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
     } else if (c == ':') {
-      jam_cli_error(cmd, "option '%s' needs a value", argv[optind - 1]);
+      if (in_short) /* a short one, maybe clustered */
+        jam_cli_error(cmd, "option '-%c' needs a value", optopt);
+      else
+        jam_cli_error(cmd, "option '%s' needs a value", word);
       code = JAM_EXIT_USAGE;
     } else {
-      refused(cmd, argv[optind - 1], table);
+      refused(cmd, word, in_short, table);
       code = JAM_EXIT_USAGE;
     }
   }

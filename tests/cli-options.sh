@@ -119,6 +119,20 @@ expect_status 0 "platoon --trace" -- platoon --cars 5 --length 100 --steps 3 --t
 grep -q "^# columns: $(cat "$tmp/want")\$" "$tmp/tr.dat" ||
   fail "platoon --help names the --trace columns '$(cat "$tmp/want")', the file has: $(grep '^# columns' "$tmp/tr.dat")"
 
+# Clustered short options: an error names the letter at fault
+while IFS='|' read -r args msg; do
+  # shellcheck disable=SC2086
+  expect_status 2 "clustered $args" -- $args
+  grep -q -- "$msg" "$tmp/err" || fail "clustered '$args': '$(cat "$tmp/err")', want '$msg'"
+done <<'EOF_CL'
+open -qz|unknown option '-z'
+open -zq|unknown option '-z'
+transient -qn|unknown option '-q'
+transient --seed=1 -qn|unknown option '-q'
+open -qn|option '-n' needs a value
+transient --help=2|option '--help' takes no value
+EOF_CL
+
 # Numbers in headers in the shortest form that reads back
 expect_status 0 "platoon header numbers" -- platoon --cars 10 --steps 100 --replicas 1
 for want in 'gamma = 0.1' 'v_lead = 4.99999' 'alpha = 0.5' 'length = 400'; do
