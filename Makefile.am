@@ -73,3 +73,7 @@ include plots/local.mk
 uninstall-hook:
 	-rmdir "$(DESTDIR)$(pkgdatadir)" "$(DESTDIR)$(jamlabincludedir)" "$(DESTDIR)$(docdir)" \
 	  2> /dev/null
+
+# distcheck's uninstall check also fails on a directory left by `make
+# uninstall` that only jamlab made (the scripts', headers' and docs').
+distuninstallcheck_listfiles = find . \( -type f -o -type d -name jamlab \) -print

@@ -10,7 +10,9 @@ AC_CONFIG_MACRO_DIR([m4])
 AC_CONFIG_HEADERS([config.h])
 dnl foreign: no GNU ChangeLog policing; subdir-objects: one non-recursive Makefile;
 dnl -Wno-portability: the figure rules use GNU make pattern rules.
-AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror -Wno-portability parallel-tests color-tests])
+dnl -Wno-override: Makefile.am sets distuninstallcheck_listfiles on purpose (the
+dnl uninstall check also looks for the directories jamlab made).
+AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror -Wno-portability -Wno-override parallel-tests color-tests])
 AM_SILENT_RULES([yes])
 
 dnl The kernels only vectorize at -O3 with gcc 12 (see DESIGN.md); keep the

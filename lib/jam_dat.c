@@ -122,6 +122,8 @@ void jam_dat_param(jam_dat *d, const char *name, const char *fmt, ...) {
 }
 
 char *jam_dat_num(char *buf, double x) {
+  if (!buf) /* (also tells the compiler, which warns under the sanitizers otherwise) */
+    return NULL;
   if (isnan(x))
     return strcpy(buf, "nan");
   if (isinf(x))
