@@ -111,7 +111,7 @@ jam_status jam_chaos_pair_run(const jam_chaos_spec *s, int64_t k,
     jam_cont_perturb(dbl, &rng, s->eps);
   }
   for (int64_t t = 0; t < s->transient && ok1 && st == JAM_OK; t++) {
-    if ((t & 1023) == 0 && stop && *stop)
+    if ((t & 63) == 0 && stop && *stop)
       st = JAM_ECANCELED;
     else
       jam_cont_step(dbl, &ok1);
@@ -125,7 +125,7 @@ jam_status jam_chaos_pair_run(const jam_chaos_spec *s, int64_t k,
     jam_cont_set(lng, x, v);
   }
   for (int64_t t = 0; t <= s->steps && ok1 && ok2 && ok3 && st == JAM_OK; t++) {
-    if ((t & 1023) == 0 && stop && *stop) {
+    if ((t & 63) == 0 && stop && *stop) {
       st = JAM_ECANCELED;
       break;
     }

@@ -110,7 +110,7 @@ jam_status jam_chaos_rate(const double *d, int64_t rows, int64_t every, double l
 /* jam_chaos_pair_run: pair k of spec (see jam_chaos_spec), its distances
    every `every` steps and their rates, into *out (release with
    jam_chaos_pair_free, also after a failure). stop (may be NULL) is
-   checked every 1024 steps. Returns out->status: JAM_OK, JAM_EINVAL (a bad
+   checked every 64 steps. Returns out->status: JAM_OK, JAM_EINVAL (a bad
    spec, or a platoon wrapped onto itself), JAM_ENOMEM or JAM_ECANCELED. */
 jam_status jam_chaos_pair_run(const jam_chaos_spec *spec, int64_t k,
                               const volatile sig_atomic_t *stop, jam_chaos_pair *out);

@@ -158,7 +158,8 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
     st = JAM_ENOMEM;
   if (st == JAM_OK) {
     for (int64_t k = 0; k < hs->replicas; k++) {
-      memcpy(out->tau + out->n, res[k].tau, (size_t)res[k].n * sizeof *out->tau);
+      if (res[k].n > 0) /* a replica without intervals may hold no array */
+        memcpy(out->tau + out->n, res[k].tau, (size_t)res[k].n * sizeof *out->tau);
       out->n += res[k].n;
       group_end[k] = out->n;
     }
@@ -171,8 +172,10 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
   int64_t *all = malloc((size_t)(n + 1) * sizeof *all);
   if (!all)
     return free(group_end), JAM_ENOMEM;
-  memcpy(all, out->tau, (size_t)n * sizeof *all);
-  qsort(all, (size_t)n, sizeof *all, cmp_i64);
+  if (n > 0) { /* no interval at all: out->tau may be NULL */
+    memcpy(all, out->tau, (size_t)n * sizeof *all);
+    qsort(all, (size_t)n, sizeof *all, cmp_i64);
+  }
   st = histogram_fit(spec, hs, all, n, group_end, threads, stop, out);
   free(all);
   free(group_end);

@@ -785,7 +785,8 @@ static int pl_synthetic(const struct pl_job *job, struct pl_work *w, int k, doub
       w->set.lnu[w->set.d] = job->lnw[v];
       w->set.c[w->set.d++] = w->cnt[v];
     }
-  qsort(w->far, (size_t)w->nfar, sizeof *w->far, cmp_i64);
+  if (w->nfar > 1) /* (none at all: far may be NULL, which qsort must not get) */
+    qsort(w->far, (size_t)w->nfar, sizeof *w->far, cmp_i64);
   for (int64_t i = 0; i < w->nfar; i++) {
     if (i > 0 && w->far[i] == w->far[i - 1]) {
       w->set.c[w->set.d - 1]++;
@@ -847,8 +848,10 @@ jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end
   jam_stats_plsampler *sampler = NULL;
   if (!sorted || !idx || !data.u || !data.c || !data.lnu || !tn || !sl)
     goto done;
-  memcpy(sorted, x, (size_t)n * sizeof *sorted);
-  qsort(sorted, (size_t)n, sizeof *sorted, cmp_i64);
+  if (n > 0) {
+    memcpy(sorted, x, (size_t)n * sizeof *sorted);
+    qsort(sorted, (size_t)n, sizeof *sorted, cmp_i64);
+  }
   for (int64_t i = 0; i < n; i++) {
     if (data.d > 0 && data.u[data.d - 1] == sorted[i]) {
       data.c[data.d - 1]++;
