@@ -108,8 +108,10 @@ done
 # --help fits 80 columns on every level
 for cmd in "" spacetime transient flow figure bench open platoon fit report; do
   expect_status 0 "$cmd --help" -- $cmd --help
-  awk -v c="$cmd" 'length($0) > 80 { printf "%s --help line %d: %d columns\n", c, NR, length($0) }' \
-    "$tmp/out" > "$tmp/wide"
+  # (the installed data directory, on a line of its own, is as long as the prefix makes it)
+  datadir=$(sed -n 's/^#define PKGDATADIR "\(.*\)"$/\1/p' src/jam_paths.h 2> /dev/null)
+  awk -v c="$cmd" -v d="${datadir:-/nonexistent/}" 'length($0) > 80 && index($0, d) == 0 {
+    printf "%s --help line %d: %d columns\n", c, NR, length($0) }' "$tmp/out" > "$tmp/wide"
   [ -s "$tmp/wide" ] && fail "$(cat "$tmp/wide")"
 done
 
