@@ -9,8 +9,40 @@
 #define JAM_OMP(directive) /* a serial build: no pragma, no warning */
 #endif
 
+#include <errno.h>
+#ifdef _OPENMP
+#include <pthread.h>
+#endif
+
 #include "jam_ensemble.h"
 #include "jam_status.h"
+
+#ifdef _OPENMP
+static void *probe_fn(void *arg) {
+  return arg;
+}
+#endif
+
+jam_status jam_ensemble_probe(int threads) {
+#ifdef _OPENMP
+  if (threads <= 1)
+    return JAM_OK;
+  pthread_t t[JAM_ENSEMBLE_THREADS_MAX];
+  int n = 0, err = 0;
+  while (n < threads - 1 && n < JAM_ENSEMBLE_THREADS_MAX && !err)
+    if ((err = pthread_create(&t[n], NULL, probe_fn, NULL)) == 0)
+      n++;
+  for (int k = 0; k < n; k++)
+    pthread_join(t[k], NULL);
+  if (err) {
+    errno = err;
+    return JAM_ETHREADS;
+  }
+#else
+  (void)threads;
+#endif
+  return JAM_OK;
+}
 
 int jam_ensemble_threads(int requested) {
 #ifdef _OPENMP
@@ -41,6 +73,8 @@ jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn
   threads = jam_ensemble_threads(threads);
   if (n > 0 && threads > n) /* no idle threads: the results do not depend on it */
     threads = (int)n;
+  if (jam_ensemble_probe(threads) != JAM_OK)
+    return JAM_ETHREADS;
   (void)threads;
   JAM_OMP(omp parallel for schedule(dynamic, 1) num_threads(threads))
   for (int64_t i = 0; i < n; i++) {

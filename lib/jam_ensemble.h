@@ -25,6 +25,14 @@ typedef void (*jam_ensemble_progress)(void *arg, int64_t done, int64_t total);
 /* The most threads a run uses. */
 #define JAM_ENSEMBLE_THREADS_MAX 1024
 
+/* jam_ensemble_probe: whether `threads` threads can run now: starts
+   threads - 1 POSIX threads that end at once and joins them, so that a
+   system limit is reported as a status before any work instead of ending
+   the process inside the OpenMP runtime. The ensemble runs call it. Returns
+   JAM_OK (also for threads <= 1 and in a build without OpenMP) or
+   JAM_ETHREADS (errno set). */
+jam_status jam_ensemble_probe(int threads);
+
 /* jam_ensemble_threads: the thread count a run with `requested` threads
    uses: requested if >= 1, else OpenMP's default (OMP_NUM_THREADS or the
    cores), at most JAM_ENSEMBLE_THREADS_MAX; always 1 without OpenMP. */

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "jam_ensemble.h"
 #include "jam_rng.h"
 #include "jam_stats.h"
 #include "jam_status.h"
@@ -912,6 +913,10 @@ jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end
   const int boot = spec->boot, gof = spec->gof;
   const int threads = spec->threads > 1 ? spec->threads : 1;
   (void)threads; /* a serial build has no pragma to use it */
+  if (boot + gof > 0 && jam_ensemble_probe(threads) != JAM_OK) {
+    st = JAM_ETHREADS;
+    goto done;
+  }
   if (boot + gof > 0) {
     PL_OMP(omp parallel num_threads(threads) reduction(| : failed, stopped))
     {

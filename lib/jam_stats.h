@@ -167,7 +167,8 @@ typedef struct jam_stats_plfit_result {
    *fit does not depend on the thread count. Returns JAM_OK; JAM_EINVAL
    for a value < 1, min_tail < 2, boot or gof < 0 or a bad group_end, or
    no candidate xmin (then *fit holds xmin = ntail = 0 and NaNs);
-   JAM_ENOMEM; JAM_ECANCELED when *spec->stop was set (the fit then holds
+   JAM_ENOMEM; JAM_ETHREADS when spec->threads threads cannot be created
+   (jam_ensemble_probe); JAM_ECANCELED when *spec->stop was set (the fit then holds
    xmin and alpha but NaN errors and p-value). */
 jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end,
                            int64_t ngroups, const jam_stats_plfit_spec *spec,

@@ -12,6 +12,7 @@ const char *jam_status_string(int s) {
   case JAM_EINVARIANT: return "model invariant broken";
   case JAM_ECANCELED: return "stopped on request";
   case JAM_ERULE: return "the rule does not meet the contract of the call";
+  case JAM_ETHREADS: return "cannot create the threads (a system limit on processes or threads)";
   default: return "unknown status";
   }
 }

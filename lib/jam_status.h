@@ -26,8 +26,10 @@ enum jam_status {
   JAM_ENONE = 4,      /* nothing to act on (e.g. no car fast enough to disturb) */
   JAM_EINVARIANT = 5, /* a model invariant is broken (a bug, never user input) */
   JAM_ECANCELED = 6,  /* stopped on request (a signal) before the end */
-  JAM_ERULE = 7       /* the rule does not meet the call's contract (e.g. a stochastic
+  JAM_ERULE = 7,      /* the rule does not meet the call's contract (e.g. a stochastic
                          rule given to a steady-state detector, or cars that overtook) */
+  JAM_ETHREADS = 8    /* the threads of a parallel run cannot be created (a system
+                         limit on processes or threads; errno is kept) */
 };
 
 /* The return type of every fallible library function. */

@@ -319,6 +319,10 @@ static int exec_bench(int argc, char **argv) {
   if (code >= 0)
     return code;
   int all = jam_ensemble_threads(o.threads);
+  if (jam_ensemble_probe(all) != JAM_OK) { /* the timed runs do not check each status */
+    jam_cli_error(CMD, "%s: %s", jam_status_string(JAM_ETHREADS), strerror(errno));
+    return JAM_EXIT_FAILURE;
+  }
   o.stop = jam_cli_catch_stop();
   int nrules = 0;
   while (jam_rule_builtin[nrules])

@@ -13,7 +13,7 @@ EXTRA_DIST += tests/check_main.h
 
 CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-ensemble.sh tests/cli-open.sh tests/cli-platoon.sh \
-	tests/cli-signals.sh tests/cli-progress.sh tests/cli-valgrind.sh tests/cli-reproducible.sh \
+	tests/cli-signals.sh tests/cli-progress.sh tests/cli-threads.sh tests/cli-valgrind.sh tests/cli-reproducible.sh \
 	tests/cli-writes.sh tests/cli-datload.sh tests/cli-figure.sh tests/cli-readme.sh \
 	tests/cli-examples.sh tests/cli-options.sh tests/cli-report.sh \
 	tests/cli-fit.sh
