@@ -38,8 +38,10 @@ expect_stop "open diagram" 'out\.' 2000 -- open --length 2000 --steps 1000000000
   --text out.txt
 expect_stop "platoon --trace" 'out\.' 2000 -- platoon --cars 190 --length 7600 \
   --steps 1000000000 --trace out.dat
+# (chaos keeps every row of every pair: 3e6 steps are 48 MB a pair, and
+# still seconds of work)
 expect_stop "platoon --chaos" 'out\.' 2000 -- platoon --cars 61 --length 1024 \
-  --steps 100000000 --pairs 64 --chaos out.dat
+  --steps 3000000 --pairs 4 --chaos out.dat
 
 # A figure stopped in one of its runs removes the files it had written.
 checks=$((checks + 1))
