@@ -84,7 +84,7 @@ jam_status jam_openrun_run(const jam_openrun_spec *sp, jam_rng *rng, jam_openrun
   struct track wave = {0}, gap = {0};
   const int32_t lo = sp->L / 4, hi = 3 * sp->L / 4;
   for (int64_t t = 0; t < sp->steps && st == JAM_OK; t++) {
-    if ((t & 1023) == 0 && sp->stop && *sp->stop) {
+    if (sp->stop && *sp->stop) { /* every step: a step of a long road is long */
       st = JAM_ECANCELED;
       break;
     }

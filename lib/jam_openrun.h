@@ -35,7 +35,7 @@ typedef struct jam_openrun_spec {
   int32_t point;       /* the cell where flow and headways are measured */
   int64_t disturb_at;  /* step of the disturbance (first car at or right of
                           `point` loses 1), or -1 */
-  const volatile sig_atomic_t *stop; /* checked every 1024 steps (JAM_ECANCELED); may be NULL */
+  const volatile sig_atomic_t *stop; /* checked every step (JAM_ECANCELED); may be NULL */
 } jam_openrun_spec;
 
 typedef struct jam_openrun_result {
