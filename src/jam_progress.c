@@ -26,8 +26,7 @@ jam_ensemble_progress jam_progress_start(jam_progress *p, const char *cmd, const
   return isatty(STDERR_FILENO) ? jam_progress_show : NULL;
 }
 
-/* The rate over the moving window: from the oldest kept point to now. */
-static double window_rate(jam_progress *p, double t, int64_t done) {
+double jam_progress_rate(jam_progress *p, double t, int64_t done) {
   int old = p->nwin < JAM_PROGRESS_WINDOW ? 0 : p->next;
   double dt = t - p->win_t[old];
   double rate = dt > 0 ? (double)(done - p->win_done[old]) / dt : 0;
@@ -39,15 +38,11 @@ static double window_rate(jam_progress *p, double t, int64_t done) {
   return rate;
 }
 
-void jam_progress_show(void *arg, int64_t done, int64_t total) {
-  jam_progress *p = arg;
-  done += p->base;
-  total = p->total > 0 ? p->total : total;
-  double t = now_seconds();
+void jam_progress_draw(jam_progress *p, FILE *out, double t, int64_t done, int64_t total) {
   if (t - p->last < 0.2 && done < total)
     return;
   p->last = t;
-  double rate = window_rate(p, t, done);
+  double rate = jam_progress_rate(p, t, done);
   char line[160], left[40];
   if (rate > 0)
     snprintf(left, sizeof left, ", %.0f s left", (double)(total - done) / rate);
@@ -57,14 +52,22 @@ void jam_progress_show(void *arg, int64_t done, int64_t total) {
                    (long long)done, (long long)total, p->unit, rate, left);
   n = n < 0 ? 0 : n >= (int)sizeof line ? (int)sizeof line - 1 : n;
   /* overwrite the previous line, and blank what of it this one does not cover */
-  fprintf(stderr, "\r%s%*s", line, p->width > n ? p->width - n : 0, "");
+  fprintf(out, "\r%s%*s", line, p->width > n ? p->width - n : 0, "");
   if (p->width > n)
-    fprintf(stderr, "\r%s", line);
+    fprintf(out, "\r%s", line);
   p->width = n;
   p->shown = 1;
-  if (done >= total)
-    jam_progress_finish(p);
-  fflush(stderr);
+  if (done >= total) {
+    fputc('\n', out);
+    p->shown = 0;
+    p->width = 0;
+  }
+  fflush(out);
+}
+
+void jam_progress_show(void *arg, int64_t done, int64_t total) {
+  jam_progress *p = arg;
+  jam_progress_draw(p, stderr, now_seconds(), done + p->base, p->total > 0 ? p->total : total);
 }
 
 void jam_progress_finish(jam_progress *p) {

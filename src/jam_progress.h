@@ -4,6 +4,7 @@
 #define JAM_PROGRESS_H
 
 #include <stdint.h>
+#include <stdio.h>
 
 #include "jam_ensemble.h"
 
@@ -35,6 +36,17 @@ typedef struct jam_progress {
    (no display when stderr is a file). */
 jam_ensemble_progress jam_progress_start(jam_progress *p, const char *cmd, const char *unit,
                                          int64_t total);
+
+/* jam_progress_rate: add the point (t seconds, done items) to p's moving
+   window and return the rate from the oldest point kept to it (items per
+   second; 0 before time has passed). */
+double jam_progress_rate(jam_progress *p, double t, int64_t done);
+
+/* jam_progress_draw: the display at time t (seconds, on p's clock) with
+   done of total items, to out: at most every 0.2 s (always when done >=
+   total), "\r" + the line, blanks over the rest of a longer previous line,
+   and a newline when done >= total. jam_progress_show calls it on stderr. */
+void jam_progress_draw(jam_progress *p, FILE *out, double t, int64_t done, int64_t total);
 
 /* jam_progress_show: the jam_ensemble_progress callback: `done` of
    `total` items of the current run are finished (arg is the
