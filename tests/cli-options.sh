@@ -121,6 +121,14 @@ expect_status 0 "platoon --trace" -- platoon --cars 5 --length 100 --steps 3 --t
 grep -q "^# columns: $(cat "$tmp/want")\$" "$tmp/tr.dat" ||
   fail "platoon --help names the --trace columns '$(cat "$tmp/want")', the file has: $(grep '^# columns' "$tmp/tr.dat")"
 
+# A thread count from the environment is capped like --threads (100000
+# used to overflow libgomp's stack): the same table as on one thread
+checks=$((checks + 1))
+OMP_NUM_THREADS=100000 "$JAMLAB" transient --length 100 --density 0.1,0.3 --samples 50 > "$tmp/env.dat" ||
+  fail "OMP_NUM_THREADS=100000: exit $?"
+"$JAMLAB" transient --length 100 --density 0.1,0.3 --samples 50 -j 1 | grep -v '^# command' > "$tmp/j1.dat"
+grep -v '^# command' "$tmp/env.dat" | cmp -s - "$tmp/j1.dat" || fail "OMP_NUM_THREADS=100000: another table"
+
 # Clustered short options: an error names the letter at fault
 while IFS='|' read -r args msg; do
   # shellcheck disable=SC2086

@@ -145,4 +145,11 @@ if [ -w /dev/full ]; then
   [ $? -eq 1 ] && grep -q 'cannot write' err || fail "report > /dev/full: not exit 1 with a message"
 fi
 
+# The output is opened before the work: a bad output path is the error even
+# when the tables are missing too
+checks=$((checks + 1))
+"$JAMLAB" report -o nodir/r.md no-such-data 2> err
+[ $? -eq 1 ] && grep -q "^jamlab report: cannot write 'nodir/r.md'" err ||
+  fail "report: the output is not opened before the work: $(cat err)"
+
 finish
