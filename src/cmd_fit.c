@@ -355,6 +355,22 @@ static int read_columns(const jam_table *t, const struct opts *o, const char *sh
   return -1;
 }
 
+/* The input file (standard input for "-"), or NULL after the message (a
+   directory is named as one: fopen would take it). shown: its name as quoted. */
+static FILE *open_input(const char *path, const char *shown) {
+  struct stat sb;
+  if (strcmp(path, "-") == 0)
+    return stdin;
+  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(EISDIR));
+    return NULL;
+  }
+  FILE *f = fopen(path, "r");
+  if (!f)
+    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(errno));
+  return f;
+}
+
 /* --mle: read the samples (all checked before the fit), fit, write one row. */
 static int exec_mle(const struct opts *o, const char *cmdline, const char *shown, jam_dat *d,
                     const volatile sig_atomic_t *stop) {
@@ -362,16 +378,9 @@ static int exec_mle(const struct opts *o, const char *cmdline, const char *shown
   jam_table *t = NULL;
   int code = -1;
   int from_stdin = strcmp(o->input, "-") == 0;
-  struct stat sb;
-  if (!from_stdin && stat(o->input, &sb) == 0 && S_ISDIR(sb.st_mode)) {
-    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(EISDIR));
+  FILE *f = open_input(o->input, shown);
+  if (!f)
     return JAM_EXIT_FAILURE;
-  }
-  FILE *f = from_stdin ? stdin : fopen(o->input, "r");
-  if (!f) {
-    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(errno));
-    return JAM_EXIT_FAILURE;
-  }
   if (o->x) {
     long line;
     int st = jam_table_read(f, &t, &line);
@@ -441,7 +450,7 @@ static int exec_mle(const struct opts *o, const char *cmdline, const char *shown
                    (long long)r.group_tail_min, (long long)r.group_tail_max);
     jam_dat_columns(d, "alpha alpha_err xmin ntail p ks lr_cutoff p_cutoff lr_lognormal "
                        "p_lognormal n groups groups_used boot gof xmin_at_bound alpha_at_bound");
-    jam_dat_printf(d, isnan(r.alpha) ? "nan" : "%.10g", r.alpha);
+    jam_gridcli_first(d, r.alpha);
     jam_gridcli_num(d, r.alpha_err);
     jam_dat_printf(d, " %lld %lld", (long long)r.xmin, (long long)r.ntail);
     jam_gridcli_num(d, r.p_value);
@@ -492,16 +501,9 @@ static int exec_fit(int argc, char **argv) {
     goto out;
   }
   int from_stdin = strcmp(o.input, "-") == 0;
-  struct stat sb;
-  if (!from_stdin && stat(o.input, &sb) == 0 && S_ISDIR(sb.st_mode)) {
-    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(EISDIR));
+  FILE *f = open_input(o.input, shown);
+  if (!f)
     goto out;
-  }
-  FILE *f = from_stdin ? stdin : fopen(o.input, "r");
-  if (!f) {
-    jam_cli_error(CMD, "cannot read %s: %s", shown, strerror(errno));
-    goto out;
-  }
   long line;
   const char *why;
   int st = jam_table_read_why(f, &t, &line, &why);
@@ -598,10 +600,7 @@ static int exec_fit(int argc, char **argv) {
   jam_dat_columns(d, "group n exponent exponent_err exponent_err_raw prefactor chi2_dof xmin xmax");
   for (int k = 0; k < ngroups; k++) {
     const struct group_fit *gf = &fits[k];
-    if (isnan(gf->g))
-      jam_dat_printf(d, "nan"); /* the first column: no leading space */
-    else
-      jam_dat_printf(d, "%.10g", gf->g);
+    jam_gridcli_first(d, gf->g);
     jam_dat_printf(d, " %d", gf->fit.n);
     jam_gridcli_num(d, gf->fit.exponent);
     jam_gridcli_num(d, o.yerr ? jam_stats_powerfit_err_scaled(&gf->fit) : gf->fit.exponent_err);

@@ -280,10 +280,8 @@ int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default
 }
 
 void jam_gridcli_num(jam_dat *d, double x) {
-  if (isnan(x))
-    jam_dat_printf(d, " nan");
-  else
-    jam_dat_printf(d, " %.10g", x);
+  jam_dat_printf(d, " ");
+  jam_gridcli_first(d, x);
 }
 
 void jam_gridcli_first(jam_dat *d, double x) {

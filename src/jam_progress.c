@@ -26,6 +26,14 @@ jam_ensemble_progress jam_progress_start(jam_progress *p, const char *cmd, const
   return isatty(STDERR_FILENO) ? jam_progress_show : NULL;
 }
 
+/* End the line on the terminal, if one is open. */
+static void end_line(jam_progress *p, FILE *out) {
+  if (p->shown)
+    fputc('\n', out);
+  p->shown = 0;
+  p->width = 0;
+}
+
 double jam_progress_rate(jam_progress *p, double t, int64_t done) {
   int old = p->nwin < JAM_PROGRESS_WINDOW ? 0 : p->next;
   double dt = t - p->win_t[old];
@@ -57,11 +65,8 @@ void jam_progress_draw(jam_progress *p, FILE *out, double t, int64_t done, int64
     fprintf(out, "\r%s", line);
   p->width = n;
   p->shown = 1;
-  if (done >= total) {
-    fputc('\n', out);
-    p->shown = 0;
-    p->width = 0;
-  }
+  if (done >= total)
+    end_line(p, out);
   fflush(out);
 }
 
@@ -71,8 +76,5 @@ void jam_progress_show(void *arg, int64_t done, int64_t total) {
 }
 
 void jam_progress_finish(jam_progress *p) {
-  if (p->shown)
-    fputc('\n', stderr);
-  p->shown = 0;
-  p->width = 0;
+  end_line(p, stderr);
 }

@@ -425,11 +425,12 @@ static void fit(struct ctx *c, struct file *f, const char *name, struct fitline 
 }
 
 /* The name of code K of a coded column: "# KIND K = NAME", declared as names:KIND. */
-static const char *code_name(struct ctx *c, struct file *f, const char *kind, double code) {
-  char prefix[64], tok[48];
+/* The NAME of "# KIND K = NAME" for code K, the header line declared as token. */
+static const char *legend(struct ctx *c, struct file *f, const char *kind, double code,
+                          const char *token) {
+  char prefix[64];
   snprintf(prefix, sizeof prefix, "# %s %.0f = ", kind, code);
-  snprintf(tok, sizeof tok, "names:%s", kind);
-  if (!f || !declared(c, f->name, 1, tok))
+  if (!f || !declared(c, f->name, 1, token))
     return "";
   const char *v = header_line(f, prefix);
   if (!v)
@@ -437,16 +438,15 @@ static const char *code_name(struct ctx *c, struct file *f, const char *kind, do
   return v ? v : "";
 }
 
+static const char *code_name(struct ctx *c, struct file *f, const char *kind, double code) {
+  char tok[48];
+  snprintf(tok, sizeof tok, "names:%s", kind);
+  return legend(c, f, kind, code, tok);
+}
+
 /* The names of the open-road rules: "# inject K = NAME" (kind inject or forced). */
 static const char *rule_name(struct ctx *c, struct file *f, const char *kind, double code) {
-  char prefix[64];
-  snprintf(prefix, sizeof prefix, "# %s %.0f = ", kind, code);
-  if (!f || !declared(c, f->name, 1, "rules"))
-    return "";
-  const char *v = header_line(f, prefix);
-  if (!v)
-    fail(c, JAM_EINVAL, "%s: no '# %s %.0f = NAME' line", f->path, kind, code);
-  return v ? v : "";
+  return legend(c, f, kind, code, "rules");
 }
 
 static double rule_code(struct ctx *c, struct file *f, const char *kind, const char *name) {
