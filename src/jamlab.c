@@ -7,6 +7,7 @@
 
 #include "jam_cli.h"
 #include "jam_cmd.h"
+#include "jam_mpi.h"
 #include "jam_opt.h"
 
 /* One line of the command list, "  NAME  SUMMARY", the summary wrapped at
@@ -49,6 +50,9 @@ static void usage(void) {
 }
 
 int main(int argc, char **argv) {
+  int start = jam_mpi_start(&argc, &argv);
+  if (start)
+    return start;
   if (argc < 2) {
     jam_cli_error(NULL, "no command given (try 'jamlab --help')");
     return JAM_EXIT_USAGE;
