@@ -18,9 +18,15 @@ AM_SILENT_RULES([yes])
 dnl The kernels only vectorize at -O3 with gcc 12 (see DESIGN.md); keep the
 dnl user's CFLAGS when given, otherwise default to -O3 instead of -O2.
 : ${CFLAGS="-g -O3"}
+dnl --with-mpi (default: without) builds the MPI engine: the MPI C compiler
+dnl wrapper becomes CC before AC_PROG_CC looks at it (m4/jam_mpi.m4).
+JAM_MPI_CC
 AC_PROG_CC
 AS_IF([test "x$ac_cv_prog_cc_c11" = xno],
       [AC_MSG_ERROR([a C11 compiler is required])])
+dnl ... and with it, mpi.h and MPI_Init_thread must work: HAVE_MPI, JAM_MPI
+dnl (yes/no, for the tests) and MPIEXEC (this MPI's launcher).
+JAM_MPI_CHECK
 AM_PROG_AR
 dnl libtool builds libjamlab shared and static (lib/local.mk).
 LT_PREREQ([2.4])
