@@ -540,4 +540,4 @@ done:
 }
 
 const struct jam_cmd jam_cmd_bench = {
-    "bench", "car-updates per second of the kernels, and the cost of detection", exec_bench};
+    "bench", "car-updates per second of the kernels, and the cost of detection", exec_bench, NULL};

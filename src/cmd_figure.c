@@ -262,4 +262,4 @@ static int exec_figure(int argc, char **argv) {
 
 const struct jam_cmd jam_cmd_figure = {
     "figure", "a figure's .dat files and a standalone gnuplot script (every figure)",
-    exec_figure};
+    exec_figure, NULL};

@@ -611,4 +611,4 @@ out:
 }
 
 const struct jam_cmd jam_cmd_fit = {"fit", "power-law fits: least squares on columns, or --mle",
-                                    exec_fit};
+                                    exec_fit, NULL};

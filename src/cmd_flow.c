@@ -122,10 +122,12 @@ static void noisy_rows(jam_dat *d, const struct jam_gridcli_opts *o,
   }
 }
 
-static int exec_flow(int argc, char **argv) {
+static int merge_flow(int argc, char **argv, const struct jam_merge *m) {
   return jam_gridcli_exec(CMD, argc, argv, "1000", "0.02:0.98:0.02", 20, usage, 0, rows,
-                          noisy_rows);
+                          noisy_rows, m);
 }
 
+static int exec_flow(int argc, char **argv) { return merge_flow(argc, argv, NULL); }
+
 const struct jam_cmd jam_cmd_flow = {
-    "flow", "steady-state throughput against density (the throughput diagram)", exec_flow};
+    "flow", "steady-state throughput against density (the throughput diagram)", exec_flow, merge_flow};

@@ -398,4 +398,4 @@ static int exec_jams(int argc, char **argv) {
 
 const struct jam_cmd jam_cmd_jams = {
     "jams", "lifetimes of jams in the critical outflow of a jam, and the random-walk check",
-    exec_jams};
+    exec_jams, NULL};

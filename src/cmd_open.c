@@ -492,4 +492,4 @@ static int exec_open(int argc, char **argv) {
 }
 
 const struct jam_cmd jam_cmd_open = {
-    "open", "open roads: jam outflow, injection, forced acceleration (Figs 7, 8, 9)", exec_open};
+    "open", "open roads: jam outflow, injection, forced acceleration (Figs 7, 8, 9)", exec_open, NULL};

@@ -717,4 +717,4 @@ static int exec_platoon(int argc, char **argv) {
 
 const struct jam_cmd jam_cmd_platoon = {
     "platoon", "continuous model: platoon behind a slow leader, braking intervals (Figs 10-12)",
-    exec_platoon};
+    exec_platoon, NULL};

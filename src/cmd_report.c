@@ -105,4 +105,4 @@ static int exec_report(int argc, char **argv) {
 
 const struct jam_cmd jam_cmd_report = {
     "report", "the reproduction report (Markdown) from the tables of `jamlab figure all`",
-    exec_report};
+    exec_report, NULL};

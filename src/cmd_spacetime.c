@@ -533,4 +533,4 @@ static int exec_spacetime(int argc, char **argv) {
 
 const struct jam_cmd jam_cmd_spacetime = {
     "spacetime", "space-time diagram of the integer model on a ring (Figs 1, 2, 5)",
-    exec_spacetime};
+    exec_spacetime, NULL};

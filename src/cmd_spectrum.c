@@ -547,4 +547,4 @@ out:
 }
 
 const struct jam_cmd jam_cmd_spectrum = {
-    "spectrum", "power spectrum of a time series (Welch, FFTW) and its slope", exec_spectrum};
+    "spectrum", "power spectrum of a time series (Welch, FFTW) and its slope", exec_spectrum, NULL};

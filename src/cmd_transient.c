@@ -99,11 +99,13 @@ static void rows(jam_dat *d, const struct jam_gridcli_opts *o, const jam_measure
   }
 }
 
-static int exec_transient(int argc, char **argv) {
+static int merge_transient(int argc, char **argv, const struct jam_merge *m) {
   return jam_gridcli_exec(CMD, argc, argv, "100,200,400", "0.05:0.95:0.05", 100, usage, 1, rows,
-                          NULL);
+                          NULL, m);
 }
+
+static int exec_transient(int argc, char **argv) { return merge_transient(argc, argv, NULL); }
 
 const struct jam_cmd jam_cmd_transient = {
     "transient", "transient and damage times over sizes and densities (Figs 3, 4, 6)",
-    exec_transient};
+    exec_transient, merge_transient};

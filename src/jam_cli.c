@@ -349,6 +349,13 @@ int jam_cli_stopped(const char *cmd) {
   return 128 + sig;
 }
 
+int jam_cli_stopped_keeping(const char *cmd, const char *part) {
+  int sig = stop_signal ? (int)stop_signal : SIGINT;
+  jam_cli_error(cmd, "stopped by %s; the finished records are in '%s' (--resume continues it)",
+                sig == SIGTERM ? "SIGTERM" : "SIGINT", part);
+  return 128 + sig;
+}
+
 void jam_cli_version(void) {
   /* the GNU standards' form: the name and version first, then the
      copyright, the licence and the warranty lines */

@@ -108,6 +108,11 @@ const volatile sig_atomic_t *jam_cli_catch_stop(void);
    (130 for SIGINT, 143 for SIGTERM). */
 int jam_cli_stopped(const char *cmd);
 
+/* jam_cli_stopped_keeping: the same for a shard whose finished records
+   stay in the part file `part`: "stopped by SIG...; the finished records
+   are in PART (--resume continues it)". */
+int jam_cli_stopped_keeping(const char *cmd, const char *part);
+
 /* jam_cli_version: print "jamlab <version>" and the copyright line. */
 void jam_cli_version(void);
 

@@ -6,10 +6,15 @@
 /* One subcommand: `jamlab <name> [options]`. exec gets argv with argv[0]
    the command name and returns the process exit status (0 success, 1
    run-time failure, 2 bad usage). */
+struct jam_merge;
 struct jam_cmd {
   const char *name;
   const char *summary; /* one line for `jamlab --help` */
   int (*exec)(int argc, char **argv);
+  /* an ensemble command (--shard, --part): the same run as exec with the
+     tasks' results taken from m (`jamlab merge`) instead of computed, the
+     table going to m->output; NULL for the other commands */
+  int (*merge)(int argc, char **argv, const struct jam_merge *m);
 };
 
 extern const struct jam_cmd jam_cmd_spacetime;
@@ -21,6 +26,7 @@ extern const struct jam_cmd jam_cmd_bench;
 extern const struct jam_cmd jam_cmd_jams;
 extern const struct jam_cmd jam_cmd_fit;
 extern const struct jam_cmd jam_cmd_spectrum;
+extern const struct jam_cmd jam_cmd_merge;
 extern const struct jam_cmd jam_cmd_figure;
 extern const struct jam_cmd jam_cmd_report;
 

@@ -62,41 +62,44 @@ void jam_gridcli_noise_usage(void) {
          "                         finite --vmax)\n");
 }
 
+/* The options of every grid command (jam_gridcli_parse). */
+typedef struct jam_gridcli_opts G;
+_Static_assert(sizeof(enum jam_ring_vinit) == sizeof(int), "--init-speed is an int choice");
+static const struct jam_opt options[] = {
+    JAM_OPT_UPDATE(G, base.rule),
+    JAM_OPT_VMAX_INT(G, base.vmax),
+    {.name = "length", .short_name = 'L', .type = JAM_OPT_STRING, .field = offsetof(G, arg_lengths)},
+    {.name = "density", .short_name = 'r', .type = JAM_OPT_STRING,
+     .field = offsetof(G, arg_densities)},
+    {.name = "cars", .short_name = 'N', .type = JAM_OPT_STRING, .field = offsetof(G, arg_cars)},
+    {.name = "samples", .short_name = 'n', .type = JAM_OPT_INT, .field = offsetof(G, samples),
+     .lo = 1, .hi = 100000000},
+    JAM_OPT_SEED(G, base.seed),
+    {.name = "max-steps", .type = JAM_OPT_INT, .field = offsetof(G, base.max_steps), .lo = 1,
+     .hi = (double)(INT64_C(1) << 40), .seen = JAM_OPT_SEEN(G, have_max_steps)},
+    JAM_OPT_INIT_SPEED(G, base.vinit),
+    {.name = "skip-empty", .type = JAM_OPT_FLAG, .field = offsetof(G, skip_empty)},
+    {.name = "damage-dv", .type = JAM_OPT_INT, .field = offsetof(G, damage_dv), .lo = 1,
+     .hi = 1000000000, .seen = JAM_OPT_SEEN(G, have_damage_opt)},
+    {.name = "damage-when", .type = JAM_OPT_CHOICE, .field = offsetof(G, damage_when),
+     .choices = damage_when_names, .seen = JAM_OPT_SEEN(G, have_damage_opt)},
+    {.name = "damage-stats", .type = JAM_OPT_FLAG, .field = offsetof(G, damage_stats),
+     .seen = JAM_OPT_SEEN(G, have_damage_opt)},
+    JAM_OPT_NOISE(G, noise),
+    {.name = "start", .type = JAM_OPT_CHOICE, .field = offsetof(G, start),
+     .choices = start_names, .seen = JAM_OPT_SEEN(G, have_stationary_opt)},
+    {.name = "warmup", .type = JAM_OPT_INT, .field = offsetof(G, warmup), .lo = 0,
+     .hi = (double)(INT64_C(1) << 40), .seen = JAM_OPT_SEEN(G, have_stationary_opt)},
+    {.name = "steps", .type = JAM_OPT_INT, .field = offsetof(G, steps), .lo = JAM_STATIONARY_BATCHES,
+     .hi = 100000000, .seen = JAM_OPT_SEEN(G, have_stationary_opt)},
+    JAM_OPT_THREADS_OPT(G, threads),
+    JAM_OPT_OUTPUT(G, output),
+    JAM_OPT_SHARD(G, shard),
+    JAM_OPT_END};
+
 int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli_opts *o,
                       const char *default_lengths, const char *default_densities,
                       int64_t default_samples, void (*cmd_usage)(void)) {
-  typedef struct jam_gridcli_opts G;
-  _Static_assert(sizeof(enum jam_ring_vinit) == sizeof(int), "--init-speed is an int choice");
-  static const struct jam_opt options[] = {
-      JAM_OPT_UPDATE(G, base.rule),
-      JAM_OPT_VMAX_INT(G, base.vmax),
-      {.name = "length", .short_name = 'L', .type = JAM_OPT_STRING, .field = offsetof(G, arg_lengths)},
-      {.name = "density", .short_name = 'r', .type = JAM_OPT_STRING,
-       .field = offsetof(G, arg_densities)},
-      {.name = "cars", .short_name = 'N', .type = JAM_OPT_STRING, .field = offsetof(G, arg_cars)},
-      {.name = "samples", .short_name = 'n', .type = JAM_OPT_INT, .field = offsetof(G, samples),
-       .lo = 1, .hi = 100000000},
-      JAM_OPT_SEED(G, base.seed),
-      {.name = "max-steps", .type = JAM_OPT_INT, .field = offsetof(G, base.max_steps), .lo = 1,
-       .hi = (double)(INT64_C(1) << 40), .seen = JAM_OPT_SEEN(G, have_max_steps)},
-      JAM_OPT_INIT_SPEED(G, base.vinit),
-      {.name = "skip-empty", .type = JAM_OPT_FLAG, .field = offsetof(G, skip_empty)},
-      {.name = "damage-dv", .type = JAM_OPT_INT, .field = offsetof(G, damage_dv), .lo = 1,
-       .hi = 1000000000, .seen = JAM_OPT_SEEN(G, have_damage_opt)},
-      {.name = "damage-when", .type = JAM_OPT_CHOICE, .field = offsetof(G, damage_when),
-       .choices = damage_when_names, .seen = JAM_OPT_SEEN(G, have_damage_opt)},
-      {.name = "damage-stats", .type = JAM_OPT_FLAG, .field = offsetof(G, damage_stats),
-       .seen = JAM_OPT_SEEN(G, have_damage_opt)},
-      JAM_OPT_NOISE(G, noise),
-      {.name = "start", .type = JAM_OPT_CHOICE, .field = offsetof(G, start),
-       .choices = start_names, .seen = JAM_OPT_SEEN(G, have_stationary_opt)},
-      {.name = "warmup", .type = JAM_OPT_INT, .field = offsetof(G, warmup), .lo = 0,
-       .hi = (double)(INT64_C(1) << 40), .seen = JAM_OPT_SEEN(G, have_stationary_opt)},
-      {.name = "steps", .type = JAM_OPT_INT, .field = offsetof(G, steps), .lo = JAM_STATIONARY_BATCHES,
-       .hi = 100000000, .seen = JAM_OPT_SEEN(G, have_stationary_opt)},
-      JAM_OPT_THREADS_OPT(G, threads),
-      JAM_OPT_OUTPUT(G, output),
-      JAM_OPT_END};
   _Static_assert(sizeof(enum jam_stationary_start) == sizeof(int), "--start is an int choice");
   *o = (struct jam_gridcli_opts){.samples = default_samples, .noise = {0, -1, 0}, .warmup = -1,
                                  .steps = 10000};
@@ -106,6 +109,7 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
   if (code == JAM_OPT_HELP) {
     cmd_usage();
     jam_gridcli_usage((int)default_samples, default_lengths, default_densities);
+    jam_shard_usage();
     jam_opt_help_footer();
     return jam_cli_close_stdout(cmd) ? JAM_EXIT_FAILURE : JAM_EXIT_OK;
   }
@@ -159,6 +163,8 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
   }
   if (jam_cli_noise_check(cmd, &o->noise, o->base.vmax) < 0)
     return JAM_EXIT_USAGE;
+  if (jam_shard_check(cmd, &o->shard, o->output) < 0)
+    return JAM_EXIT_USAGE;
   if (jam_noise_is_zero(&o->noise) && o->have_stationary_opt) {
     jam_cli_error(cmd, "--start, --warmup and --steps are options of a noisy run (--p or --p0 "
                        "above 0); without noise the run goes to its steady state");
@@ -209,13 +215,15 @@ static int grid_task(void *ctx, int64_t k, void *result) {
 }
 
 /* Every grid point's samples on all threads (progress on a terminal),
-   reduced in sample order into a malloc'ed *out of *n summaries. Returns an
-   exit status, having printed any error. */
+   through jam_shard_run (o->env), reduced in sample order into a
+   malloc'ed *out of *n summaries. Returns -1 with the summaries, or the
+   exit status to return (0 after a part file was written), having printed
+   any error. */
 static int grid_run(const char *cmd, const struct jam_gridcli_opts *o,
                     const struct grid_kind *kind, const void *arg, void **out, int *n) {
   int np = o->nlengths * (o->cars ? o->ncars : o->ndensities) - o->nskipped;
   char *specs = malloc((size_t)np * kind->spec_size);
-  char *res = malloc((size_t)np * (size_t)o->samples * kind->result_size);
+  char *res = calloc((size_t)np * (size_t)o->samples, kind->result_size);
   char *sum = malloc((size_t)np * kind->summary_size);
   if (!specs || !res || !sum) {
     free(specs);
@@ -224,39 +232,38 @@ static int grid_run(const char *cmd, const struct jam_gridcli_opts *o,
     jam_cli_error(cmd, "out of memory for %d x %lld samples", np, (long long)o->samples);
     return JAM_EXIT_FAILURE;
   }
-  const volatile sig_atomic_t *stop = jam_cli_catch_stop();
   int k = 0;
   for (int a = 0; a < o->nlengths; a++)
     for (int b = 0; b < (o->cars ? o->ncars : o->ndensities); b++) {
       int32_t N = (int32_t)(o->cars ? o->cars[b] : llround(o->densities[b] * o->lengths[a]));
       if (N < 1)
         continue; /* --skip-empty */
-      kind->fill(o, arg, (int32_t)o->lengths[a], N, stop, specs + (size_t)k++ * kind->spec_size);
+      kind->fill(o, arg, (int32_t)o->lengths[a], N, o->env->stop,
+                 specs + (size_t)k++ * kind->spec_size);
     }
   struct grid_ctx ctx = {kind, specs, o->samples};
-  jam_progress prog;
-  jam_ensemble_progress show = jam_progress_start(&prog, cmd, "samples", 0);
-  int status = jam_ensemble_run_stoppable((int64_t)np * o->samples, o->threads, grid_task, &ctx,
-                                          res, kind->result_size, show, &prog, stop);
-  jam_progress_finish(&prog);
-  for (k = 0; status == JAM_OK && k < np; k++)
+  jam_shard_job job = {.ntasks = (int64_t)np * o->samples, .result_size = kind->result_size,
+                       .fn = grid_task, .ctx = &ctx, .results = res, .threads = o->threads,
+                       .unit = "samples"};
+  int code = jam_shard_run(o->env, &job);
+  int status = JAM_OK;
+  for (k = 0; code == JAM_SHARD_ALL && status == JAM_OK && k < np; k++)
     status = kind->summarize(specs + (size_t)k * kind->spec_size,
                              res + (size_t)k * (size_t)o->samples * kind->result_size,
                              o->samples, sum + (size_t)k * kind->summary_size);
   free(specs);
   free(res);
-  if (status == JAM_ECANCELED) {
-    free(sum);
-    return jam_cli_stopped(cmd);
-  }
-  if (status != JAM_OK) {
-    free(sum);
+  if (code == JAM_SHARD_ALL && status != JAM_OK) {
     jam_cli_error(cmd, "%s", jam_status_string(status));
-    return JAM_EXIT_FAILURE;
+    code = JAM_EXIT_FAILURE;
+  }
+  if (code != JAM_SHARD_ALL) {
+    free(sum);
+    return code;
   }
   *out = sum;
   *n = np;
-  return JAM_EXIT_OK;
+  return -1;
 }
 
 /* The deterministic runs: jam_measure_sample; arg points at `damage`. */
@@ -279,8 +286,8 @@ static const struct grid_kind measure_kind = {
     sizeof(jam_measure_spec), sizeof(jam_measure_result), sizeof(jam_measure_summary),
     measure_fill, measure_sample, measure_summarize};
 
-int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damage,
-                    jam_measure_summary **out, int *n) {
+static int run_measure(const char *cmd, const struct jam_gridcli_opts *o, int damage,
+                       jam_measure_summary **out, int *n) {
   void *sum = NULL;
   int code = grid_run(cmd, o, &measure_kind, &damage, &sum, n);
   *out = sum;
@@ -357,10 +364,14 @@ static void write_header(const struct jam_gridcli_opts *o, const char *cmdline, 
 int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default_lengths,
                      const char *default_densities, int64_t default_samples,
                      void (*cmd_usage)(void), int damage, jam_gridcli_rows rows,
-                     jam_gridcli_noisy_rows noisy_rows) {
+                     jam_gridcli_noisy_rows noisy_rows, const struct jam_merge *merge) {
   struct jam_gridcli_opts o;
   int code = jam_gridcli_parse(cmd, argc, argv, &o, default_lengths, default_densities,
                                default_samples, cmd_usage);
+  if (code < 0 && merge && (o.output || o.shard.part)) {
+    jam_cli_error(cmd, "the run of the parts names an output or a part: not a shard's command");
+    code = JAM_EXIT_USAGE;
+  }
   if (code >= 0) {
     jam_gridcli_free(&o);
     return code;
@@ -395,13 +406,22 @@ int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default
   jam_stationary_summary *nsum = NULL;
   int n = 0;
   jam_dat *d = NULL;
-  /* the output is opened before the work, committed after it */
+  jam_shard_env env;
+  if (jam_shard_env_init(&env, cmd, argc, argv, options, &o.shard, merge) != 0) {
+    free(cmdline);
+    jam_gridcli_free(&o);
+    return JAM_EXIT_FAILURE;
+  }
+  o.env = &env;
+  /* the output is opened before the work, committed after it (a shard's
+     part file instead: jam_shard_run) */
   jam_out *out = cmdline ? jam_out_new(cmd) : NULL;
-  code = out ? jam_out_open(out, o.output, &d) : JAM_EXIT_FAILURE;
+  code = !out                           ? JAM_EXIT_FAILURE
+         : jam_shard_active(&o.shard) ? -1
+                                        : jam_out_open(out, merge ? merge->output : o.output, &d);
   if (code < 0)
-    code = noisy ? run_noisy(cmd, &o, &nr.rule, &nsum, &n)
-                 : jam_gridcli_run(cmd, &o, damage, &sum, &n);
-  if (code == JAM_EXIT_OK) {
+    code = noisy ? run_noisy(cmd, &o, &nr.rule, &nsum, &n) : run_measure(cmd, &o, damage, &sum, &n);
+  if (code < 0) {
     write_header(&o, cmdline, &d);
     if (noisy)
       noisy_rows(d, &o, nsum, n);
@@ -411,6 +431,7 @@ int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default
     out = NULL;
   }
   jam_out_abort(out);
+  jam_shard_env_free(&env);
   free(sum);
   free(nsum);
   free(cmdline);

@@ -8,6 +8,7 @@
 #include "jam_dat.h"
 #include "jam_measure.h"
 #include "jam_noise.h"
+#include "jam_shard.h"
 #include "jam_stationary.h"
 
 /* Options of a grid command. */
@@ -35,6 +36,9 @@ struct jam_gridcli_opts {
   int64_t steps;  /* --steps measured */
   int have_stationary_opt; /* --start, --warmup or --steps was given */
   int have_max_steps;      /* --max-steps was given */
+  struct jam_shard_opts shard; /* --shard, --part, --resume */
+  const struct jam_merge *merge; /* `jamlab merge`: the tasks' results; NULL: run them */
+  const jam_shard_env *env;      /* where the tasks run (jam_gridcli_exec) */
 };
 
 /* jam_gridcli_usage: print the option lines common to the grid commands,
@@ -53,13 +57,6 @@ int jam_gridcli_parse(const char *cmd, int argc, char **argv, struct jam_gridcli
 /* jam_gridcli_free: release the lists of o. */
 void jam_gridcli_free(struct jam_gridcli_opts *o);
 
-/* jam_gridcli_run: run every grid point's samples on all threads (with
-   progress on stderr when it is a terminal) and reduce them in sample
-   order; damage as jam_measure_spec. Stores a malloc'ed array of summaries
-   in *out and their number in *n. Returns an exit status, having printed
-   any error. */
-int jam_gridcli_run(const char *cmd, const struct jam_gridcli_opts *o, int damage,
-                    jam_measure_summary **out, int *n);
 
 /* What a grid command writes after the common header: its own comment
    lines, the columns line and one row per grid point. */
@@ -78,11 +75,14 @@ typedef void (*jam_gridcli_noisy_rows)(jam_dat *d, const struct jam_gridcli_opts
    stationary samples instead (jam_stationary_sample) and noisy_rows writes
    the rows; a command without noisy_rows (NULL: transient) refuses noise
    with exit 2 before any work. Without noise every byte and the code path
-   are those of the deterministic command. Returns the exit status. */
+   are those of the deterministic command. The samples run through
+   jam_shard_run: with --shard/--part they go to a part file and no table
+   is written; with merge (non-NULL: `jamlab merge`) they are read from the
+   parts and the table goes to merge->output. Returns the exit status. */
 int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default_lengths,
                      const char *default_densities, int64_t default_samples,
                      void (*cmd_usage)(void), int damage, jam_gridcli_rows rows,
-                     jam_gridcli_noisy_rows noisy_rows);
+                     jam_gridcli_noisy_rows noisy_rows, const struct jam_merge *merge);
 
 /* jam_gridcli_noise_usage: the help lines of the noise options. */
 void jam_gridcli_noise_usage(void);

@@ -254,3 +254,88 @@ int jam_opt_parse(const char *cmd, int argc, char **argv, const struct jam_opt *
     return JAM_EXIT_USAGE;
   return -1;
 }
+
+/* 1 if name (its first len bytes) is in drop */
+static int dropped(const char *name, size_t len, const char *const *drop) {
+  for (int k = 0; drop[k]; k++)
+    if (strlen(drop[k]) == len && strncmp(drop[k], name, len) == 0)
+      return 1;
+  return 0;
+}
+
+/* The table entry of long option word (after "--", up to '=' or len
+   bytes): exact, else the one it abbreviates; NULL (help, version or not
+   found: jam_opt_parse already accepted argv, so no value follows). */
+static const struct jam_opt *long_entry(const struct jam_opt *table, const char *name, size_t len) {
+  const struct jam_opt *hit = NULL;
+  for (const struct jam_opt *o = table; o->name; o++) {
+    if (strncmp(o->name, name, len) != 0)
+      continue;
+    if (strlen(o->name) == len)
+      return o;
+    hit = o;
+  }
+  return hit;
+}
+
+static const struct jam_opt *short_entry(const struct jam_opt *table, int c) {
+  for (const struct jam_opt *o = table; o->name; o++)
+    if (o->short_name == c)
+      return o;
+  return NULL;
+}
+
+char **jam_opt_strip(int argc, char **argv, const struct jam_opt *table, const char *const *drop,
+                     int *out_argc) {
+  char **out = malloc(((size_t)argc + 1) * sizeof *out);
+  if (!out)
+    return NULL;
+  int n = 0;
+  for (int i = 0; i < argc; i++) {
+    const char *w = argv[i];
+    if (i == 0 || w[0] != '-' || w[1] == '\0') { /* the command name, or an operand */
+      out[n++] = argv[i];
+      continue;
+    }
+    if (strcmp(w, "--") == 0) { /* the rest are operands */
+      while (i < argc)
+        out[n++] = argv[i++];
+      break;
+    }
+    if (w[1] == '-') {
+      size_t len = strcspn(w + 2, "=");
+      const struct jam_opt *o = long_entry(table, w + 2, len);
+      int takes = o && o->type != JAM_OPT_FLAG && w[2 + len] != '=';
+      if (o && dropped(o->name, strlen(o->name), drop)) {
+        i += takes; /* and its value */
+        continue;
+      }
+      out[n++] = argv[i];
+      if (takes && i + 1 < argc)
+        out[n++] = argv[++i];
+      continue;
+    }
+    /* a cluster of short options: a letter that takes a value ends it */
+    const struct jam_opt *o = NULL;
+    size_t at = 1;
+    for (; w[at]; at++) {
+      o = short_entry(table, (unsigned char)w[at]);
+      if (o && o->type != JAM_OPT_FLAG)
+        break;
+    }
+    int takes = o && w[at] && o->type != JAM_OPT_FLAG && w[at + 1] == '\0';
+    /* the common case: one option alone (-j2, -j 2); a dropped letter
+       inside a longer cluster stays (no command clusters them) */
+    int drop_it = at == 1 && o && w[at] && dropped(o->name, strlen(o->name), drop);
+    if (!drop_it)
+      out[n++] = argv[i];
+    if (takes && i + 1 < argc) {
+      i++;
+      if (!drop_it)
+        out[n++] = argv[i];
+    }
+  }
+  out[n] = NULL;
+  *out_argc = n;
+  return out;
+}

@@ -101,6 +101,19 @@ extern const char *const jam_opt_vinit_names[];
 int jam_opt_parse(const char *cmd, int argc, char **argv, const struct jam_opt *table,
                   void *opts, void (*usage)(void), int *first_operand);
 
+/* jam_opt_strip: argv (argc words, argv[0] the command name, as
+   jam_opt_parse accepted it with `table`) without the options named in
+   `drop` (long names, NULL-terminated; their short letters go too) and
+   their values, read as getopt_long reads them: --name=value, --name
+   value, an unambiguous abbreviation, -xVALUE, -x VALUE, a cluster of
+   short options, and nothing after "--". What remains is the same run
+   minus those options (a shard's command line without --shard, --part,
+   --threads). Returns a malloc'ed NULL-terminated array of pointers into
+   argv (free it alone) with its count in *out_argc, or NULL when out of
+   memory. */
+char **jam_opt_strip(int argc, char **argv, const struct jam_opt *table, const char *const *drop,
+                     int *out_argc);
+
 /* jam_opt_choice_error: the one message of a refused choice, "jamlab CMD:
    OPT: 'ARG' is not one of 'a', 'b', ...", for the NULL-terminated names
    (as JAM_OPT_CHOICE prints it; for a JAM_OPT_CUSTOM choice that a library

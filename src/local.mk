@@ -13,6 +13,7 @@ jamlab_SOURCES = \
 	src/cmd_open.c src/cmd_platoon.c src/cmd_fit.c src/cmd_bench.c src/cmd_figure.c \
 	src/cmd_report.c src/cmd_jams.c src/cmd_spectrum.c
 jamlab_SOURCES += src/jam_mpi.c src/jam_mpi.h
+jamlab_SOURCES += src/jam_shard.c src/jam_shard.h src/jam_part.c src/jam_part.h src/cmd_merge.c
 nodist_jamlab_SOURCES = src/plots_gp.h
 jamlab_LDADD = lib/libjamlab.la $(LIBS)
 # -static: the program carries the library's objects, so the test suite (and

@@ -1,0 +1,396 @@
+/* jam_part.c -- part files: the header of a shard's run and its exact, checksummed records. */
+/* SPDX-License-Identifier: MIT */
+#define _POSIX_C_SOURCE 200809L
+#include <config.h>
+
+#include <errno.h>
+#include <inttypes.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "jam_cli.h"
+#include "jam_part.h"
+#include "jam_shard.h"
+
+const char *jam_part_abi(void) {
+#if defined(__x86_64__)
+#define JAM_ARCH "x86_64"
+#elif defined(__aarch64__)
+#define JAM_ARCH "aarch64"
+#else
+#define JAM_ARCH "other"
+#endif
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+#define JAM_ENDIAN "big-endian"
+#else
+#define JAM_ENDIAN "little-endian"
+#endif
+  return sizeof(void *) == 8 ? JAM_ARCH " " JAM_ENDIAN " 64-bit" : JAM_ARCH " " JAM_ENDIAN " 32-bit";
+}
+
+static const char hexdig[] = "0123456789abcdef";
+
+static int write_header(FILE *f, const struct jam_part_header *h) {
+  fprintf(f, "%s\n# version: %s\n# abi: %s\n# command: %s\n# argv:", JAM_SHARD_FORMAT,
+          PACKAGE_STRING, jam_part_abi(), h->cmdline);
+  for (int i = 0; i < h->argc; i++) {
+    fputs(" =", f);
+    for (const unsigned char *c = (const unsigned char *)h->argv[i]; *c; c++) {
+      putc(hexdig[*c >> 4], f);
+      putc(hexdig[*c & 15], f);
+    }
+  }
+  fprintf(f, "\n# shard: %" PRId64 "/%" PRId64 "\n# tasks: %" PRId64 "\n# record_bytes: %zu\n",
+          h->shard_index, h->shard_count, h->ntasks, h->record_bytes);
+  return fflush(f) == 0 && !ferror(f) ? 0 : -1;
+}
+
+int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t n) {
+  char stackbuf[1024], *line = stackbuf;
+  size_t need = 2 * n + 64;
+  if (need > sizeof stackbuf && !(line = malloc(need)))
+    return -1;
+  int at = sprintf(line, "r %" PRId64 " ", k);
+  for (size_t i = 0; i < n; i++) {
+    line[at++] = hexdig[bytes[i] >> 4];
+    line[at++] = hexdig[bytes[i] & 15];
+  }
+  at += sprintf(line + at, " %016" PRIx64 "\n", jam_shard_checksum(k, bytes, n));
+  int ok = fwrite(line, 1, (size_t)at, f) == (size_t)at && fflush(f) == 0;
+  if (line != stackbuf)
+    free(line);
+  return ok ? 0 : -1;
+}
+
+int jam_part_close(struct jam_part_file *pf) {
+  if (!pf->f)
+    return 0;
+  int ok = fflush(pf->f) == 0 && fsync(fileno(pf->f)) == 0;
+  int e = errno;
+  ok = fclose(pf->f) == 0 && ok;
+  pf->f = NULL;
+  if (!ok)
+    errno = e ? e : EIO;
+  return ok ? 0 : -1;
+}
+
+static int hexval(int c) {
+  return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+}
+
+/* n = len/2 bytes of hex text into out; -1 if not hex */
+static int unhex(const char *s, size_t len, unsigned char *out) {
+  if (len % 2)
+    return -1;
+  for (size_t i = 0; i < len; i += 2) {
+    int a = hexval((unsigned char)s[i]), b = hexval((unsigned char)s[i + 1]);
+    if (a < 0 || b < 0)
+      return -1;
+    out[i / 2] = (unsigned char)(a << 4 | b);
+  }
+  return 0;
+}
+
+void jam_part_free(jam_part *p) {
+  free((char *)p->h.version);
+  free((char *)p->h.abi);
+  free((char *)p->h.cmdline);
+  for (int i = 0; i < p->h.argc; i++)
+    free(p->h.argv[i]);
+  free(p->h.argv);
+  free(p->task);
+  free(p->len);
+  if (p->rec) { /* rec[-1] is the block the records point into */
+    free(p->rec[-1]);
+    free(p->rec - 1);
+  }
+  memset(p, 0, sizeof *p);
+}
+
+/* "# key: value" of a header line into a malloc'ed value; NULL if not it */
+static char *field(const char *line, const char *key) {
+  size_t k = strlen(key);
+  if (strncmp(line, "# ", 2) != 0 || strncmp(line + 2, key, k) != 0 || strncmp(line + 2 + k, ": ", 2))
+    return NULL;
+  const char *v = line + 4 + k;
+  size_t n = strcspn(v, "\n");
+  char *out = malloc(n + 1);
+  if (out) {
+    memcpy(out, v, n);
+    out[n] = '\0';
+  }
+  return out;
+}
+
+/* the argv words of an "=hex =hex ..." value */
+static int parse_argv(const char *v, struct jam_part_header *h) {
+  int n = 0;
+  for (const char *c = v; *c; c++)
+    n += *c == '=';
+  h->argv = calloc((size_t)n + 1, sizeof *h->argv);
+  if (!h->argv)
+    return -1;
+  const char *c = v;
+  while (*c) {
+    while (*c == ' ')
+      c++;
+    if (!*c)
+      break;
+    if (*c != '=')
+      return -1;
+    c++;
+    size_t len = strcspn(c, " ");
+    char *w = malloc(len / 2 + 1);
+    if (!w || unhex(c, len, (unsigned char *)w)) {
+      free(w);
+      return -1;
+    }
+    w[len / 2] = '\0';
+    if (strlen(w) != len / 2) { /* a NUL inside a word */
+      free(w);
+      return -1;
+    }
+    h->argv[h->argc++] = w;
+    c += len;
+  }
+  return h->argc >= 1 ? 0 : -1;
+}
+
+/* One record line "r K HEX CHECK\n" (len bytes, the newline included) into
+   task/bytes (bytes has room for the hex's half); 0, or -1 if it is not a
+   whole, good record. */
+static int parse_record(const char *line, size_t len, int64_t ntasks, int64_t *task,
+                        unsigned char *bytes, size_t *n) {
+  if (len < 2 || line[len - 1] != '\n' || strncmp(line, "r ", 2) != 0)
+    return -1;
+  char *end;
+  errno = 0;
+  long long k = strtoll(line + 2, &end, 10);
+  if (end == line + 2 || *end != ' ' || errno || k < 0 || k >= ntasks)
+    return -1;
+  const char *hex = end + 1;
+  const char *sp = memchr(hex, ' ', len - (size_t)(hex - line));
+  if (!sp)
+    return -1;
+  size_t hl = (size_t)(sp - hex);
+  if (unhex(hex, hl, bytes))
+    return -1;
+  const char *ck = sp + 1;
+  if ((size_t)(line + len - 1 - ck) != 16)
+    return -1;
+  uint64_t want = 0;
+  for (int i = 0; i < 16; i++) {
+    int d = hexval((unsigned char)ck[i]);
+    if (d < 0)
+      return -1;
+    want = want << 4 | (uint64_t)d;
+  }
+  if (want != jam_shard_checksum(k, bytes, hl / 2))
+    return -1;
+  *task = k;
+  *n = hl / 2;
+  return 0;
+}
+
+int jam_part_read(const char *cmd, const char *path, jam_part *p) {
+  memset(p, 0, sizeof *p);
+  FILE *f = jam_cli_open_input(cmd, path, path);
+  if (!f)
+    return JAM_EXIT_FAILURE;
+  char *line = NULL;
+  size_t cap = 0;
+  ssize_t got;
+  int code = JAM_EXIT_USAGE, lineno = 0;
+  const char *why = "not a jamlab part file";
+  struct jam_part_header *h = &p->h;
+  char *shard = NULL, *tasks = NULL, *rb = NULL, *argvs = NULL;
+  /* the header: eight lines in their order */
+  const char *keys[] = {"version", "abi", "command", "argv", "shard", "tasks", "record_bytes"};
+  char **vals[] = {(char **)&h->version, (char **)&h->abi, (char **)&h->cmdline, &argvs,
+                   &shard, &tasks, &rb};
+  got = getline(&line, &cap, f);
+  lineno = 1;
+  int ok = got > 0 && strcmp(line, JAM_SHARD_FORMAT "\n") == 0;
+  for (int i = 0; ok && i < 7; i++) {
+    got = getline(&line, &cap, f);
+    lineno++;
+    ok = got > 0 && line[got - 1] == '\n' && (*vals[i] = field(line, keys[i])) != NULL;
+  }
+  long long si = -1, sn = 0, nt = -1, nb = -1;
+  char c1, c2, c3;
+  ok = ok && sscanf(shard, "%lld/%lld%c", &si, &sn, &c1) == 2 && sn >= 1 && si >= 0 && si < sn &&
+       sscanf(tasks, "%lld%c", &nt, &c2) == 1 && nt >= 0 &&
+       sscanf(rb, "%lld%c", &nb, &c3) == 1 && nb >= 0 && nb < (1 << 30) &&
+       parse_argv(argvs, h) == 0;
+  if (ok) {
+    h->shard_index = si;
+    h->shard_count = sn;
+    h->ntasks = nt;
+    h->record_bytes = (size_t)nb;
+    p->good_end = ftell(f);
+    why = NULL;
+  }
+  /* the records */
+  int64_t cap_rec = 0;
+  size_t blob_cap = 0, blob_used = 0;
+  unsigned char *blob = NULL;
+  size_t *off = NULL;
+  char *seen = why ? NULL : calloc((size_t)nt + 1, 1);
+  if (!why && !seen)
+    why = "out of memory";
+  while (!why && (got = getline(&line, &cap, f)) > 0) {
+    lineno++;
+    size_t need = (size_t)got / 2 + 1;
+    if (blob_used + need > blob_cap) {
+      size_t c = 2 * blob_cap + need + 4096;
+      unsigned char *b = realloc(blob, c);
+      if (!b) {
+        why = "out of memory";
+        break;
+      }
+      blob = b;
+      blob_cap = c;
+    }
+    if (p->nrec == cap_rec) {
+      int64_t c = 2 * cap_rec + 64;
+      int64_t *t = realloc(p->task, (size_t)c * sizeof *t);
+      if (t)
+        p->task = t;
+      size_t *l = t ? realloc(p->len, (size_t)c * sizeof *l) : NULL;
+      if (l)
+        p->len = l;
+      size_t *o = l ? realloc(off, (size_t)c * sizeof *o) : NULL;
+      if (!o) {
+        why = "out of memory";
+        break;
+      }
+      off = o;
+      cap_rec = c;
+    }
+    int64_t k;
+    size_t n;
+    if (parse_record(line, (size_t)got, nt, &k, blob + blob_used, &n) != 0 ||
+        (h->record_bytes && n != h->record_bytes)) {
+      int c = getc(f);
+      if (c == EOF) { /* the last line: torn by a kill */
+        p->torn = 1;
+        break;
+      }
+      why = "a corrupt record that is not the last line";
+      break;
+    }
+    if (seen[k]) {
+      why = "a task recorded twice";
+      break;
+    }
+    seen[k] = 1;
+    p->task[p->nrec] = k;
+    p->len[p->nrec] = n;
+    off[p->nrec] = blob_used;
+    blob_used += n;
+    p->nrec++;
+    p->good_end = ftell(f);
+  }
+  if (!why && ferror(f)) {
+    why = strerror(errno);
+    code = JAM_EXIT_FAILURE;
+  }
+  if (!why) { /* the record pointers, into the blob (rec[-1] holds it) */
+    unsigned char **rec = malloc(((size_t)p->nrec + 1) * sizeof *rec);
+    if (!rec) {
+      why = "out of memory";
+    } else {
+      rec[0] = blob;
+      p->rec = rec + 1;
+      for (int64_t j = 0; j < p->nrec; j++)
+        p->rec[j] = blob + off[j];
+      blob = NULL;
+    }
+  }
+  if (why) {
+    if (strcmp(why, "not a jamlab part file") == 0)
+      jam_cli_error(cmd, "'%s': not a jamlab part file (line %d of its header)", path, lineno);
+    else
+      jam_cli_error(cmd, "'%s': line %d: %s", path, lineno, why);
+  } else {
+    code = 0;
+  }
+  free(blob);
+  free(off);
+  free(seen);
+  free(shard);
+  free(tasks);
+  free(rb);
+  free(argvs);
+  free(line);
+  fclose(f);
+  return code;
+}
+
+int jam_part_same_run(const struct jam_part_header *a, const struct jam_part_header *b,
+                      const char **what) {
+  const char *v1 = a->version ? a->version : PACKAGE_STRING;
+  const char *v2 = b->version ? b->version : PACKAGE_STRING;
+  const char *a1 = a->abi ? a->abi : jam_part_abi(), *a2 = b->abi ? b->abi : jam_part_abi();
+  *what = strcmp(v1, v2)                        ? "version"
+          : strcmp(a1, a2)                      ? "abi"
+          : strcmp(a->cmdline, b->cmdline)      ? "command"
+          : a->ntasks != b->ntasks              ? "tasks"
+          : a->record_bytes != b->record_bytes  ? "record size"
+                                                : NULL;
+  return *what == NULL;
+}
+
+int jam_part_open(const char *cmd, const char *path, const struct jam_part_header *h, int resume,
+                  char *done, struct jam_part_file *pf) {
+  pf->f = NULL;
+  struct stat st;
+  int exists = stat(path, &st) == 0;
+  if (exists && !resume) {
+    jam_cli_error(cmd, "'%s' exists: --resume continues it (or remove it)", path);
+    return JAM_EXIT_USAGE;
+  }
+  if (exists) {
+    jam_part old;
+    int code = jam_part_read(cmd, path, &old);
+    if (code) {
+      jam_part_free(&old);
+      return code;
+    }
+    const char *what;
+    if (!jam_part_same_run(&old.h, h, &what) || old.h.shard_index != h->shard_index ||
+        old.h.shard_count != h->shard_count) {
+      jam_cli_error(cmd, "'%s' is a part of another run (its %s differs): not resumed", path,
+                    what ? what : "shard");
+      jam_part_free(&old);
+      return JAM_EXIT_USAGE;
+    }
+    for (int64_t j = 0; j < old.nrec; j++)
+      done[old.task[j]] = 1;
+    long end = old.good_end;
+    int torn = old.torn;
+    jam_part_free(&old);
+    if (torn && truncate(path, end) != 0) {
+      jam_cli_error(cmd, "cannot cut the torn record off '%s': %s", path, strerror(errno));
+      return JAM_EXIT_FAILURE;
+    }
+    pf->f = fopen(path, "a");
+  } else {
+    pf->f = fopen(path, "wx");
+    if (pf->f && write_header(pf->f, h) != 0) {
+      int e = errno;
+      fclose(pf->f);
+      pf->f = NULL;
+      unlink(path);
+      errno = e;
+    }
+  }
+  if (!pf->f) {
+    jam_cli_error(cmd, "cannot write '%s': %s", path, strerror(errno));
+    return JAM_EXIT_FAILURE;
+  }
+  return -1;
+}

@@ -1,0 +1,87 @@
+/* jam_part.h -- the part file of a shard: its header and exact per-task records. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_PART_H
+#define JAM_PART_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+/* A part file is text. Its header:
+     # jamlab part file 1
+     # version: jamlab 0.1.0
+     # abi: x86_64 little-endian 64-bit
+     # command: jamlab transient -L 100 ...     (the run without --shard, --part,
+                                                 --resume and --threads)
+     # argv: =7472616e7369656e74 =2d4c ...      (the same words, each '=' and hex)
+     # shard: I/N
+     # tasks: T
+     # record_bytes: B                          (0: records of varying length)
+   then one line per finished task, in the order they finished:
+     r K HEX CHECK
+   K the task, HEX its result's bytes, CHECK jam_shard_checksum in hex. A
+   last line without its newline or its checksum is torn (the process was
+   killed while writing it) and is redone by --resume. */
+
+/* The header of a part. */
+struct jam_part_header {
+  const char *version, *abi; /* NULL when writing: this build's */
+  const char *cmdline;
+  int argc;
+  char **argv;
+  int64_t shard_index, shard_count, ntasks;
+  size_t record_bytes;
+};
+
+/* A part file open for appending records. */
+struct jam_part_file {
+  FILE *f;
+};
+
+/* jam_part_open: open path for a shard's records with header h: a new file
+   (refused, exit 2, when it exists and resume is 0), or with resume an
+   existing part of the same run (header equal but for nothing; else refused,
+   exit 2) whose records mark done[k] = 1 and whose torn last line is cut
+   off. Returns -1 with *pf open for jam_part_write_record, or an exit
+   status after the message. */
+int jam_part_open(const char *cmd, const char *path, const struct jam_part_header *h, int resume,
+                  char *done, struct jam_part_file *pf);
+
+/* jam_part_write_record: append task k's n bytes as one record and flush.
+   Returns 0, or -1 with errno set. */
+int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t n);
+
+/* jam_part_close: flush, sync to the disk and close. Returns 0 or -1 (errno). */
+int jam_part_close(struct jam_part_file *pf);
+
+/* A part file read back. */
+typedef struct jam_part {
+  struct jam_part_header h; /* its strings and argv owned */
+  int64_t nrec;             /* the whole records */
+  int64_t *task;            /* task[j] of record j */
+  size_t *len;              /* its bytes */
+  unsigned char **rec;      /* rec[j]: into one block */
+  long good_end;            /* the offset after the last whole record */
+  int torn;                 /* 1: a torn last line follows good_end */
+} jam_part;
+
+/* jam_part_read: read the part file at path into *p (release with
+   jam_part_free, also after a failure). A corrupt line that is not the last
+   one, a task recorded twice or a header that is not a part's is refused.
+   Returns 0, or an exit status after the message naming path (1: it cannot
+   be read, 2: it is not a good part). */
+int jam_part_read(const char *cmd, const char *path, jam_part *p);
+
+/* jam_part_free: release p's memory and zero it. */
+void jam_part_free(jam_part *p);
+
+/* jam_part_same_run: whether two headers describe the same run (version,
+   abi, command, tasks, record size; not the shard); if not, *what names
+   the first field that differs. */
+int jam_part_same_run(const struct jam_part_header *a, const struct jam_part_header *b,
+                      const char **what);
+
+/* jam_part_abi: this build's abi line. */
+const char *jam_part_abi(void);
+
+#endif

@@ -1,0 +1,126 @@
+/* jam_shard.h -- an ensemble split over shards, part files and MPI ranks, reduced in task order. */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_SHARD_H
+#define JAM_SHARD_H
+
+#include <signal.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "jam_ensemble.h"
+#include "jam_opt.h"
+
+/* Every ensemble command (transient, flow, open --variants, platoon) runs
+   its tasks through jam_shard_run. Without --shard/--part and on one
+   process it is jam_ensemble_run. With --shard I/N --part FILE it runs the
+   tasks k with k mod N = I and appends one record per finished task to
+   FILE: the task's result slot as raw bytes in hexadecimal (so every float
+   reads back exactly), with a checksum. `jamlab merge` reads the parts of
+   all shards back into the slots and lets the command reduce them in task
+   order, so the merged table has the bytes of the unsharded run. Under
+   MPI (jam_mpi.h) rank r of R runs every R-th of those tasks and rank 0
+   gathers the records. Floating-point sums are never merged: only the
+   per-task results travel. */
+
+/* The options --shard I/N, --part FILE and --resume of a command. */
+struct jam_shard_opts {
+  const char *shard; /* --shard as given, or NULL */
+  const char *part;  /* --part, or NULL */
+  int resume;        /* --resume */
+  int64_t index, count; /* the parsed shard (0/1 without --shard) */
+};
+
+#define JAM_OPT_SHARD(T, m)                                                                   \
+  {.name = "shard", .type = JAM_OPT_STRING, .field = offsetof(T, m.shard), .nonempty = 1},  \
+      {.name = "part", .type = JAM_OPT_STRING, .field = offsetof(T, m.part), .nonempty = 1}, \
+      {.name = "resume", .type = JAM_OPT_FLAG, .field = offsetof(T, m.resume)}
+
+/* The options a part file's command line leaves out: how and where a run
+   is done, not what it computes (NULL-terminated, for jam_opt_strip). */
+extern const char *const jam_shard_run_options[];
+
+/* The records of every task, read from part files by `jamlab merge`; a
+   command given one computes nothing and reduces these instead. */
+struct jam_merge {
+  int64_t ntasks;
+  size_t record_bytes;         /* of every record; 0: they vary (an encoder's) */
+  const unsigned char **rec;   /* rec[k]: task k's bytes */
+  const size_t *len;           /* len[k]: their number */
+  const char *output;          /* the table's path (merge -o), NULL: standard output */
+};
+
+/* jam_shard_usage: the help lines of --shard, --part and --resume. */
+void jam_shard_usage(void);
+
+/* jam_shard_check: after parsing: refuse a bad --shard ("I/N" with
+   0 <= I < N <= 10^6), --shard or --resume without --part, and --part with
+   an output (`output` non-NULL: -o). Sets index/count. Returns 0, or -1
+   after the message (exit 2). */
+int jam_shard_check(const char *cmd, struct jam_shard_opts *so, const char *output);
+
+/* jam_shard_active: whether the run writes a part file instead of a table. */
+int jam_shard_active(const struct jam_shard_opts *so);
+
+/* One ensemble: ntasks tasks, task k into results + k * result_size by
+   fn(ctx, k, slot) (as jam_ensemble_fn). Results that hold allocated
+   memory give encode/decode: encode writes task k's bytes into a
+   malloc'ed *bytes (*n of them), decode turns them back into a slot; both
+   return a jam_status. NULL: the slot's bytes themselves. */
+typedef struct jam_shard_job {
+  int64_t ntasks;
+  size_t result_size;
+  jam_ensemble_fn fn;
+  void *ctx;
+  void *results;
+  int threads;       /* 0: OpenMP's default */
+  const char *unit;  /* the progress line's word: "samples", "replicas" */
+  int (*encode)(void *ctx, const void *slot, unsigned char **bytes, size_t *n);
+  int (*decode)(void *ctx, const unsigned char *bytes, size_t n, void *slot);
+} jam_shard_job;
+
+/* Where a command runs its ensemble. */
+typedef struct jam_shard_env {
+  const char *cmd;                     /* in messages */
+  const struct jam_shard_opts *opts;   /* NULL: none given */
+  const struct jam_merge *merge;       /* non-NULL: `jamlab merge` gave the records */
+  int argc;                            /* the run's identity: argv without */
+  char **argv;                         /* jam_shard_run_options (for the part header) */
+  const char *cmdline;                 /* and as one line (jam_cli_cmdline of it) */
+  const volatile sig_atomic_t *stop;   /* jam_cli_catch_stop() */
+} jam_shard_env;
+
+/* The status jam_shard_run returns when every slot holds its result (run
+   here, gathered from the ranks or read from the parts): the command goes
+   on to reduce and write. */
+#define JAM_SHARD_ALL (-1)
+
+/* jam_shard_run: the ensemble of job in env: (a) a plain run: every task on
+   job->threads threads; (b) a part file (--part): the shard's tasks not yet
+   recorded (with --resume), each record appended and flushed as its task
+   ends; (c) a merge: the records decoded into the slots; (d) under MPI
+   with several ranks: this rank's share, gathered to rank 0. Returns
+   JAM_SHARD_ALL on rank 0 when the results are complete; otherwise the
+   exit status the command returns at once, the message printed: 0 after a
+   part file was completed (or on ranks other than 0), 128 + signal after
+   SIGINT/SIGTERM (the finished records are in the part file), 1 or 2 after
+   an error. */
+int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job);
+
+/* jam_shard_env_init: env for command cmd with options so (NULL: none)
+   and merge (NULL: none), its identity taken from argv (as jam_opt_parse
+   accepted it with table). Returns 0, or 1 after "out of memory". Release
+   with jam_shard_env_free. */
+int jam_shard_env_init(jam_shard_env *env, const char *cmd, int argc, char **argv,
+                       const struct jam_opt *table, const struct jam_shard_opts *so,
+                       const struct jam_merge *merge);
+
+/* jam_shard_env_free: release what jam_shard_env_init allocated. */
+void jam_shard_env_free(jam_shard_env *env);
+
+/* The part file format, shared with `jamlab merge` (jam_shard.c). */
+#define JAM_SHARD_FORMAT "# jamlab part file 1"
+
+/* jam_shard_checksum: the checksum of task k's record bytes (FNV-1a, 64 bits). */
+uint64_t jam_shard_checksum(int64_t k, const unsigned char *bytes, size_t n);
+
+#endif
