@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "jam_cli.h"
+#include "jam_mpi.h"
 #include "jam_out.h"
 #include "jam_status.h"
 
@@ -74,6 +75,8 @@ int jam_out_open(jam_out *o, const char *path, jam_dat **d) {
     jam_cli_error(o->cmd, "an empty file name (use '-' for standard output)");
     return JAM_EXIT_USAGE;
   }
+  if (path && jam_mpi_rank() != 0)
+    path = NULL; /* rank 0 alone writes files; the others' standard output is silenced */
   if (o->n == MAX_OUTPUTS) {
     jam_cli_error(o->cmd, "too many outputs");
     return JAM_EXIT_USAGE;

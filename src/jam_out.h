@@ -13,7 +13,8 @@
    and renames them into place only if all of them were written without
    error; otherwise (and on jam_out_abort, e.g. after a failed or stopped
    run) every temporary file is removed and no destination changes. "-" or
-   NULL means standard output. These functions print the command's
+   NULL means standard output (on every MPI rank but 0, also for a file:
+   rank 0 alone writes, the others' output is silenced). These functions print the command's
    one-line messages themselves (the command layer). */
 typedef struct jam_out jam_out;
 
