@@ -214,17 +214,43 @@ struct variants {
 static enum jam_open_inject pair_inject(int p) { return (enum jam_open_inject)(1 + p / JAM_OPENRUN_NFORCED); }
 static enum jam_open_forced pair_forced(int p) { return (enum jam_open_forced)(p % JAM_OPENRUN_NFORCED); }
 
-static int variant_task(void *ctx, int64_t k, void *result) {
-  const struct variants *w = ctx;
-  int pair = (int)(k / w->samples);
-  jam_openrun_spec s = *w->base;
+jam_status jam_openrun_variants_task(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
+                                     int64_t k, jam_openrun_result *res) {
+  if (samples < 1 || k < 0 || k / samples >= JAM_OPENRUN_NVARIANTS)
+    return JAM_EINVAL;
+  int pair = (int)(k / samples);
+  jam_openrun_spec s = *base;
   s.inject = pair_inject(pair);
   s.forced = pair_forced(pair);
   s.init = JAM_OPENRUN_RANDOM;
   jam_rng rng;
-  jam_rng_init(&rng, w->seed, (uint64_t)k);
+  jam_rng_init(&rng, seed, (uint64_t)k);
   s.density = 0.3 + 0.7 * jam_rng_uniform(&rng);
-  return jam_openrun_run(&s, &rng, NULL, NULL, 0, result);
+  return jam_openrun_run(&s, &rng, NULL, NULL, 0, res);
+}
+
+static int variant_task(void *ctx, int64_t k, void *result) {
+  const struct variants *w = ctx;
+  return jam_openrun_variants_task(w->base, w->seed, w->samples, k, result);
+}
+
+void jam_openrun_variants_reduce(const jam_openrun_result *res, int64_t samples,
+                                 jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS]) {
+  for (int p = 0; p < JAM_OPENRUN_NVARIANTS; p++) { /* in sample order */
+    jam_openrun_variant *v = &rows[p];
+    *v = (jam_openrun_variant){pair_inject(p), pair_forced(p), samples, JAM_STATS_MOMENTS_ZERO,
+                               JAM_STATS_MOMENTS_ZERO, JAM_STATS_MOMENTS_ZERO, 0, 1};
+    for (int64_t i = 0; i < samples; i++) {
+      const jam_openrun_result *r = &res[p * samples + i];
+      jam_stats_moments_add(&v->exit_flow, r->exit_flow);
+      jam_stats_moments_add(&v->bulk_density, r->bulk_density);
+      jam_stats_moments_add(&v->point_flow, r->point_flow);
+      v->critical &= fabs(r->exit_flow - 5.0 / 6) < 1e-3 &&
+                     fabs(r->bulk_density - 1.0 / 6) < 1e-3 && r->headway_mode == 6;
+      if (i == 0)
+        v->headway_mode = r->headway_mode;
+    }
+  }
 }
 
 jam_status jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
@@ -242,21 +268,8 @@ jam_status jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed,
   struct variants w = {&run, seed, samples};
   int st = jam_ensemble_run_stoppable(pairs * samples, threads, variant_task, &w, res, sizeof *res,
                                       progress, progress_arg, stop);
-  for (int p = 0; p < pairs && st == JAM_OK; p++) { /* reduced in sample order */
-    jam_openrun_variant *v = &rows[p];
-    *v = (jam_openrun_variant){pair_inject(p), pair_forced(p), samples, JAM_STATS_MOMENTS_ZERO,
-                               JAM_STATS_MOMENTS_ZERO, JAM_STATS_MOMENTS_ZERO, 0, 1};
-    for (int64_t i = 0; i < samples; i++) {
-      const jam_openrun_result *r = &res[p * samples + i];
-      jam_stats_moments_add(&v->exit_flow, r->exit_flow);
-      jam_stats_moments_add(&v->bulk_density, r->bulk_density);
-      jam_stats_moments_add(&v->point_flow, r->point_flow);
-      v->critical &= fabs(r->exit_flow - 5.0 / 6) < 1e-3 &&
-                     fabs(r->bulk_density - 1.0 / 6) < 1e-3 && r->headway_mode == 6;
-      if (i == 0)
-        v->headway_mode = r->headway_mode;
-    }
-  }
+  if (st == JAM_OK)
+    jam_openrun_variants_reduce(res, samples, rows);
   free(res);
   return st;
 }

@@ -114,6 +114,19 @@ typedef struct jam_openrun_variant {
    run; progress (may be NULL, with progress_arg) sees the tasks done of
    NVARIANTS * samples. Returns JAM_OK, JAM_EINVAL (samples < 1, or a bad
    base), JAM_ENOMEM or JAM_ECANCELED; rows[] are filled only on JAM_OK. */
+/* jam_openrun_variants_task: task k of jam_openrun_variants_run (sample
+   k % samples of row k / samples) into *res, on its own stream; base->stop
+   is checked. The pieces of a run split over processes (shards, ranks):
+   the results of tasks 0..20 samples - 1, however computed, reduced by
+   jam_openrun_variants_reduce give jam_openrun_variants_run's rows. */
+jam_status jam_openrun_variants_task(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
+                                     int64_t k, jam_openrun_result *res);
+
+/* jam_openrun_variants_reduce: the rows of NVARIANTS * samples task
+   results res (task order), reduced in sample order. */
+void jam_openrun_variants_reduce(const jam_openrun_result *res, int64_t samples,
+                                 jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS]);
+
 jam_status jam_openrun_variants_run(const jam_openrun_spec *base, uint64_t seed, int64_t samples,
                              int threads, const volatile sig_atomic_t *stop,
                              jam_ensemble_progress progress, void *progress_arg,

@@ -17,6 +17,7 @@
 #include "jam_out.h"
 #include "jam_progress.h"
 #include "jam_ring.h"
+#include "jam_shard.h"
 #include "jam_stats.h"
 #include "jam_status.h"
 
@@ -39,6 +40,10 @@ struct opts {
   int64_t samples;
   int threads;
   const char *text, *dat, *gnuplot, *output, *headways;
+  struct jam_shard_opts shard;   /* --shard, --part, --resume (--variants) */
+  int argc;                      /* the command line, for the shard's identity */
+  char **argv;
+  const struct jam_merge *merge; /* `jamlab merge`: the samples' results */
 };
 
 /* --init, in the order of enum jam_openrun_init */
@@ -102,7 +107,9 @@ static void usage(void) {
       "  -n, --samples=S        random starts per rule pair with --variants\n"
       "                         (default 20)\n"
       "  -j, --threads=N        threads for --variants (the output does not depend on\n"
-      "                         it)\n"
+      "                         it)\n");
+  jam_shard_usage(); /* --variants' samples */
+  printf(
       "  -h, --help             show this help and exit\n"
       "  -V, --version          show the version and exit\n"
       "A FILE '-' is standard output; each output needs its own file.\n");
@@ -166,6 +173,7 @@ static const struct jam_opt options[] = {
      .field = offsetof(struct opts, threads), .seen = JAM_OPT_SEEN(struct opts, have_threads)},
     {.name = "quiet", .short_name = 'q', .type = JAM_OPT_FLAG, .field = offsetof(struct opts, quiet)},
     {.name = "headways", .type = JAM_OPT_STRING, .field = offsetof(struct opts, headways)},
+    JAM_OPT_SHARD(struct opts, shard),
     JAM_OPT_END};
 
 static int parse(int argc, char **argv, struct opts *o) {
@@ -188,6 +196,8 @@ static int parse(int argc, char **argv, struct opts *o) {
     return JAM_EXIT_USAGE;
   }
   if (jam_cli_noise_check(CMD, &o->spec.noise, o->vmax) < 0)
+    return JAM_EXIT_USAGE;
+  if (jam_shard_check(CMD, &o->shard, o->output) < 0)
     return JAM_EXIT_USAGE;
   if (o->variants && o->spec.inject == JAM_OPEN_INJECT_JAM) {
     jam_cli_error(CMD, "--inject jam: --variants runs its own rule pairs");
@@ -432,29 +442,51 @@ out:
   return code;
 }
 
-/* --variants: the table of every rule pair (jam_openrun_variants_run), to
-   -o or standard output, opened before the runs. */
+/* The tasks of --variants (jam_openrun_variants_task). */
+struct variants_ctx {
+  const jam_openrun_spec *spec;
+  uint64_t seed;
+  int64_t samples;
+};
+
+static int variants_task(void *ctx, int64_t k, void *result) {
+  const struct variants_ctx *c = ctx;
+  return jam_openrun_variants_task(c->spec, c->seed, c->samples, k, result);
+}
+
+/* --variants: the table of every rule pair, to -o or standard output
+   (merge->output under `jamlab merge`), opened before the runs; the tasks
+   through jam_shard_run (a shard's part file instead of the table). */
 static int run_variants(const struct opts *o, const char *cmdline) {
+  jam_shard_env env;
+  if (jam_shard_env_init(&env, CMD, o->argc, o->argv, options, &o->shard, o->merge) != 0)
+    return JAM_EXIT_FAILURE;
   jam_out *out = jam_out_new(CMD);
   jam_dat *d = NULL;
-  int code = out ? jam_out_open(out, o->output, &d) : JAM_EXIT_FAILURE;
-  if (code >= 0) {
+  int64_t n = JAM_OPENRUN_NVARIANTS * o->samples;
+  jam_openrun_result *res = calloc((size_t)n, sizeof *res);
+  int code = !out || !res                ? JAM_EXIT_FAILURE
+             : jam_shard_active(&o->shard) ? -1
+                                           : jam_out_open(out, o->merge ? o->merge->output : o->output, &d);
+  if (!res)
+    jam_cli_error(CMD, "out of memory");
+  if (code < 0) {
+    jam_openrun_spec spec = o->spec;
+    spec.stop = env.stop;
+    struct variants_ctx ctx = {&spec, o->seed, o->samples};
+    jam_shard_job job = {.ntasks = n, .result_size = sizeof *res, .fn = variants_task,
+                         .ctx = &ctx, .results = res, .threads = o->threads, .unit = "samples"};
+    code = jam_shard_run(&env, &job);
+  }
+  jam_shard_env_free(&env);
+  if (code != JAM_SHARD_ALL) {
+    free(res);
     jam_out_abort(out);
     return code;
   }
   jam_openrun_variant rows[JAM_OPENRUN_NVARIANTS];
-  jam_progress prog;
-  jam_ensemble_progress show = jam_progress_start(&prog, CMD, "samples", 0);
-  int st = jam_openrun_variants_run(&o->spec, o->seed, o->samples, o->threads,
-                                    jam_cli_catch_stop(), show, &prog, rows);
-  jam_progress_finish(&prog);
-  if (st != JAM_OK) {
-    jam_out_abort(out);
-    if (st == JAM_ECANCELED)
-      return jam_cli_stopped(CMD);
-    jam_cli_error(CMD, "%s", jam_status_string(st));
-    return JAM_EXIT_FAILURE;
-  }
+  jam_openrun_variants_reduce(res, o->samples, rows);
+  free(res);
   header(d, o, cmdline);
   jam_dat_param(d, "samples", "%lld", (long long)o->samples);
   jam_dat_printf(d, "# every rule pair from random starts: each cell taken with a probability "
@@ -485,11 +517,25 @@ static int run_any(const void *opts, const char *cmdline) {
   return o->variants ? run_variants(o, cmdline) : run_single(o, cmdline);
 }
 
-static int exec_open(int argc, char **argv) {
+static int merge_open(int argc, char **argv, const struct jam_merge *m) {
   struct opts o;
   int code = parse(argc, argv, &o);
+  if (code < 0 && !o.variants && (jam_shard_active(&o.shard) || m)) {
+    jam_cli_error(CMD, "--shard and --part split --variants' samples: one run has none");
+    code = JAM_EXIT_USAGE;
+  }
+  if (code < 0 && m && (o.output || o.shard.part)) {
+    jam_cli_error(CMD, "the run of the parts names an output or a part: not a shard's command");
+    code = JAM_EXIT_USAGE;
+  }
+  o.argc = argc;
+  o.argv = argv;
+  o.merge = m;
   return code >= 0 ? code : jam_cli_run(CMD, argc, argv, run_any, &o);
 }
 
+static int exec_open(int argc, char **argv) { return merge_open(argc, argv, NULL); }
+
 const struct jam_cmd jam_cmd_open = {
-    "open", "open roads: jam outflow, injection, forced acceleration (Figs 7, 8, 9)", exec_open, NULL};
+    "open", "open roads: jam outflow, injection, forced acceleration (Figs 7, 8, 9)", exec_open,
+    merge_open};
