@@ -128,47 +128,36 @@ static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspe
   return st;
 }
 
-jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
-                              int threads, const volatile sig_atomic_t *stop,
-                              jam_ensemble_progress progress, void *progress_arg,
-                              jam_platoon_histogram *out) {
+jam_status jam_platoon_histogram_reduce(const jam_platoon_spec *spec,
+                                        const jam_platoon_histspec *hs,
+                                        const jam_platoon_result *res, int threads,
+                                        const volatile sig_atomic_t *stop,
+                                        jam_platoon_histogram *out) {
   *out = (jam_platoon_histogram){.ls = {0, NAN, NAN, NAN, NAN},
                                  .ls_count = {0, NAN, NAN, NAN, NAN},
                                  .ml = {.alpha = NAN, .alpha_err = NAN, .ks = NAN,
                                         .p_value = NAN}};
   if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0 || hs->gof < 0)
     return JAM_EINVAL;
-  jam_platoon_result *res = calloc((size_t)hs->replicas, sizeof *res);
-  if (!res)
-    return JAM_ENOMEM;
-  jam_platoon_spec s = *spec;
-  s.stop = stop;
-  int st = jam_ensemble_run_stoppable(hs->replicas, threads, replica_task, &s, res, sizeof *res,
-                                      progress, progress_arg, stop);
   int64_t n = 0;
-  for (int64_t k = 0; k < hs->replicas && st == JAM_OK; k++) { /* merged in replica order */
+  for (int64_t k = 0; k < hs->replicas; k++) { /* merged in replica order */
+    if (res[k].status != JAM_OK)
+      return res[k].status;
     n += res[k].n;
     out->brakings += res[k].brakings;
     out->episodes += res[k].episodes;
   }
-  if (st == JAM_OK && !(out->tau = malloc((size_t)(n + 1) * sizeof *out->tau)))
-    st = JAM_ENOMEM;
-  int64_t *group_end = st == JAM_OK ? malloc((size_t)hs->replicas * sizeof *group_end) : NULL;
-  if (st == JAM_OK && !group_end)
-    st = JAM_ENOMEM;
-  if (st == JAM_OK) {
-    for (int64_t k = 0; k < hs->replicas; k++) {
-      if (res[k].n > 0) /* a replica without intervals may hold no array */
-        memcpy(out->tau + out->n, res[k].tau, (size_t)res[k].n * sizeof *out->tau);
-      out->n += res[k].n;
-      group_end[k] = out->n;
-    }
+  if (!(out->tau = malloc((size_t)(n + 1) * sizeof *out->tau)))
+    return JAM_ENOMEM;
+  int64_t *group_end = malloc((size_t)hs->replicas * sizeof *group_end);
+  if (!group_end)
+    return JAM_ENOMEM;
+  for (int64_t k = 0; k < hs->replicas; k++) {
+    if (res[k].n > 0) /* a replica without intervals may hold no array */
+      memcpy(out->tau + out->n, res[k].tau, (size_t)res[k].n * sizeof *out->tau);
+    out->n += res[k].n;
+    group_end[k] = out->n;
   }
-  for (int64_t k = 0; k < hs->replicas; k++)
-    free(res[k].tau);
-  free(res);
-  if (st != JAM_OK)
-    return free(group_end), st;
   int64_t *all = malloc((size_t)(n + 1) * sizeof *all);
   if (!all)
     return free(group_end), JAM_ENOMEM;
@@ -176,10 +165,101 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
     memcpy(all, out->tau, (size_t)n * sizeof *all);
     qsort(all, (size_t)n, sizeof *all, cmp_i64);
   }
-  st = histogram_fit(spec, hs, all, n, group_end, threads, stop, out);
+  int st = histogram_fit(spec, hs, all, n, group_end, threads, stop, out);
   free(all);
   free(group_end);
   return st;
+}
+
+jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
+                              int threads, const volatile sig_atomic_t *stop,
+                              jam_ensemble_progress progress, void *progress_arg,
+                              jam_platoon_histogram *out) {
+  *out = (jam_platoon_histogram){0};
+  if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0 || hs->gof < 0)
+    return jam_platoon_histogram_reduce(spec, hs, NULL, threads, stop, out); /* its EINVAL */
+  jam_platoon_result *res = calloc((size_t)hs->replicas, sizeof *res);
+  if (!res)
+    return JAM_ENOMEM;
+  jam_platoon_spec s = *spec;
+  s.stop = stop;
+  int st = jam_ensemble_run_stoppable(hs->replicas, threads, replica_task, &s, res, sizeof *res,
+                                      progress, progress_arg, stop);
+  if (st == JAM_OK)
+    st = jam_platoon_histogram_reduce(spec, hs, res, threads, stop, out);
+  for (int64_t k = 0; k < hs->replicas; k++)
+    free(res[k].tau);
+  free(res);
+  return st;
+}
+
+/* The counts record: status, brakings, episodes, d, then d pairs (value,
+   count) in increasing value, every field an int64_t in host order. */
+jam_status jam_platoon_result_encode(const jam_platoon_result *r, unsigned char **bytes,
+                                     size_t *n) {
+  *bytes = NULL;
+  *n = 0;
+  int64_t *v = malloc(((size_t)r->n + 1) * sizeof *v);
+  if (!v)
+    return JAM_ENOMEM;
+  if (r->n > 0)
+    memcpy(v, r->tau, (size_t)r->n * sizeof *v);
+  qsort(v, (size_t)r->n, sizeof *v, cmp_i64);
+  int64_t d = 0;
+  for (int64_t i = 0; i < r->n; i++)
+    d += i == 0 || v[i] != v[i - 1];
+  int64_t *out = malloc((size_t)(4 + 2 * d) * sizeof *out);
+  if (!out)
+    return free(v), JAM_ENOMEM;
+  out[0] = r->status;
+  out[1] = r->brakings;
+  out[2] = r->episodes;
+  out[3] = d;
+  int64_t j = 4;
+  for (int64_t i = 0; i < r->n; i++) {
+    if (i == 0 || v[i] != v[i - 1]) {
+      out[j++] = v[i];
+      out[j++] = 0;
+    }
+    out[j - 1]++;
+  }
+  free(v);
+  *bytes = (unsigned char *)out;
+  *n = (size_t)(4 + 2 * d) * sizeof *out;
+  return JAM_OK;
+}
+
+jam_status jam_platoon_result_decode(const unsigned char *bytes, size_t n, jam_platoon_result *r) {
+  *r = (jam_platoon_result){0};
+  int64_t head[4];
+  if (n < sizeof head || n % sizeof(int64_t))
+    return JAM_EINVAL;
+  memcpy(head, bytes, sizeof head);
+  int64_t d = head[3];
+  if (d < 0 || (size_t)(4 + 2 * d) * sizeof(int64_t) != n)
+    return JAM_EINVAL;
+  int64_t total = 0, prev = 0;
+  for (int64_t i = 0; i < d; i++) {
+    int64_t vc[2];
+    memcpy(vc, bytes + (size_t)(4 + 2 * i) * sizeof(int64_t), sizeof vc);
+    if (vc[0] < 1 || vc[0] <= prev || vc[1] < 1 || total > INT64_MAX - vc[1])
+      return JAM_EINVAL;
+    prev = vc[0];
+    total += vc[1];
+  }
+  r->tau = malloc(((size_t)total + 1) * sizeof *r->tau);
+  if (!r->tau)
+    return JAM_ENOMEM;
+  for (int64_t i = 0; i < d; i++) {
+    int64_t vc[2];
+    memcpy(vc, bytes + (size_t)(4 + 2 * i) * sizeof(int64_t), sizeof vc);
+    for (int64_t c = 0; c < vc[1]; c++)
+      r->tau[r->n++] = vc[0];
+  }
+  r->status = (int)head[0];
+  r->brakings = head[1];
+  r->episodes = head[2];
+  return JAM_OK;
 }
 
 void jam_platoon_histogram_free(jam_platoon_histogram *h) {

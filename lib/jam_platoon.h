@@ -121,6 +121,34 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
                               jam_ensemble_progress progress, void *progress_arg,
                               jam_platoon_histogram *out);
 
+/* jam_platoon_histogram_reduce: the second half of
+   jam_platoon_histogram_run: the replicas' results res[0..hs->replicas-1]
+   (however computed: here, in shards or on MPI ranks; the caller keeps
+   them) merged in replica order, binned and fitted as there. The order of
+   a replica's intervals does not matter (the bins and the likelihood fits
+   use counts), so results from jam_platoon_result_decode give the same
+   *out. Returns JAM_OK, a replica's failed status, JAM_EINVAL, JAM_ENOMEM
+   or JAM_ECANCELED; release *out with jam_platoon_histogram_free. */
+jam_status jam_platoon_histogram_reduce(const jam_platoon_spec *spec,
+                                        const jam_platoon_histspec *hs,
+                                        const jam_platoon_result *res, int threads,
+                                        const volatile sig_atomic_t *stop,
+                                        jam_platoon_histogram *out);
+
+/* jam_platoon_result_encode: r as exact counts: its status, brakings,
+   episodes and the distinct intervals with their counts (int64_t fields in
+   host byte order), into a malloc'ed *bytes of *n. A replica's record in a
+   part file: 16 bytes per distinct interval, not 8 per interval. Returns
+   JAM_OK or JAM_ENOMEM. */
+jam_status jam_platoon_result_encode(const jam_platoon_result *r, unsigned char **bytes,
+                                     size_t *n);
+
+/* jam_platoon_result_decode: the result back from n bytes of
+   jam_platoon_result_encode, its intervals in increasing order (r->tau
+   malloc'ed, the caller frees it). Returns JAM_OK, JAM_EINVAL (not such a
+   record) or JAM_ENOMEM. */
+jam_status jam_platoon_result_decode(const unsigned char *bytes, size_t n, jam_platoon_result *r);
+
 /* jam_platoon_histogram_free: release the arrays of h and zero it. */
 void jam_platoon_histogram_free(jam_platoon_histogram *h);
 

@@ -15,6 +15,7 @@
 #include "jam_out.h"
 #include "jam_platoon.h"
 #include "jam_progress.h"
+#include "jam_shard.h"
 #include "jam_stats.h"
 #include "jam_status.h"
 
@@ -37,6 +38,10 @@ struct opts {
     int param; /* index into scan_names */
     double value;
   } scan[JAM_PLATOON_SCAN_MAX];
+  struct jam_shard_opts shard;   /* --shard, --part, --resume (the histogram and --scan) */
+  int argc;                      /* the command line, for the shard's identity */
+  char **argv;
+  const struct jam_merge *merge; /* `jamlab merge`: the replicas' results */
 };
 
 /* --precision, in the order of enum jam_cont_precision */
@@ -150,7 +155,9 @@ static void usage(void) {
       "      --lengths=LIST     ring lengths of --closed (default: the --length)\n"
       "      --starts=K         starts per ring of --closed (default 8); start k is\n"
       "                         shifted by --perturb from stream k\n"
-      "                         (--chaos and --closed: --perturb defaults to 0.5)\n"
+      "                         (--chaos and --closed: --perturb defaults to 0.5)\n");
+  jam_shard_usage(); /* the replicas of the histogram and --scan */
+  printf(
       "  -h, --help             show this help and exit\n"
       "  -V, --version          show the version and exit\n"
       "A FILE '-' is standard output.\n");
@@ -212,6 +219,7 @@ static const struct jam_opt options[] = {
     {.name = "starts", .type = JAM_OPT_INT, .field = offsetof(struct opts, starts), .lo = 1,
      .hi = 100000},
     {.name = "scan", .type = JAM_OPT_CUSTOM, .parse = parse_scan},
+    JAM_OPT_SHARD(struct opts, shard),
     JAM_OPT_END};
 
 static int parse(int argc, char **argv, struct opts *o) {
@@ -298,6 +306,8 @@ static int parse(int argc, char **argv, struct opts *o) {
                   o->chaos ? "pair" : "start", o->chaos ? "pairs" : "starts");
     return JAM_EXIT_USAGE;
   }
+  if (jam_shard_check(CMD, &o->shard, o->output) < 0)
+    return JAM_EXIT_USAGE;
   if (o->output && (o->trace || o->chaos || o->closed)) {
     jam_cli_error(CMD, "-o/--output names the histogram or --scan table: %s writes its own FILE",
                   o->trace ? "--trace" : o->chaos ? "--chaos" : "--closed");
@@ -353,13 +363,71 @@ static int run_failed(int st, const jam_platoon_spec *spec) {
   return JAM_EXIT_FAILURE;
 }
 
-/* One histogram run of spec into *r, with progress through prog; returns
+/* The replicas of every histogram run: task k is replica k % replicas of
+   run k / replicas (the --scan runs, or the one run), through
+   jam_shard_run; a replica's record is its intervals as exact counts. */
+struct replicas_ctx {
+  const struct opts *o;
+  const volatile sig_atomic_t *stop;
+};
+
+static int replica_task(void *ctx, int64_t k, void *slot) {
+  const struct replicas_ctx *c = ctx;
+  jam_platoon_spec spec = scan_spec(c->o, c->o->nscan ? (int)(k / c->o->replicas) : -1);
+  spec.stop = c->stop;
+  jam_platoon_result *r = slot;
+  free(r->tau);
+  int st = jam_platoon_run_replica(&spec, k % c->o->replicas, r);
+  /* a replica that failed is recorded as such (the reduction reports it) */
+  return st == JAM_ECANCELED ? st : JAM_OK;
+}
+
+static int replica_encode(void *ctx, const void *slot, unsigned char **bytes, size_t *n) {
+  (void)ctx;
+  return jam_platoon_result_encode(slot, bytes, n);
+}
+
+static int replica_decode(void *ctx, const unsigned char *bytes, size_t n, void *slot) {
+  (void)ctx;
+  jam_platoon_result *r = slot;
+  free(r->tau);
+  return jam_platoon_result_decode(bytes, n, r);
+}
+
+/* Every replica of the runs into *res (calloc'ed, nruns * replicas;
+   release with free_replicas). Returns JAM_SHARD_ALL or the exit status
+   (jam_shard_run's). */
+static int run_replicas(const struct opts *o, int nruns, jam_platoon_result **res) {
+  int64_t n = (int64_t)nruns * o->replicas;
+  *res = calloc((size_t)n, sizeof **res);
+  if (!*res) {
+    jam_cli_error(CMD, "out of memory");
+    return JAM_EXIT_FAILURE;
+  }
+  jam_shard_env env;
+  if (jam_shard_env_init(&env, CMD, o->argc, o->argv, options, &o->shard, o->merge) != 0)
+    return JAM_EXIT_FAILURE;
+  struct replicas_ctx ctx = {o, env.stop};
+  jam_shard_job job = {.ntasks = n, .result_size = sizeof **res, .fn = replica_task, .ctx = &ctx,
+                       .results = *res, .threads = o->threads, .unit = "replicas",
+                       .encode = replica_encode, .decode = replica_decode};
+  int code = jam_shard_run(&env, &job);
+  jam_shard_env_free(&env);
+  return code;
+}
+
+static void free_replicas(jam_platoon_result *res, int64_t n) {
+  for (int64_t k = 0; res && k < n; k++)
+    free(res[k].tau);
+  free(res);
+}
+
+/* The histogram of run k's replicas (res: its replicas) into *r; returns
    the exit status (0 on success; the messages are printed here). */
-static int hist_compute(const struct opts *o, const jam_platoon_spec *spec, jam_progress *prog,
-                        jam_ensemble_progress show, jam_platoon_histogram *r) {
+static int hist_compute(const struct opts *o, const jam_platoon_spec *spec,
+                        const jam_platoon_result *res, jam_platoon_histogram *r) {
   jam_platoon_histspec hs = hist_spec(o);
-  int st = jam_platoon_histogram_run(spec, &hs, o->threads, jam_cli_catch_stop(), show, prog, r);
-  jam_progress_finish(prog);
+  int st = jam_platoon_histogram_reduce(spec, &hs, res, o->threads, jam_cli_catch_stop(), r);
   return st == JAM_OK ? JAM_EXIT_OK : run_failed(st, spec);
 }
 
@@ -367,10 +435,15 @@ static int hist_compute(const struct opts *o, const jam_platoon_spec *spec, jam_
    work) and returns the exit status, 0 when d is to be committed. */
 
 static int run_histogram(const struct opts *o, const char *cmdline, jam_dat *d) {
-  jam_platoon_histogram r;
-  jam_progress prog;
-  jam_ensemble_progress show = jam_progress_start(&prog, CMD, "replicas", 0);
-  int code = hist_compute(o, &o->spec, &prog, show, &r);
+  jam_platoon_histogram r = {0};
+  jam_platoon_result *res = NULL;
+  int code = run_replicas(o, 1, &res);
+  if (code != JAM_SHARD_ALL) { /* a failure, or a shard's part file written */
+    free_replicas(res, o->replicas);
+    return code;
+  }
+  code = hist_compute(o, &o->spec, res, &r);
+  free_replicas(res, o->replicas);
   if (code != JAM_EXIT_OK)
     goto out;
   params_header(d, o, cmdline);
@@ -447,16 +520,22 @@ static int run_scan(const struct opts *o, const char *cmdline, jam_dat *d) {
     jam_cli_error(CMD, "out of memory");
     return JAM_EXIT_FAILURE;
   }
-  jam_progress prog;
-  jam_ensemble_progress show = jam_progress_start(&prog, CMD, "replicas", o->nscan * o->replicas);
+  jam_platoon_result *res = NULL;
+  code = run_replicas(o, o->nscan, &res);
+  if (code != JAM_SHARD_ALL) { /* a failure, or a shard's part file written */
+    free_replicas(res, (int64_t)o->nscan * o->replicas);
+    free(rows);
+    return code;
+  }
+  code = JAM_EXIT_OK;
   for (int k = 0; k < o->nscan && code == JAM_EXIT_OK; k++) {
     jam_platoon_spec spec = scan_spec(o, k);
-    jam_platoon_histogram r;
-    prog.base = k * o->replicas;
-    code = hist_compute(o, &spec, &prog, show, &r);
+    jam_platoon_histogram r = {0};
+    code = hist_compute(o, &spec, res + (size_t)k * (size_t)o->replicas, &r);
     rows[k] = (struct scan_row){r.n, r.ls, r.ml};
     jam_platoon_histogram_free(&r);
   }
+  free_replicas(res, (int64_t)o->nscan * o->replicas);
   if (code == JAM_EXIT_OK) {
     params_header(d, o, cmdline);
     jam_dat_param(d, "boot", "%lld", (long long)o->boot);
@@ -696,25 +775,43 @@ static int run_any(const void *opts, const char *cmdline) {
                                                                            : o->output;
   jam_out *out = jam_out_new(CMD);
   jam_dat *d = NULL, *curve = NULL;
-  int code = out ? jam_out_open(out, path, &d) : JAM_EXIT_FAILURE;
+  if (o->merge)
+    path = o->merge->output;
+  int code = !out                         ? JAM_EXIT_FAILURE
+             : jam_shard_active(&o->shard) ? -1 /* a part file instead (run_replicas) */
+                                           : jam_out_open(out, path, &d);
   if (code < 0 && o->chaos_curve)
     code = jam_out_open(out, o->chaos_curve, &curve);
   if (code < 0)
     code = o->chaos ? run_chaos(o, cmdline, d, curve) : mode(o, cmdline, d);
-  if (code == JAM_EXIT_OK)
+  if (code == JAM_EXIT_OK && !jam_shard_active(&o->shard))
     return jam_out_commit(out);
   jam_out_abort(out);
   return code;
 }
 
-static int exec_platoon(int argc, char **argv) {
+static int merge_platoon(int argc, char **argv, const struct jam_merge *m) {
   struct opts o;
   int code = parse(argc, argv, &o);
+  if (code < 0 && (o.trace || o.chaos || o.closed) && (jam_shard_active(&o.shard) || m)) {
+    jam_cli_error(CMD, "--shard and --part split the replicas of the histogram and --scan, not "
+                       "%s", o.trace ? "--trace" : o.chaos ? "--chaos" : "--closed");
+    code = JAM_EXIT_USAGE;
+  }
+  if (code < 0 && m && (o.output || o.shard.part)) {
+    jam_cli_error(CMD, "the run of the parts names an output or a part: not a shard's command");
+    code = JAM_EXIT_USAGE;
+  }
+  o.argc = argc;
+  o.argv = argv;
+  o.merge = m;
   code = code >= 0 ? code : jam_cli_run(CMD, argc, argv, run_any, &o);
   free(o.lengths);
   return code;
 }
 
+static int exec_platoon(int argc, char **argv) { return merge_platoon(argc, argv, NULL); }
+
 const struct jam_cmd jam_cmd_platoon = {
     "platoon", "continuous model: platoon behind a slow leader, braking intervals (Figs 10-12)",
-    exec_platoon, NULL};
+    exec_platoon, merge_platoon};
