@@ -174,7 +174,7 @@ static void finish(int status, void *arg) {
   }
   MPI_Request req;
   if (MPI_Ibarrier(mpi.exit_comm, &req) == MPI_SUCCESS)
-    (void)wait_polled(&req, NULL, mpi.rank == 0 ? 0.5 : 3.0);
+    (void)wait_polled(&req, NULL, mpi.rank == 0 ? 0.2 : 3.0);
 }
 
 int jam_mpi_start(int *argc, char ***argv) {
@@ -228,6 +228,19 @@ int jam_mpi_rank(void) { return mpi.rank; }
 
 int jam_mpi_size(void) { return mpi.size; }
 
+/* Wait for a request of the gather. A signal (SIGTERM from the launcher
+   reaches every rank) makes the ranks that still compute stop and join
+   the gather with their status, so the gather still completes: wait up to
+   a second more for that. Returns 0 when it completed, -1 after the
+   message "stopped by SIG..." when it did not (a rank is missing: the
+   launcher ends the job once this one exits). */
+static int wait_stoppable(const char *cmd, MPI_Request *req, const volatile sig_atomic_t *stop) {
+  if (wait_polled(req, stop, -1) == 0 || wait_polled(req, NULL, 1.0) == 0)
+    return 0;
+  (void)jam_cli_stopped(cmd);
+  return -1;
+}
+
 /* The most bytes one rank sends in one round of a gather larger than
    MPI's int counts allow: 1 GiB from all ranks together. */
 static size_t chunk_bytes(int size) {
@@ -261,9 +274,9 @@ int jam_mpi_gather(const char *cmd, const void *buf, size_t n, void **all, size_
   uint64_t mine = n, total = 0, most = 0;
   MPI_Request req;
   MPI_Iallgather(&mine, 1, MPI_UINT64_T, sizes, 1, MPI_UINT64_T, MPI_COMM_WORLD, &req);
-  if (wait_polled(&req, stop, -1)) {
+  if (wait_stoppable(cmd, &req, stop)) {
     free(sizes), free(counts), free(displs);
-    return -1; /* stopped: the caller reports the signal */
+    return -1;
   }
   for (int r = 0; r < R; r++) {
     total += sizes[r];
@@ -307,8 +320,8 @@ int jam_mpi_gather(const char *cmd, const void *buf, size_t n, void **all, size_
     unsigned char *recv = rounds > 1 ? scratch : out;
     MPI_Igatherv(send, counts[mpi.rank], MPI_BYTE, recv, counts, displs, MPI_BYTE, 0,
                  MPI_COMM_WORLD, &req);
-    if (wait_polled(&req, stop, -1)) {
-      status = -1; /* stopped */
+    if (wait_stoppable(cmd, &req, stop)) {
+      status = -1;
       break;
     }
     if (rounds > 1 && mpi.rank == 0) { /* each rank's piece to its place */
