@@ -25,6 +25,7 @@ CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-fit.sh tests/cli-plots.sh tests/cli-noise.sh tests/cli-flownoise.sh \
 	tests/cli-jams.sh
 CLI_TESTS += tests/cli-spectrum.sh
+CLI_TESTS += tests/cli-shard.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh tests/same-dat.sh
 AM_TESTS_ENVIRONMENT = \
