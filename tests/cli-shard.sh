@@ -102,8 +102,9 @@ checks=$((checks + 1))
 K="transient -L 300000 -r 0.1:0.9:0.1 -n 10 --seed 3"
 "$JAMLAB" $K --shard 1/2 --part kill.part -j 2 2> err &
 pid=$!
+records() { if [ -f kill.part ]; then grep -c '^r ' kill.part; else echo 0; fi; }
 n=0 # SIGTERM once the first record is there
-while [ "$(grep -c '^r ' kill.part 2>/dev/null)" = 0 ] && [ "$n" -lt 600 ]; do
+while [ "$(records)" -eq 0 ] && [ "$n" -lt 600 ]; do
   sleep 0.05
   n=$((n + 1))
 done
