@@ -317,6 +317,8 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
       s.part = pf.f;
     }
   }
+  if (code == JAM_SHARD_ALL && ranks > 1)
+    jam_mpi_warn_binding(env->cmd, jam_ensemble_threads(job->threads));
   if (code == JAM_SHARD_ALL) {
     jam_progress prog;
     jam_ensemble_progress show = jam_progress_start(&prog, env->cmd, job->unit, 0);
