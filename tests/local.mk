@@ -26,6 +26,7 @@ CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-jams.sh
 CLI_TESTS += tests/cli-spectrum.sh
 CLI_TESTS += tests/cli-shard.sh
+CLI_TESTS += tests/cli-mpi.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh tests/same-dat.sh
 AM_TESTS_ENVIRONMENT = \
@@ -33,6 +34,8 @@ AM_TESTS_ENVIRONMENT = \
 	srcdir='$(srcdir)'; export srcdir; \
 	JAM_SANITIZERS='$(enable_sanitizers)'; export JAM_SANITIZERS; \
 	JAM_ALL_FIGS='$(ALL_FIGS)'; export JAM_ALL_FIGS;
+# an MPI build's tests (tests/cli-mpi.sh): yes or no, and the launcher of its MPI
+AM_TESTS_ENVIRONMENT += JAM_MPI='$(JAM_MPI)'; export JAM_MPI; MPIEXEC='$(MPIEXEC)'; export MPIEXEC;
 
 # 'make fuzz': the libFuzzer target of the option-value parsers and the .dat
 # reader (needs clang), run for FUZZ_SECONDS on a copy of the seed corpus.
