@@ -130,23 +130,26 @@ static double now(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* Wait for request *req: MPI_Test at once, and then every millisecond
-   (a rank that waits leaves its core to the ranks that still compute:
-   MPI's blocking waits spin). Returns 0 when it completed, 1 when the
-   stop flag (may be NULL) came first, 2 after `timeout` seconds (< 0:
-   none); the request is then left pending. */
-static int wait_polled(MPI_Request *req, const volatile sig_atomic_t *stop, double timeout) {
-  double t0 = timeout >= 0 ? now() : 0;
-  for (long i = 0;; i++) {
+/* Wait for request *req, calling MPI_Test (which also moves the data)
+   in a loop: the first `spin` seconds without a pause, then once a
+   millisecond, so that a rank which waits for the others leaves its core
+   to the ranks that still compute (MPI's blocking waits spin). Returns 0
+   when it completed, 1 when the stop flag (may be NULL) came first, 2
+   after `timeout` seconds (< 0: none); the request is then left pending. */
+static int wait_polled(MPI_Request *req, const volatile sig_atomic_t *stop, double spin,
+                       double timeout) {
+  double t0 = now();
+  for (;;) {
     int done = 0;
     MPI_Test(req, &done, MPI_STATUS_IGNORE);
     if (done)
       return 0;
     if (stop && *stop)
       return 1;
-    if (timeout >= 0 && now() - t0 > timeout)
+    double t = now() - t0;
+    if (timeout >= 0 && t > timeout)
       return 2;
-    if (i >= 100) { /* spin briefly first: the other ranks are often there */
+    if (t > spin) {
       struct timespec ms = {0, 1000000};
       nanosleep(&ms, NULL);
     }
@@ -174,7 +177,7 @@ static void finish(int status, void *arg) {
   }
   MPI_Request req;
   if (MPI_Ibarrier(mpi.exit_comm, &req) == MPI_SUCCESS)
-    (void)wait_polled(&req, NULL, mpi.rank == 0 ? 0.2 : 3.0);
+    (void)wait_polled(&req, NULL, 0, mpi.rank == 0 ? 0.2 : 3.0);
 }
 
 int jam_mpi_start(int *argc, char ***argv) {
@@ -228,14 +231,16 @@ int jam_mpi_rank(void) { return mpi.rank; }
 
 int jam_mpi_size(void) { return mpi.size; }
 
-/* Wait for a request of the gather. A signal (SIGTERM from the launcher
-   reaches every rank) makes the ranks that still compute stop and join
-   the gather with their status, so the gather still completes: wait up to
-   a second more for that. Returns 0 when it completed, -1 after the
-   message "stopped by SIG..." when it did not (a rank is missing: the
-   launcher ends the job once this one exits). */
-static int wait_stoppable(const char *cmd, MPI_Request *req, const volatile sig_atomic_t *stop) {
-  if (wait_polled(req, stop, -1) == 0 || wait_polled(req, NULL, 1.0) == 0)
+/* Wait for a request of the gather, spinning `spin` seconds first (see
+   wait_polled). A signal (SIGTERM from the launcher reaches every rank)
+   makes the ranks that still compute stop and join the gather with their
+   status, so the gather still completes: wait up to a second more for
+   that. Returns 0 when it completed, -1 after the message "stopped by
+   SIG..." when it did not (a rank is missing: the launcher ends the job
+   once this one exits). */
+static int wait_stoppable(const char *cmd, MPI_Request *req, const volatile sig_atomic_t *stop,
+                          double spin) {
+  if (wait_polled(req, stop, spin, -1) == 0 || wait_polled(req, NULL, spin, 1.0) == 0)
     return 0;
   (void)jam_cli_stopped(cmd);
   return -1;
@@ -274,7 +279,8 @@ int jam_mpi_gather(const char *cmd, const void *buf, size_t n, void **all, size_
   uint64_t mine = n, total = 0, most = 0;
   MPI_Request req;
   MPI_Iallgather(&mine, 1, MPI_UINT64_T, sizes, 1, MPI_UINT64_T, MPI_COMM_WORLD, &req);
-  if (wait_stoppable(cmd, &req, stop)) {
+  /* the ranks arrive here as they finish their share: wait sparingly */
+  if (wait_stoppable(cmd, &req, stop, 0.002)) {
     free(sizes), free(counts), free(displs);
     return -1;
   }
@@ -320,7 +326,8 @@ int jam_mpi_gather(const char *cmd, const void *buf, size_t n, void **all, size_
     unsigned char *recv = rounds > 1 ? scratch : out;
     MPI_Igatherv(send, counts[mpi.rank], MPI_BYTE, recv, counts, displs, MPI_BYTE, 0,
                  MPI_COMM_WORLD, &req);
-    if (wait_stoppable(cmd, &req, stop)) {
+    /* every rank is in the gather now: spin until the bytes are there */
+    if (wait_stoppable(cmd, &req, stop, 1e9)) {
       status = -1;
       break;
     }
