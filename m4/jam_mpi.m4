@@ -31,11 +31,15 @@ AS_IF([test "x$with_mpi" = xyes], [
   dnl The Debian names come after the generic one: mpicc follows the
   dnl alternatives system, mpicc.openmpi and mpicc.mpich name one MPI each.
   AS_IF([test -z "$MPICC"],
-    [AC_CHECK_PROGS([MPICC], [mpicc mpicc.openmpi mpicc.mpich mpiicx mpiicc mpcc_r])])
-  AS_IF([test -z "$MPICC"],
-    [AC_MSG_ERROR([--with-mpi: no MPI C compiler found (tried mpicc, mpicc.openmpi, mpicc.mpich, mpiicx, mpiicc, mpcc_r); install one (Debian: libopenmpi-dev or libmpich-dev) or give MPICC=/path/to/mpicc])])
-  AC_MSG_CHECKING([for the MPI C compiler])
-  AC_MSG_RESULT([$MPICC])
+    [AC_CHECK_PROGS([MPICC], [mpicc mpicc.openmpi mpicc.mpich mpiicx mpiicc mpcc_r])
+     AS_IF([test -z "$MPICC"],
+       [AC_MSG_ERROR([--with-mpi: no MPI C compiler found (tried mpicc, mpicc.openmpi, mpicc.mpich, mpiicx, mpiicc, mpcc_r); install one (Debian: libopenmpi-dev or libmpich-dev) or give MPICC=/path/to/mpicc])])],
+    [dnl a given MPICC must exist, or AC_PROG_CC's message would not say why
+     AC_MSG_CHECKING([for the MPI C compiler $MPICC])
+     set dummy $MPICC
+     AS_IF([command -v "$[2]" >/dev/null 2>&1], [AC_MSG_RESULT([yes])],
+       [AC_MSG_RESULT([no])
+        AC_MSG_ERROR([--with-mpi: the MPI C compiler '$MPICC' is not found])])])
   CC=$MPICC
 ])
 ])
