@@ -234,13 +234,15 @@ int jam_mpi_size(void) { return mpi.size; }
 /* Wait for a request of the gather, spinning `spin` seconds first (see
    wait_polled). A signal (SIGTERM from the launcher reaches every rank)
    makes the ranks that still compute stop and join the gather with their
-   status, so the gather still completes: wait up to a second more for
-   that. Returns 0 when it completed, -1 after the message "stopped by
+   status, so the gather still completes: wait a quarter of a second more
+   for that (not longer: Open MPI's launcher sends SIGKILL 1 to 2 s after
+   its SIGTERM, and rank 0 must have removed its temporary files by then).
+   Returns 0 when it completed, -1 after the message "stopped by
    SIG..." when it did not (a rank is missing: the launcher ends the job
    once this one exits). */
 static int wait_stoppable(const char *cmd, MPI_Request *req, const volatile sig_atomic_t *stop,
                           double spin) {
-  if (wait_polled(req, stop, spin, -1) == 0 || wait_polled(req, NULL, spin, 1.0) == 0)
+  if (wait_polled(req, stop, spin, -1) == 0 || wait_polled(req, NULL, spin, 0.25) == 0)
     return 0;
   (void)jam_cli_stopped(cmd);
   return -1;

@@ -31,7 +31,7 @@ int jam_mpi_size(void);
    order; the other ranks get NULL and 0. Without MPI, a copy of buf.
    Returns 0, or -1 after a message. The ranks wait polling (a waiting
    rank leaves its core to the others); after SIGINT/SIGTERM
-   (jam_cli_catch_stop's flag) a rank waits one more second for the others
+   (jam_cli_catch_stop's flag) a rank waits 0.25 s more for the others
    to join, then gives up with jam_cli_stopped's message. Above 2 GiB in
    all the bytes travel in rounds (MPI counts are ints). */
 int jam_mpi_gather(const char *cmd, const void *buf, size_t n, void **all, size_t *alln);
