@@ -26,6 +26,7 @@ CLI_TESTS = tests/cli-basic.sh tests/cli-badinput.sh tests/cli-spacetime.sh \
 	tests/cli-jams.sh
 CLI_TESTS += tests/cli-spectrum.sh
 CLI_TESTS += tests/cli-shard.sh
+CLI_TESTS += tests/slurm.sh
 TESTS += $(CHECK_SUITES) $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/cli-lib.sh tests/gallery-browser.sh tests/same-dat.sh
 AM_TESTS_ENVIRONMENT = \

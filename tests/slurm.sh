@@ -164,66 +164,131 @@ wait_job() {
   done
 }
 
-# the job scripts, as the README gives them
-args="transient -L 100,200 -r 0.1:0.5:0.2 -n 40 --seed 7"
-cd "$tmp/work" || exit 99
-cat > shard.sbatch <<EOF
+# scripts DIR N ARGS: DIR's job scripts, as the README gives them (N is in
+# the script: on a resubmission of some tasks SLURM_ARRAY_TASK_COUNT is their
+# number, not N): shards of 'jamlab ARGS', the merge; and DIR/one.dat, the
+# unsharded run
+scripts() {
+  mkdir -p "$1" || exit 99
+  cat > "$1/shard.sbatch" <<EOF
 #!/bin/sh
 #SBATCH --job-name=jam-shard
 #SBATCH --cpus-per-task=1
 #SBATCH --output=shard.%a.log
-N=3
-exec "\$JAMLAB" $args --shard "\$SLURM_ARRAY_TASK_ID/\$N" \\
+N=$2
+exec "\$JAMLAB" $3 --shard "\$SLURM_ARRAY_TASK_ID/\$N" \\
   --part "part.\$SLURM_ARRAY_TASK_ID" --resume -j "\$SLURM_CPUS_PER_TASK"
 EOF
-cat > merge.sbatch <<EOF
+  cat > "$1/merge.sbatch" <<EOF
 #!/bin/sh
 #SBATCH --job-name=jam-merge
 #SBATCH --output=merge.log
 "\$JAMLAB" merge --status part.* > status.txt &&
   exec "\$JAMLAB" merge -o merged.dat part.*
 EOF
+  # shellcheck disable=SC2086
+  "$JAMLAB" $3 > "$1/one.dat" 2> "$1/one.err" ||
+    fail "the unsharded run failed: $(cat "$1/one.err")"
+}
 export JAMLAB
 
-"$JAMLAB" $args > one.dat 2> one.err || fail "the unsharded run failed: $(cat one.err)"
-
-# submit_and_merge ARRAY WHAT: the shards ARRAY, the merge after them
-submit_and_merge() {
-  checks=$((checks + 1))
-  jid=$(sl timeout 30 sbatch --parsable --chdir="$tmp/work" --array="$1" shard.sbatch 2> sbatch.err) ||
-    { fail "$2: sbatch of the shards: $(cat sbatch.err)"; return 1; }
+# submit ARRAY [DEPENDENCY]: sbatch the shards ARRAY (or, with ARRAY '-',
+# the merge after DEPENDENCY) from the current directory; sets jid
+submit() {
+  if [ "$1" = - ]; then
+    set -- merge.sbatch --dependency="$2"
+  else
+    set -- shard.sbatch --array="$1"
+  fi
+  jid=$(sl timeout 30 sbatch --parsable --chdir="$PWD" "$2" "$1" 2> sbatch.err) ||
+    { fail "sbatch $2 $1: $(cat sbatch.err)"; return 1; }
   jid=${jid%%;*}
-  mid=$(sl timeout 30 sbatch --parsable --chdir="$tmp/work" --dependency=afterok:"$jid" \
-    merge.sbatch 2> sbatch.err) ||
-    { fail "$2: sbatch of the merge: $(cat sbatch.err)"; return 1; }
-  mid=${mid%%;*}
+}
+
+# merge_after JOB WHAT: the merge job after JOB; it must complete, JOB too,
+# and the merged table must have one run's bytes
+merge_after() {
+  checks=$((checks + 1))
+  sid=$1
+  submit - afterok:"$sid" || return 1
+  mid=$jid
   wait_job "$mid" 120
   [ "$states" = COMPLETED ] || {
-    s=$states; wait_job "$jid" 0
+    s=$states; wait_job "$sid" 0
     fail "$2: merge job $mid: $s; shards: $(echo $states) $(cat shard.*.log merge.log 2>/dev/null)"
     return 1
   }
-  wait_job "$jid" 10
-  [ "$(printf '%s\n' "$states" | sort -u)" = COMPLETED ] || fail "$2: shard job $jid: $(echo $states)"
+  wait_job "$sid" 10
+  [ "$(printf '%s\n' "$states" | sort -u)" = COMPLETED ] ||
+    fail "$2: shard job $sid: $(echo $states)"
   cmp -s merged.dat one.dat ||
     fail "$2: the merged table differs from one run: $(cmp merged.dat one.dat 2>&1)"
-  return 0
 }
 
+# 1. a job array of 3 shards, then the merge
+scripts "$tmp/work/a" 3 "transient -L 100,200 -r 0.1:0.5:0.2 -n 40 --seed 7"
+cd "$tmp/work/a" || exit 99
 t1=$(date +%s)
-submit_and_merge 0-2 "job array of 3 shards"
+submit 0-2 && merge_after "$jid" "job array of 3 shards"
 echo "array of 3 shards and merge: $(($(date +%s) - t1)) s"
 
-# a lost shard: merge --status names it, resubmitting that task alone completes
-# the set (N is in the script: SLURM_ARRAY_TASK_COUNT would say 1 now)
+# 2. a lost shard: merge --status names it; resubmitting that task alone
+# completes the set
 checks=$((checks + 1))
 rm -f merged.dat part.1
 "$JAMLAB" merge --status part.* > status.txt 2>&1
 st=$?
 [ "$st" -eq 1 ] || fail "merge --status without part.1: exit $st, want 1"
-grep -q 1 status.txt || fail "merge --status does not name shard 1: $(cat status.txt)"
+grep -q "^resubmit shards: 1 " status.txt ||
+  fail "merge --status does not name shard 1: $(cat status.txt)"
 t1=$(date +%s)
-submit_and_merge 1 "shard 1 resubmitted"
+submit 1 && merge_after "$jid" "shard 1 resubmitted"
 echo "one shard resubmitted and merge: $(($(date +%s) - t1)) s"
+
+# 3. a shard stopped by Slurm's SIGTERM (what --signal=B:TERM@T, scancel or
+# the time limit sends to the batch shell) keeps its finished records and
+# exits 143 (job FAILED); the same script resubmitted for that task resumes
+# it (about 4 s of work per shard here)
+scripts "$tmp/work/c" 2 "transient --vmax 5 -L 100000 -r 0.166 -n 96 --seed 3"
+cd "$tmp/work/c" || exit 99
+t1=$(date +%s)
+checks=$((checks + 1))
+if submit 0-1; then
+  aid=$jid
+  end=$((t1 + 60))
+  until [ "$(cat part.0 2>/dev/null | grep -c '^r ')" -ge 1 ] || [ "$(date +%s)" -ge "$end" ]; do
+    sleep 0.2
+  done
+  sl timeout 10 scancel --signal=TERM --batch "${aid}_0" 2> scancel.err ||
+    fail "scancel --signal=TERM --batch ${aid}_0: $(cat scancel.err)"
+  wait_job "$aid" 120
+  job0=$(sl timeout 10 scontrol -o show job "${aid}_0" 2>/dev/null)
+  kept=$(grep -c '^r ' part.0)
+  case $job0 in
+    *JobState=FAILED*ExitCode=143:0*)
+      echo "shard 0 stopped by SIGTERM with $kept of 48 records" ;;
+    *JobState=COMPLETED*)
+      echo "NOTE: shard 0 ended before the SIGTERM reached it (resume not tried)" ;;
+    *)
+      fail "shard 0 after SIGTERM: $(printf '%s\n' "$job0" |
+        grep -o -e 'JobState=[A-Z_]*' -e 'ExitCode=[0-9:]*' | tr '\n' ' ')" ;;
+  esac
+  [ "$kept" -ge 1 ] || fail "shard 0 kept no record after SIGTERM"
+  case $job0 in
+    *JobState=FAILED*)
+      "$JAMLAB" merge --status part.* > status.txt 2>&1
+      st=$?
+      [ "$st" -eq 1 ] || fail "merge --status after SIGTERM: exit $st, want 1"
+      grep -q "^resubmit shards: 0 " status.txt ||
+        fail "merge --status does not name shard 0: $(cat status.txt)"
+      submit 0 && merge_after "$jid" "shard 0 resumed"
+      n=$(grep -c '^r ' part.0)
+      [ "$n" -eq 48 ] || fail "resumed part.0: $n records, want 48" ;;
+    *)
+      merge_after "$aid" "two shards" ;;
+  esac
+fi
+echo "a shard stopped by SIGTERM, resumed and merged: $(($(date +%s) - t1)) s"
+cd "$tmp" || exit 99
 
 finish
