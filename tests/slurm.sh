@@ -11,15 +11,32 @@
 # signal); nothing is left behind.
 . "${srcdir:-.}/tests/cli-lib.sh"
 
-skip() { echo "SKIP: $*"; exit 77; }
+# skip WHY: exit 77, or with JAM_REQUIRE_SLURM=1 (for a CI that installs
+# Slurm and munge and runs as root) fail
+skip() {
+  [ "${JAM_REQUIRE_SLURM:-0}" = 1 ] && { echo "FAIL (JAM_REQUIRE_SLURM=1): $*" >&2; exit 1; }
+  echo "SKIP: $*"; exit 77
+}
+
+# stop PID...: SIGTERM, up to 5 s, then SIGKILL
+stop() {
+  kill "$@" 2>/dev/null
+  for p in "$@"; do
+    n=0
+    while [ "$n" -lt 10 ] && kill -0 "$p" 2>/dev/null; do sleep 0.5; n=$((n + 1)); done
+    kill -KILL "$p" 2>/dev/null
+  done
+}
 
 # the daemons and the jobs carry SLURM_CONF=$conf in their environment (this
 # shell does not export it): that is how the clean-up finds their processes
 conf=
 pids=
+mungepid=
+up=0
 cleanup() {
   trap '' INT TERM HUP
-  if [ -n "$conf" ]; then
+  if [ "$up" = 1 ]; then
     # cancel the jobs while slurmd is up (a slurmstepd outlives 'scontrol
     # shutdown' and ignores SIGTERM), then stop the daemons
     sl timeout 10 scancel --user="$(id -un)" >/dev/null 2>&1
@@ -28,27 +45,22 @@ cleanup() {
       sleep 0.5; n=$((n + 1))
     done
     sl timeout 10 scontrol shutdown >/dev/null 2>&1
+    for p in $pids; do
+      n=0
+      while [ "$n" -lt 10 ] && kill -0 "$p" 2>/dev/null; do sleep 0.5; n=$((n + 1)); done
+    done
   fi
-  for p in $pids; do
-    n=0
-    while [ "$n" -lt 20 ] && kill -0 "$p" 2>/dev/null; do sleep 0.5; n=$((n + 1)); done
-    kill -KILL "$p" 2>/dev/null
-  done
+  # shellcheck disable=SC2086
+  [ -z "$pids" ] || stop $pids
   if [ -n "$conf" ]; then
     for d in /proc/[0-9]*; do
       { tr '\0' '\n' < "$d/environ" | grep -qxF "SLURM_CONF=$conf"; } 2>/dev/null &&
         kill -KILL "${d#/proc/}" 2>/dev/null
     done
   fi
-  if [ -n "$mungepid" ]; then
-    kill "$mungepid" 2>/dev/null
-    n=0
-    while [ "$n" -lt 20 ] && kill -0 "$mungepid" 2>/dev/null; do sleep 0.5; n=$((n + 1)); done
-    kill -KILL "$mungepid" 2>/dev/null
-  fi
+  [ -z "$mungepid" ] || stop "$mungepid"
   rm -rf "$tmp"
 }
-mungepid=
 trap 'st=$?; cleanup; exit $st' EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
@@ -139,14 +151,20 @@ env SLURM_CONF="$conf" slurmctld -D -f "$conf" > "$tmp/log/slurmctld.out" 2>&1 &
 pids=$!
 env SLURM_CONF="$conf" slurmd -D -f "$conf" -N "$host" > "$tmp/log/slurmd.out" 2>&1 &
 pids="$pids $!"
-until [ "$(sl timeout 5 sinfo -h -n "$host" -o %t 2>/dev/null)" = idle ]; do
-  for p in $pids; do
-    kill -0 "$p" 2>/dev/null ||
-      skip "a Slurm daemon died: $(tail -n 1 "$tmp/log/slurmctld.log" "$tmp/log/slurmd.log" 2>/dev/null | grep . | tail -n 1)"
+while :; do
+  for d in slurmctld slurmd; do
+    # shellcheck disable=SC2086
+    p=$(set -- $pids; [ "$d" = slurmd ] && shift; echo "$1")
+    kill -0 "$p" 2>/dev/null || {
+      why=$(cat "$tmp/log/$d.out" "$tmp/log/$d.log" 2>/dev/null | grep -E 'fatal|error' | tail -n 1)
+      skip "$d did not start: ${why:-$(tail -n 1 "$tmp/log/$d.out")}"
+    }
   done
+  [ "$(sl timeout 5 sinfo -h -n "$host" -o %t 2>/dev/null)" = idle ] && break
   [ $(($(date +%s) - t0)) -lt 90 ] || skip "Slurm did not come up within 90 s"
   sleep 1
 done
+up=1
 echo "Slurm is up after $(($(date +%s) - t0)) s (ports $port, $((port + 1)))"
 
 # wait_job ID SECONDS: wait (in this shell, so that a signal stops the test
