@@ -142,8 +142,9 @@ EOF
 
 n=0
 until [ -S "$sock" ]; do
-  kill -0 "$mungepid" 2>/dev/null && [ "$n" -lt 100 ] ||
+  if ! kill -0 "$mungepid" 2>/dev/null || [ "$n" -ge 100 ]; then
     skip "munged did not start: $(tail -n 1 "$tmp/munge/log" "$tmp/log/munged.out" 2>/dev/null | tr '\n' ' ')"
+  fi
   sleep 0.1; n=$((n + 1))
 done
 t0=$(date +%s)
@@ -233,12 +234,12 @@ merge_after() {
   wait_job "$mid" 120
   [ "$states" = COMPLETED ] || {
     s=$states; wait_job "$sid" 0
-    fail "$2: merge job $mid: $s; shards: $(echo $states) $(cat shard.*.log merge.log 2>/dev/null)"
+    fail "$2: merge job $mid: $s; shards: $(printf '%s\n' "$states" | tr '\n' ' ') $(cat shard.*.log merge.log 2>/dev/null)"
     return 1
   }
   wait_job "$sid" 10
   [ "$(printf '%s\n' "$states" | sort -u)" = COMPLETED ] ||
-    fail "$2: shard job $sid: $(echo $states)"
+    fail "$2: shard job $sid: $(printf '%s\n' "$states" | tr '\n' ' ')"
   cmp -s merged.dat one.dat ||
     fail "$2: the merged table differs from one run: $(cmp merged.dat one.dat 2>&1)"
 }
