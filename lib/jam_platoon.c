@@ -74,10 +74,6 @@ jam_status jam_platoon_run_replica(const jam_platoon_spec *s, int64_t r, jam_pla
   return res->status = st;
 }
 
-static int replica_task(void *ctx, int64_t r, void *result) {
-  return jam_platoon_run_replica(ctx, r, result);
-}
-
 static int cmp_i64(const void *a, const void *b) {
   int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
   return (x > y) - (x < y);
@@ -108,13 +104,13 @@ static int bins_fit(const jam_stats_loghist *h, double lo, double hi, int per_un
   return st;
 }
 
-/* The fits of Fig. 12 on the n intervals of out (sorted ascending in all;
-   in replica order in out->tau, replica g ending at group_end[g]). */
+/* The fits of Fig. 12 on the m entries (value, count) of the replicas,
+   replica g's ending at group_end[g]; n intervals in all, the largest max. */
 static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
-                         const int64_t *all, int64_t n, const int64_t *group_end,
-                         int threads, const volatile sig_atomic_t *stop,
-                         jam_platoon_histogram *out) {
-  int st = jam_stats_loghist_make(&out->h, all, n, n ? all[n - 1] : 1, hs->per_decade);
+                         const int64_t *value, const int64_t *count, int64_t m,
+                         const int64_t *group_end, int64_t n, int64_t max, int threads,
+                         const volatile sig_atomic_t *stop, jam_platoon_histogram *out) {
+  int st = jam_stats_loghist_make_counts(&out->h, value, count, m, n ? max : 1, hs->per_decade);
   if (st == JAM_OK)
     st = bins_fit(&out->h, hs->fit_min, hs->fit_max, 1, &out->ls);
   if (st == JAM_OK)
@@ -122,7 +118,7 @@ static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspe
   if (st == JAM_OK && n > 0) {
     jam_stats_plfit_spec ps = {hs->min_tail, hs->xmin_max, hs->boot, hs->gof,
                                jam_ensemble_threads(threads), spec->seed, stop};
-    st = jam_stats_plfit(out->tau, n, group_end, hs->replicas, &ps, &out->ml);
+    st = jam_stats_plfit_counts(value, count, m, group_end, hs->replicas, &ps, &out->ml);
     st = st == JAM_EINVAL ? JAM_OK : st; /* no tail long enough: ml holds NaNs */
   }
   return st;
@@ -130,7 +126,7 @@ static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspe
 
 jam_status jam_platoon_histogram_reduce(const jam_platoon_spec *spec,
                                         const jam_platoon_histspec *hs,
-                                        const jam_platoon_result *res, int threads,
+                                        const jam_platoon_counts *c, int threads,
                                         const volatile sig_atomic_t *stop,
                                         jam_platoon_histogram *out) {
   *out = (jam_platoon_histogram){.ls = {0, NAN, NAN, NAN, NAN},
@@ -139,66 +135,107 @@ jam_status jam_platoon_histogram_reduce(const jam_platoon_spec *spec,
                                         .p_value = NAN}};
   if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0 || hs->gof < 0)
     return JAM_EINVAL;
-  int64_t n = 0;
-  for (int64_t k = 0; k < hs->replicas; k++) { /* merged in replica order */
-    if (res[k].status != JAM_OK)
-      return res[k].status;
-    n += res[k].n;
-    out->brakings += res[k].brakings;
-    out->episodes += res[k].episodes;
+  int64_t m = 0, max = 0;
+  for (int64_t k = 0; k < hs->replicas; k++) { /* summed in replica order */
+    if (c[k].status != JAM_OK)
+      return c[k].status;
+    m += c[k].d;
+    out->n += c[k].n;
+    out->brakings += c[k].brakings;
+    out->episodes += c[k].episodes;
+    if (c[k].d > 0 && c[k].value[c[k].d - 1] > max)
+      max = c[k].value[c[k].d - 1];
   }
-  if (!(out->tau = malloc((size_t)(n + 1) * sizeof *out->tau)))
-    return JAM_ENOMEM;
+  /* the replicas' entries one after the other (the groups), and merged */
+  int64_t *ent = malloc((size_t)(2 * m + 1) * sizeof *ent);
   int64_t *group_end = malloc((size_t)hs->replicas * sizeof *group_end);
-  if (!group_end)
-    return JAM_ENOMEM;
-  for (int64_t k = 0; k < hs->replicas; k++) {
-    if (res[k].n > 0) /* a replica without intervals may hold no array */
-      memcpy(out->tau + out->n, res[k].tau, (size_t)res[k].n * sizeof *out->tau);
-    out->n += res[k].n;
-    group_end[k] = out->n;
+  out->value = malloc((size_t)(2 * m + 1) * sizeof *out->value);
+  int st = ent && group_end && out->value ? JAM_OK : JAM_ENOMEM;
+  if (st == JAM_OK) {
+    int64_t *value = ent, *count = ent + m, e = 0;
+    for (int64_t k = 0; k < hs->replicas; k++) {
+      if (c[k].d > 0) {
+        memcpy(value + e, c[k].value, (size_t)c[k].d * sizeof *value);
+        memcpy(count + e, c[k].count, (size_t)c[k].d * sizeof *count);
+      }
+      e += c[k].d;
+      group_end[k] = e;
+    }
+    /* the merged table: the distinct values of every replica, counts summed */
+    int64_t *pairs = malloc((size_t)(2 * m + 1) * sizeof *pairs);
+    if (!pairs) {
+      st = JAM_ENOMEM;
+    } else {
+      for (int64_t i = 0; i < m; i++) {
+        pairs[2 * i] = value[i];
+        pairs[2 * i + 1] = count[i];
+      }
+      qsort(pairs, (size_t)m, 2 * sizeof *pairs, cmp_i64);
+      out->count = out->value + m;
+      for (int64_t i = 0; i < m; i++) {
+        if (out->d > 0 && out->value[out->d - 1] == pairs[2 * i]) {
+          out->count[out->d - 1] += pairs[2 * i + 1];
+          continue;
+        }
+        out->value[out->d] = pairs[2 * i];
+        out->count[out->d++] = pairs[2 * i + 1];
+      }
+      memmove(out->value + out->d, out->count, (size_t)out->d * sizeof *out->count);
+      out->count = out->value + out->d;
+      free(pairs);
+      st = histogram_fit(spec, hs, value, count, m, group_end, out->n, max, threads, stop, out);
+    }
   }
-  int64_t *all = malloc((size_t)(n + 1) * sizeof *all);
-  if (!all)
-    return free(group_end), JAM_ENOMEM;
-  if (n > 0) { /* no interval at all: out->tau may be NULL */
-    memcpy(all, out->tau, (size_t)n * sizeof *all);
-    qsort(all, (size_t)n, sizeof *all, cmp_i64);
-  }
-  int st = histogram_fit(spec, hs, all, n, group_end, threads, stop, out);
-  free(all);
+  free(ent);
   free(group_end);
   return st;
+}
+
+/* The histogram's replica: run it, keep its counts. */
+struct counts_ctx {
+  const jam_platoon_spec *spec;
+};
+
+static int counts_task(void *ctx, int64_t r, void *result) {
+  const struct counts_ctx *c = ctx;
+  jam_platoon_result one;
+  int st = jam_platoon_run_replica(c->spec, r, &one);
+  jam_platoon_counts *out = result;
+  if (st == JAM_ECANCELED || jam_platoon_counts_of(&one, out) != JAM_OK)
+    st = st == JAM_ECANCELED ? st : JAM_ENOMEM;
+  free(one.tau);
+  return st == JAM_ECANCELED || st == JAM_ENOMEM ? st : JAM_OK; /* its status is in *out */
 }
 
 jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
                               int threads, const volatile sig_atomic_t *stop,
                               jam_ensemble_progress progress, void *progress_arg,
                               jam_platoon_histogram *out) {
-  *out = (jam_platoon_histogram){0};
   if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0 || hs->gof < 0)
     return jam_platoon_histogram_reduce(spec, hs, NULL, threads, stop, out); /* its EINVAL */
-  jam_platoon_result *res = calloc((size_t)hs->replicas, sizeof *res);
-  if (!res)
+  jam_platoon_counts *res = calloc((size_t)hs->replicas, sizeof *res);
+  if (!res) {
+    *out = (jam_platoon_histogram){0};
     return JAM_ENOMEM;
+  }
   jam_platoon_spec s = *spec;
   s.stop = stop;
-  int st = jam_ensemble_run_stoppable(hs->replicas, threads, replica_task, &s, res, sizeof *res,
+  struct counts_ctx ctx = {&s};
+  int st = jam_ensemble_run_stoppable(hs->replicas, threads, counts_task, &ctx, res, sizeof *res,
                                       progress, progress_arg, stop);
   if (st == JAM_OK)
     st = jam_platoon_histogram_reduce(spec, hs, res, threads, stop, out);
+  else
+    *out = (jam_platoon_histogram){0};
   for (int64_t k = 0; k < hs->replicas; k++)
-    free(res[k].tau);
+    jam_platoon_counts_free(&res[k]);
   free(res);
   return st;
 }
 
-/* The counts record: status, brakings, episodes, d, then d pairs (value,
-   count) in increasing value, every field an int64_t in host order. */
-jam_status jam_platoon_result_encode(const jam_platoon_result *r, unsigned char **bytes,
-                                     size_t *n) {
-  *bytes = NULL;
-  *n = 0;
+jam_status jam_platoon_counts_of(const jam_platoon_result *r, jam_platoon_counts *c) {
+  *c = (jam_platoon_counts){.status = r->status, .brakings = r->brakings,
+                            .episodes = r->episodes, .n = r->n};
   int64_t *v = malloc(((size_t)r->n + 1) * sizeof *v);
   if (!v)
     return JAM_ENOMEM;
@@ -208,62 +245,81 @@ jam_status jam_platoon_result_encode(const jam_platoon_result *r, unsigned char 
   int64_t d = 0;
   for (int64_t i = 0; i < r->n; i++)
     d += i == 0 || v[i] != v[i - 1];
-  int64_t *out = malloc((size_t)(4 + 2 * d) * sizeof *out);
-  if (!out)
-    return free(v), JAM_ENOMEM;
-  out[0] = r->status;
-  out[1] = r->brakings;
-  out[2] = r->episodes;
-  out[3] = d;
-  int64_t j = 4;
+  c->value = malloc((size_t)(2 * d + 1) * sizeof *c->value);
+  if (!c->value) {
+    free(v);
+    return JAM_ENOMEM;
+  }
+  c->count = c->value + d;
   for (int64_t i = 0; i < r->n; i++) {
     if (i == 0 || v[i] != v[i - 1]) {
-      out[j++] = v[i];
-      out[j++] = 0;
+      c->value[c->d] = v[i];
+      c->count[c->d++] = 0;
     }
-    out[j - 1]++;
+    c->count[c->d - 1]++;
   }
   free(v);
-  *bytes = (unsigned char *)out;
-  *n = (size_t)(4 + 2 * d) * sizeof *out;
   return JAM_OK;
 }
 
-jam_status jam_platoon_result_decode(const unsigned char *bytes, size_t n, jam_platoon_result *r) {
-  *r = (jam_platoon_result){0};
+void jam_platoon_counts_free(jam_platoon_counts *c) {
+  free(c->value);
+  memset(c, 0, sizeof *c);
+}
+
+jam_status jam_platoon_counts_encode(const jam_platoon_counts *c, unsigned char **bytes,
+                                     size_t *n) {
+  size_t words = 4 + 2 * (size_t)c->d;
+  int64_t *out = malloc(words * sizeof *out);
+  *bytes = NULL;
+  *n = 0;
+  if (!out)
+    return JAM_ENOMEM;
+  out[0] = c->status;
+  out[1] = c->brakings;
+  out[2] = c->episodes;
+  out[3] = c->d;
+  for (int64_t i = 0; i < c->d; i++) {
+    out[4 + 2 * i] = c->value[i];
+    out[5 + 2 * i] = c->count[i];
+  }
+  *bytes = (unsigned char *)out;
+  *n = words * sizeof *out;
+  return JAM_OK;
+}
+
+jam_status jam_platoon_counts_decode(const unsigned char *bytes, size_t n, jam_platoon_counts *c) {
+  *c = (jam_platoon_counts){0};
   int64_t head[4];
   if (n < sizeof head || n % sizeof(int64_t))
     return JAM_EINVAL;
   memcpy(head, bytes, sizeof head);
   int64_t d = head[3];
-  if (d < 0 || (size_t)(4 + 2 * d) * sizeof(int64_t) != n)
+  if (d < 0 || (n - sizeof head) / (2 * sizeof(int64_t)) != (size_t)d ||
+      (n - sizeof head) % (2 * sizeof(int64_t)))
     return JAM_EINVAL;
+  int64_t *block = malloc((size_t)(2 * d + 1) * sizeof *block);
+  if (!block)
+    return JAM_ENOMEM;
   int64_t total = 0, prev = 0;
   for (int64_t i = 0; i < d; i++) {
     int64_t vc[2];
-    memcpy(vc, bytes + (size_t)(4 + 2 * i) * sizeof(int64_t), sizeof vc);
-    if (vc[0] < 1 || vc[0] <= prev || vc[1] < 1 || total > INT64_MAX - vc[1])
+    memcpy(vc, bytes + sizeof head + (size_t)i * sizeof vc, sizeof vc);
+    if (vc[0] <= prev || vc[1] < 1 || total > INT64_MAX - vc[1]) {
+      free(block);
       return JAM_EINVAL;
-    prev = vc[0];
+    }
+    block[i] = prev = vc[0];
+    block[d + i] = vc[1];
     total += vc[1];
   }
-  r->tau = malloc(((size_t)total + 1) * sizeof *r->tau);
-  if (!r->tau)
-    return JAM_ENOMEM;
-  for (int64_t i = 0; i < d; i++) {
-    int64_t vc[2];
-    memcpy(vc, bytes + (size_t)(4 + 2 * i) * sizeof(int64_t), sizeof vc);
-    for (int64_t c = 0; c < vc[1]; c++)
-      r->tau[r->n++] = vc[0];
-  }
-  r->status = (int)head[0];
-  r->brakings = head[1];
-  r->episodes = head[2];
+  *c = (jam_platoon_counts){.status = (int)head[0], .brakings = head[1], .episodes = head[2],
+                            .n = total, .d = d, .value = block, .count = block + d};
   return JAM_OK;
 }
 
 void jam_platoon_histogram_free(jam_platoon_histogram *h) {
-  free(h->tau);
+  free(h->value);
   jam_stats_loghist_free(&h->h);
   memset(h, 0, sizeof *h);
 }

@@ -89,8 +89,9 @@ typedef struct jam_platoon_histspec {
 typedef struct jam_platoon_histogram {
   int64_t n;                   /* intervals of all replicas */
   int64_t brakings, episodes;  /* summed over the replicas */
-  int64_t *tau;                /* the n intervals merged in replica order (replica 0's
-                                  in time order, then replica 1's, ...); owned */
+  int64_t d;                   /* the distinct intervals of all replicas */
+  int64_t *value, *count;      /* d of them in increasing order and how often each
+                                  came (summed over the replicas); owned */
   jam_stats_loghist h;         /* the intervals in bins 1..max tau; owned */
   jam_stats_powerfit_result ls;       /* n_tau = count / bin width against the
                                          midpoint: n(tau) ~ tau^exponent */
@@ -99,15 +100,16 @@ typedef struct jam_platoon_histogram {
 } jam_platoon_histogram;
 
 /* jam_platoon_histogram_run: Fig. 12's pipeline. Runs the replicas of spec
-   (jam_platoon_run_replica) over `threads` threads (jam_ensemble_threads),
+   (jam_platoon_run_replica, each kept as its counts: jam_platoon_counts)
+   over `threads` threads (jam_ensemble_threads),
    stop (may be NULL; spec->stop is ignored) checked by every replica, and
    progress (may be NULL, with progress_arg) told of the replicas done.
-   Then: the intervals merged in replica order, sorted for the log bins
+   Then: the intervals' counts merged over the replicas, the log bins
    and the least-squares fits of the bins in the window (ls, ls_count:
    their status is not an error, a fit without 2 usable bins holds NaNs),
    and, if there are intervals, the discrete likelihood fit
-   (jam_stats_plfit) of the merged intervals with the replicas as its
-   groups (group_end at the replica boundaries), hs->boot bootstrap
+   (jam_stats_plfit_counts: the same as jam_stats_plfit of the intervals)
+   with the replicas as its groups, hs->boot bootstrap
    resamples of the replicas and hs->gof synthetic sets, over `threads`
    threads, seeded by spec->seed (too few intervals for a tail is no error
    either: ml then has ntail 0 and NaNs). *out does not depend on the
@@ -121,33 +123,49 @@ jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_pla
                               jam_ensemble_progress progress, void *progress_arg,
                               jam_platoon_histogram *out);
 
+/* A replica's braking intervals as counts: what the histogram needs of a
+   replica, in 16 bytes per distinct interval instead of 8 per interval (a
+   replica of 10^7 steps has a few thousand distinct intervals). */
+typedef struct jam_platoon_counts {
+  int status;                 /* the replica's (jam_platoon_result) */
+  int64_t brakings, episodes; /* as there */
+  int64_t n;                  /* intervals */
+  int64_t d;                  /* distinct intervals */
+  int64_t *value, *count;     /* d each, value increasing; one block at value, owned */
+} jam_platoon_counts;
+
+/* jam_platoon_counts_of: the counts of replica result r into *c (release
+   with jam_platoon_counts_free; r is not changed). Returns JAM_OK or
+   JAM_ENOMEM. */
+jam_status jam_platoon_counts_of(const jam_platoon_result *r, jam_platoon_counts *c);
+
+/* jam_platoon_counts_free: release c's arrays and zero it. */
+void jam_platoon_counts_free(jam_platoon_counts *c);
+
+/* jam_platoon_counts_encode: c as bytes (its fields as int64_t in host
+   byte order: status, brakings, episodes, d, then the d pairs value,
+   count) into a malloc'ed *bytes of *n, for a part file or an MPI gather.
+   Returns JAM_OK or JAM_ENOMEM. */
+jam_status jam_platoon_counts_encode(const jam_platoon_counts *c, unsigned char **bytes, size_t *n);
+
+/* jam_platoon_counts_decode: the counts back from n bytes of
+   jam_platoon_counts_encode into *c (release with jam_platoon_counts_free).
+   Returns JAM_OK, JAM_EINVAL (not such a record: values not increasing
+   from 1, a count below 1) or JAM_ENOMEM. */
+jam_status jam_platoon_counts_decode(const unsigned char *bytes, size_t n, jam_platoon_counts *c);
+
 /* jam_platoon_histogram_reduce: the second half of
-   jam_platoon_histogram_run: the replicas' results res[0..hs->replicas-1]
+   jam_platoon_histogram_run: the replicas' counts c[0..hs->replicas-1]
    (however computed: here, in shards or on MPI ranks; the caller keeps
-   them) merged in replica order, binned and fitted as there. The order of
-   a replica's intervals does not matter (the bins and the likelihood fits
-   use counts), so results from jam_platoon_result_decode give the same
-   *out. Returns JAM_OK, a replica's failed status, JAM_EINVAL, JAM_ENOMEM
-   or JAM_ECANCELED; release *out with jam_platoon_histogram_free. */
+   them) merged, binned (jam_stats_loghist_make_counts) and fitted
+   (jam_stats_plfit_counts, the replicas as the groups), as there. Returns
+   JAM_OK, a replica's failed status, JAM_EINVAL, JAM_ENOMEM or
+   JAM_ECANCELED; release *out with jam_platoon_histogram_free. */
 jam_status jam_platoon_histogram_reduce(const jam_platoon_spec *spec,
                                         const jam_platoon_histspec *hs,
-                                        const jam_platoon_result *res, int threads,
+                                        const jam_platoon_counts *c, int threads,
                                         const volatile sig_atomic_t *stop,
                                         jam_platoon_histogram *out);
-
-/* jam_platoon_result_encode: r as exact counts: its status, brakings,
-   episodes and the distinct intervals with their counts (int64_t fields in
-   host byte order), into a malloc'ed *bytes of *n. A replica's record in a
-   part file: 16 bytes per distinct interval, not 8 per interval. Returns
-   JAM_OK or JAM_ENOMEM. */
-jam_status jam_platoon_result_encode(const jam_platoon_result *r, unsigned char **bytes,
-                                     size_t *n);
-
-/* jam_platoon_result_decode: the result back from n bytes of
-   jam_platoon_result_encode, its intervals in increasing order (r->tau
-   malloc'ed, the caller frees it). Returns JAM_OK, JAM_EINVAL (not such a
-   record) or JAM_ENOMEM. */
-jam_status jam_platoon_result_decode(const unsigned char *bytes, size_t n, jam_platoon_result *r);
 
 /* jam_platoon_histogram_free: release the arrays of h and zero it. */
 void jam_platoon_histogram_free(jam_platoon_histogram *h);

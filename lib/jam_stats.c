@@ -664,9 +664,14 @@ jam_status jam_stats_plcompare(const int64_t *u, const int64_t *c, int64_t d, in
 struct pl_job {
   const jam_stats_plfit_spec *spec;
   int64_t n, ngroups;
-  const int64_t *group_end; /* NULL: one value per group */
-  const int64_t *idx;       /* idx[i]: the distinct value of x[i] */
-  const int64_t *sorted;    /* the values ascending (the body: the first n - ntail) */
+  const int64_t *group_end; /* over the entries; NULL: one value per group */
+  const int64_t *idx;       /* idx[e]: the distinct value of entry e */
+  const int64_t *count;     /* count[e]: its values (NULL: 1 each) */
+  const int64_t *ecum;      /* values in entries 0..e (only for counts without groups) */
+  int64_t m;                /* entries */
+  const int64_t *cum;       /* cum[i]: the values among the distinct values 0..i (the
+                               j-th smallest value, j < cum[d-1], is the first i with
+                               j < cum[i]) */
   const pl_set *data;       /* the distinct values of the data */
   const jam_stats_plsampler *sampler; /* the fitted law (NULL: no synthetic sets) */
   int64_t ntail, w;         /* synthetic values < w are counted densely */
@@ -717,6 +722,19 @@ static void pl_work_free(struct pl_work *w) {
   free(w->sl);
 }
 
+/* The first i in 0..m-1 with j < cum[i] (cum non-decreasing, j < cum[m-1]). */
+static int64_t pl_first_above(const int64_t *cum, int64_t m, int64_t j) {
+  int64_t lo = 0, hi = m - 1;
+  while (lo < hi) {
+    int64_t mid = lo + (hi - lo) / 2;
+    if (cum[mid] > j)
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
+}
+
 /* Bootstrap resample k: ngroups groups drawn with replacement,
    concatenated (as counts per distinct value), xmin and alpha re-fitted.
    1 with *alpha set, 0 when it has no candidate xmin, -1 out of memory. */
@@ -725,14 +743,16 @@ static int pl_resample(const struct pl_job *job, struct pl_work *w, int k, doubl
   jam_rng r;
   jam_rng_init(&r, job->spec->seed, JAM_STATS_PL_BOOT_STREAM + (uint64_t)k);
   memset(w->cnt, 0, (size_t)data->d * sizeof *w->cnt);
-  if (!job->group_end) {
-    for (int64_t i = 0; i < job->n; i++)
-      w->cnt[job->idx[jam_rng_below(&r, (uint64_t)job->n)]]++;
+  if (!job->group_end) { /* every value its own group */
+    for (int64_t i = 0; i < job->n; i++) {
+      int64_t j = (int64_t)jam_rng_below(&r, (uint64_t)job->n);
+      w->cnt[job->idx[job->ecum ? pl_first_above(job->ecum, job->m, j) : j]]++;
+    }
   } else {
     for (int64_t g = 0; g < job->ngroups; g++) {
       int64_t h = (int64_t)jam_rng_below(&r, (uint64_t)job->ngroups);
-      for (int64_t i = h ? job->group_end[h - 1] : 0; i < job->group_end[h]; i++)
-        w->cnt[job->idx[i]]++;
+      for (int64_t e = h ? job->group_end[h - 1] : 0; e < job->group_end[h]; e++)
+        w->cnt[job->idx[e]] += job->count ? job->count[e] : 1;
     }
   }
   w->set.d = 0;
@@ -763,7 +783,8 @@ static int pl_synthetic(const struct pl_job *job, struct pl_work *w, int k, doub
     if (nbody == 0 || jam_rng_uniform(&r) < ptail)
       v = jam_stats_plsampler_draw(job->sampler, &r);
     else
-      v = job->sorted[jam_rng_below(&r, (uint64_t)nbody)];
+      v = job->data->u[pl_first_above(job->cum, job->data->d,
+                                      (int64_t)jam_rng_below(&r, (uint64_t)nbody))];
     if (v < job->w) {
       w->cnt[v]++;
       continue;
@@ -815,18 +836,35 @@ static int64_t pl_find(const int64_t *u, int64_t d, int64_t v) {
   return lo;
 }
 
-jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end,
-                           int64_t ngroups, const jam_stats_plfit_spec *spec,
-                           jam_stats_plfit_result *fit) {
+/* (value, count) pairs ordered by value, for the distinct values */
+static int cmp_pair(const void *a, const void *b) {
+  int64_t x = ((const int64_t *)a)[0], y = ((const int64_t *)b)[0];
+  return (x > y) - (x < y);
+}
+
+/* The whole procedure on m entries: value[e] taken count[e] times (NULL:
+   once each), grouped by group_end over the entries (NULL: every value
+   its own group). jam_stats_plfit is the case count = NULL. */
+static jam_status plfit_entries(const int64_t *x, const int64_t *count, int64_t m,
+                                const int64_t *group_end, int64_t ngroups,
+                                const jam_stats_plfit_spec *spec, jam_stats_plfit_result *fit) {
+  int64_t n = 0;
+  for (int64_t e = 0; e < m; e++) {
+    if (x[e] < 1 || (count && (count[e] < 1 || count[e] > INT64_MAX - n)))
+      n = -1;
+    if (n < 0)
+      break;
+    n += count ? count[e] : 1;
+  }
   *fit = (jam_stats_plfit_result){.alpha = NAN, .alpha_err = NAN, .ks = NAN, .p_value = NAN,
                                   .lr_cutoff = NAN, .p_cutoff = NAN, .lr_lognormal = NAN,
                                   .p_lognormal = NAN, .cutoff_alpha = NAN,
                                   .cutoff_lambda = NAN, .lognormal_mu = NAN,
-                                  .lognormal_sigma = NAN, .n = n};
+                                  .lognormal_sigma = NAN, .n = n > 0 ? n : m};
   if (n < 1 || spec->min_tail < 2 || spec->boot < 0 || spec->gof < 0)
     return JAM_EINVAL;
   if (group_end) {
-    if (ngroups < 1 || group_end[ngroups - 1] != n)
+    if (ngroups < 1 || group_end[ngroups - 1] != m)
       return JAM_EINVAL;
     for (int64_t g = 0; g < ngroups; g++)
       if (group_end[g] < (g ? group_end[g - 1] : 0))
@@ -835,34 +873,35 @@ jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end
     ngroups = n;
   }
   fit->groups = ngroups;
-  for (int64_t i = 0; i < n; i++)
-    if (x[i] < 1)
-      return JAM_EINVAL;
   jam_status st = JAM_ENOMEM;
-  int64_t *sorted = malloc((size_t)n * sizeof *sorted), *idx = malloc((size_t)n * sizeof *idx);
-  pl_set data = {0, malloc((size_t)n * sizeof(int64_t)), malloc((size_t)n * sizeof(int64_t)),
-                 malloc((size_t)n * sizeof(double))};
-  int64_t *tn = malloc((size_t)(n + 1) * sizeof *tn);
-  double *sl = malloc((size_t)(n + 1) * sizeof *sl), *lnw = NULL;
+  int64_t *pairs = malloc((size_t)m * 2 * sizeof *pairs), *idx = malloc((size_t)m * sizeof *idx);
+  int64_t *cum = malloc((size_t)m * sizeof *cum), *ecum = NULL;
+  pl_set data = {0, malloc((size_t)m * sizeof(int64_t)), malloc((size_t)m * sizeof(int64_t)),
+                 malloc((size_t)m * sizeof(double))};
+  int64_t *tn = malloc((size_t)(m + 1) * sizeof *tn);
+  double *sl = malloc((size_t)(m + 1) * sizeof *sl), *lnw = NULL;
   double *balpha = NULL, *gks = NULL;
   signed char *bok = NULL, *gok = NULL;
   jam_stats_plsampler *sampler = NULL;
-  if (!sorted || !idx || !data.u || !data.c || !data.lnu || !tn || !sl)
+  if (!pairs || !idx || !cum || !data.u || !data.c || !data.lnu || !tn || !sl)
     goto done;
-  if (n > 0) {
-    memcpy(sorted, x, (size_t)n * sizeof *sorted);
-    qsort(sorted, (size_t)n, sizeof *sorted, cmp_i64);
+  for (int64_t e = 0; e < m; e++) {
+    pairs[2 * e] = x[e];
+    pairs[2 * e + 1] = count ? count[e] : 1;
   }
-  for (int64_t i = 0; i < n; i++) {
-    if (data.d > 0 && data.u[data.d - 1] == sorted[i]) {
-      data.c[data.d - 1]++;
+  qsort(pairs, (size_t)m, 2 * sizeof *pairs, cmp_pair);
+  for (int64_t e = 0; e < m; e++) {
+    if (data.d > 0 && data.u[data.d - 1] == pairs[2 * e]) {
+      data.c[data.d - 1] += pairs[2 * e + 1];
     } else {
-      data.u[data.d] = sorted[i];
-      data.c[data.d++] = 1;
+      data.u[data.d] = pairs[2 * e];
+      data.c[data.d++] = pairs[2 * e + 1];
     }
   }
-  for (int64_t i = 0; i < data.d; i++)
+  for (int64_t i = 0; i < data.d; i++) {
     data.lnu[i] = log((double)data.u[i]);
+    cum[i] = data.c[i] + (i ? cum[i - 1] : 0);
+  }
   pl_best b = pl_fit_set(&data, spec->min_tail, spec->xmin_max, tn, sl);
   if (b.ntail == 0) {
     st = JAM_EINVAL;
@@ -876,21 +915,34 @@ jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end
   fit->xmin_at_bound = b.xmin_at_bound;
   /* the groups: how many reach the tail, and how unequal they are */
   fit->group_tail_min = INT64_MAX;
-  for (int64_t g = 0, i = 0; g < ngroups; g++) {
-    int64_t end = group_end ? group_end[g] : g + 1, m = 0;
-    for (; i < end; i++)
-      m += x[i] >= b.xmin;
-    fit->groups_used += m > 0;
-    fit->group_tail_min = m < fit->group_tail_min ? m : fit->group_tail_min;
-    fit->group_tail_max = m > fit->group_tail_max ? m : fit->group_tail_max;
+  if (group_end) {
+    for (int64_t g = 0, e = 0; g < ngroups; g++) {
+      int64_t t = 0;
+      for (; e < group_end[g]; e++)
+        t += x[e] >= b.xmin ? (count ? count[e] : 1) : 0;
+      fit->groups_used += t > 0;
+      fit->group_tail_min = t < fit->group_tail_min ? t : fit->group_tail_min;
+      fit->group_tail_max = t > fit->group_tail_max ? t : fit->group_tail_max;
+    }
+  } else { /* every value its own group: ntail of them hold one tail value */
+    fit->groups_used = b.ntail;
+    fit->group_tail_min = b.ntail < n ? 0 : 1;
+    fit->group_tail_max = 1;
   }
   st = jam_stats_plcompare(data.u + b.j, data.c + b.j, data.d - b.j, b.xmin, b.alpha, fit);
   if (st != JAM_OK)
     goto done;
   st = JAM_ENOMEM;
-  for (int64_t i = 0; i < n; i++)
-    idx[i] = pl_find(data.u, data.d, x[i]);
-  struct pl_job job = {spec, n, ngroups, group_end, idx, sorted, &data, NULL, b.ntail, 0, NULL};
+  for (int64_t e = 0; e < m; e++)
+    idx[e] = pl_find(data.u, data.d, x[e]);
+  if (count && !group_end) { /* a resample draws values, not entries */
+    if (!(ecum = malloc((size_t)m * sizeof *ecum)))
+      goto done;
+    for (int64_t e = 0; e < m; e++)
+      ecum[e] = count[e] + (e ? ecum[e - 1] : 0);
+  }
+  struct pl_job job = {spec,   n,   ngroups, group_end, idx,     count, ecum,
+                       m,      cum, &data,   NULL,      b.ntail, 0,     NULL};
   if (spec->gof > 0) {
     if (jam_stats_plsampler_alloc(&sampler, b.alpha, b.xmin) != JAM_OK)
       goto done;
@@ -948,12 +1000,12 @@ jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end
     goto done;
   }
   /* reduced in k order: the same numbers for any thread count */
-  jam_stats_moments m = JAM_STATS_MOMENTS_ZERO;
+  jam_stats_moments bm = JAM_STATS_MOMENTS_ZERO;
   for (int k = 0; k < boot; k++)
     if (bok[k])
-      jam_stats_moments_add(&m, balpha[k]);
-  fit->boot = (int)m.n;
-  fit->alpha_err = jam_stats_moments_sd(&m);
+      jam_stats_moments_add(&bm, balpha[k]);
+  fit->boot = (int)bm.n;
+  fit->alpha_err = jam_stats_moments_sd(&bm);
   int64_t worse = 0;
   for (int k = 0; k < gof; k++)
     if (gok[k]) {
@@ -963,8 +1015,10 @@ jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end
   fit->p_value = fit->gof > 0 ? (double)worse / fit->gof : NAN;
   st = JAM_OK;
 done:
-  free(sorted);
+  free(pairs);
   free(idx);
+  free(cum);
+  free(ecum);
   free(data.u);
   free(data.c);
   free(data.lnu);
@@ -983,15 +1037,36 @@ done:
   return st;
 }
 
+jam_status jam_stats_plfit(const int64_t *x, int64_t n, const int64_t *group_end,
+                           int64_t ngroups, const jam_stats_plfit_spec *spec,
+                           jam_stats_plfit_result *fit) {
+  return plfit_entries(x, NULL, n, group_end, ngroups, spec, fit);
+}
+
+jam_status jam_stats_plfit_counts(const int64_t *value, const int64_t *count, int64_t m,
+                                  const int64_t *group_end, int64_t ngroups,
+                                  const jam_stats_plfit_spec *spec, jam_stats_plfit_result *fit) {
+  return plfit_entries(value, count, m, group_end, ngroups, spec, fit);
+}
+
 double jam_stats_powerfit_err_scaled(const jam_stats_powerfit_result *fit) {
   double c = fit->chi2_dof;
   return isnan(c) ? fit->exponent_err : fit->exponent_err * sqrt(fmax(1, c));
 }
 
 jam_status jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade) {
+  return jam_stats_loghist_make_counts(h, x, NULL, n, max, per_decade);
+}
+
+jam_status jam_stats_loghist_make_counts(jam_stats_loghist *h, const int64_t *x,
+                                         const int64_t *count, int64_t n, int64_t max,
+                                         int per_decade) {
   memset(h, 0, sizeof *h);
   if (per_decade < 1)
     return JAM_EINVAL;
+  for (int64_t i = 0; count && i < n; i++)
+    if (count[i] < 0)
+      return JAM_EINVAL;
   int cap = (int)(per_decade * (log10((double)(max > 1 ? max : 1)) + 1)) + 2;
   h->lo = malloc((size_t)cap * sizeof *h->lo);
   h->hi = malloc((size_t)cap * sizeof *h->hi);
@@ -1023,8 +1098,8 @@ jam_status jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_
       else
         hi = mid;
     }
-    h->count[lo]++;
-    h->total++;
+    h->count[lo] += count ? count[i] : 1;
+    h->total += count ? count[i] : 1;
   }
   return JAM_OK;
 }

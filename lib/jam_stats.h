@@ -222,6 +222,18 @@ double jam_stats_powerfit_err_scaled(const jam_stats_powerfit_result *fit);
 /* Logarithmic bins over the integers 1..: bin k holds the integers in
    [ceil(10^(k/per_decade)), ceil(10^((k+1)/per_decade)) - 1], empty-width
    bins skipped. */
+/* jam_stats_plfit_counts: jam_stats_plfit of the values given as counts:
+   value[e] taken count[e] >= 1 times, for the m entries e; group_end
+   indexes the entries (group g holds entries group_end[g-1] ..
+   group_end[g]-1; NULL: every value its own group). The same *fit, bit
+   for bit, as jam_stats_plfit of the values written out in entry order
+   (with each group's values), in O(m) memory instead of O(n): a braking
+   interval histogram of 10^9 intervals is a few thousand entries per
+   replica. Returns as jam_stats_plfit (JAM_EINVAL also for a count < 1). */
+jam_status jam_stats_plfit_counts(const int64_t *value, const int64_t *count, int64_t m,
+                                  const int64_t *group_end, int64_t ngroups,
+                                  const jam_stats_plfit_spec *spec, jam_stats_plfit_result *fit);
+
 typedef struct jam_stats_loghist {
   int nbins;
   int64_t *lo, *hi; /* integer bounds, inclusive, owned */
@@ -235,6 +247,13 @@ typedef struct jam_stats_loghist {
    *h: free them with jam_stats_loghist_free, also after a failure (h then
    holds none). Returns JAM_OK, JAM_EINVAL (per_decade < 1) or JAM_ENOMEM. */
 jam_status jam_stats_loghist_make(jam_stats_loghist *h, const int64_t *x, int64_t n, int64_t max, int per_decade);
+
+/* jam_stats_loghist_make_counts: the same for value[e] taken count[e]
+   times (m entries; count NULL: once each): jam_stats_loghist_make of the
+   values written out. Returns as it (JAM_EINVAL also for a count < 0). */
+jam_status jam_stats_loghist_make_counts(jam_stats_loghist *h, const int64_t *value,
+                                         const int64_t *count, int64_t m, int64_t max,
+                                         int per_decade);
 
 /* jam_stats_loghist_free: release the arrays of h and zero it (a zeroed or
    freed h may be freed again). */

@@ -375,29 +375,32 @@ static int replica_task(void *ctx, int64_t k, void *slot) {
   const struct replicas_ctx *c = ctx;
   jam_platoon_spec spec = scan_spec(c->o, c->o->nscan ? (int)(k / c->o->replicas) : -1);
   spec.stop = c->stop;
-  jam_platoon_result *r = slot;
-  free(r->tau);
-  int st = jam_platoon_run_replica(&spec, k % c->o->replicas, r);
+  jam_platoon_result one;
+  int st = jam_platoon_run_replica(&spec, k % c->o->replicas, &one);
+  jam_platoon_counts *r = slot;
+  jam_platoon_counts_free(r);
+  if (st != JAM_ECANCELED && jam_platoon_counts_of(&one, r) != JAM_OK)
+    st = JAM_ENOMEM;
+  free(one.tau);
   /* a replica that failed is recorded as such (the reduction reports it) */
-  return st == JAM_ECANCELED ? st : JAM_OK;
+  return st == JAM_ECANCELED || st == JAM_ENOMEM ? st : JAM_OK;
 }
 
 static int replica_encode(void *ctx, const void *slot, unsigned char **bytes, size_t *n) {
   (void)ctx;
-  return jam_platoon_result_encode(slot, bytes, n);
+  return jam_platoon_counts_encode(slot, bytes, n);
 }
 
 static int replica_decode(void *ctx, const unsigned char *bytes, size_t n, void *slot) {
   (void)ctx;
-  jam_platoon_result *r = slot;
-  free(r->tau);
-  return jam_platoon_result_decode(bytes, n, r);
+  jam_platoon_counts_free(slot);
+  return jam_platoon_counts_decode(bytes, n, slot);
 }
 
 /* Every replica of the runs into *res (calloc'ed, nruns * replicas;
    release with free_replicas). Returns JAM_SHARD_ALL or the exit status
    (jam_shard_run's). */
-static int run_replicas(const struct opts *o, int nruns, jam_platoon_result **res) {
+static int run_replicas(const struct opts *o, int nruns, jam_platoon_counts **res) {
   int64_t n = (int64_t)nruns * o->replicas;
   *res = calloc((size_t)n, sizeof **res);
   if (!*res) {
@@ -416,16 +419,16 @@ static int run_replicas(const struct opts *o, int nruns, jam_platoon_result **re
   return code;
 }
 
-static void free_replicas(jam_platoon_result *res, int64_t n) {
+static void free_replicas(jam_platoon_counts *res, int64_t n) {
   for (int64_t k = 0; res && k < n; k++)
-    free(res[k].tau);
+    jam_platoon_counts_free(&res[k]);
   free(res);
 }
 
 /* The histogram of run k's replicas (res: its replicas) into *r; returns
    the exit status (0 on success; the messages are printed here). */
 static int hist_compute(const struct opts *o, const jam_platoon_spec *spec,
-                        const jam_platoon_result *res, jam_platoon_histogram *r) {
+                        const jam_platoon_counts *res, jam_platoon_histogram *r) {
   jam_platoon_histspec hs = hist_spec(o);
   int st = jam_platoon_histogram_reduce(spec, &hs, res, o->threads, jam_cli_catch_stop(), r);
   return st == JAM_OK ? JAM_EXIT_OK : run_failed(st, spec);
@@ -436,7 +439,7 @@ static int hist_compute(const struct opts *o, const jam_platoon_spec *spec,
 
 static int run_histogram(const struct opts *o, const char *cmdline, jam_dat *d) {
   jam_platoon_histogram r = {0};
-  jam_platoon_result *res = NULL;
+  jam_platoon_counts *res = NULL;
   int code = run_replicas(o, 1, &res);
   if (code != JAM_SHARD_ALL) { /* a failure, or a shard's part file written */
     free_replicas(res, o->replicas);
@@ -520,7 +523,7 @@ static int run_scan(const struct opts *o, const char *cmdline, jam_dat *d) {
     jam_cli_error(CMD, "out of memory");
     return JAM_EXIT_FAILURE;
   }
-  jam_platoon_result *res = NULL;
+  jam_platoon_counts *res = NULL;
   code = run_replicas(o, o->nscan, &res);
   if (code != JAM_SHARD_ALL) { /* a failure, or a shard's part file written */
     free_replicas(res, (int64_t)o->nscan * o->replicas);

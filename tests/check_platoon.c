@@ -82,21 +82,22 @@ START_TEST(replicas_differ) {
 END_TEST
 
 START_TEST(histogram_merges_in_replica_order) {
-  /* the merged intervals are replica 0's, then 1's, then 2's, each as
-     jam_platoon_run_replica gives them; the counts of the bins add up to
-     the number of intervals, and each bin holds exactly the intervals in
-     its bounds */
+  /* the merged counts are those of replica 0's, 1's and 2's intervals
+     together, each as jam_platoon_run_replica gives them; the counts of
+     the bins add up to the number of intervals, and each bin holds exactly
+     the intervals in its bounds */
   jam_platoon_spec s = small_spec();
   jam_platoon_histspec hs = small_hist();
   jam_platoon_histogram r;
   ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, 1, NULL, NULL, NULL, &r), JAM_OK);
-  int64_t off = 0, brakings = 0, episodes = 0;
+  int64_t off = 0, brakings = 0, episodes = 0, *all = NULL;
   for (int64_t k = 0; k < hs.replicas; k++) {
     jam_platoon_result one;
     ck_assert_int_eq(jam_platoon_run_replica(&s, k, &one), JAM_OK);
     ck_assert_int_gt(one.n, 50);
     ck_assert_int_le(off + one.n, r.n);
-    ck_assert_mem_eq(r.tau + off, one.tau, (size_t)one.n * sizeof *one.tau);
+    all = realloc(all, (size_t)(off + one.n) * sizeof *all);
+    memcpy(all + off, one.tau, (size_t)one.n * sizeof *one.tau);
     off += one.n;
     brakings += one.brakings;
     episodes += one.episodes;
@@ -106,13 +107,26 @@ START_TEST(histogram_merges_in_replica_order) {
   ck_assert_int_eq(r.brakings, brakings);
   ck_assert_int_eq(r.episodes, episodes);
   ck_assert_int_eq(r.h.total, r.n);
-  int64_t sum = 0, max = 0;
+  /* the merged table: every distinct interval once, increasing, with the
+     number of its occurrences over all replicas */
+  int64_t total = 0, max = 0;
+  for (int64_t j = 0; j < r.d; j++) {
+    if (j > 0)
+      ck_assert_int_gt(r.value[j], r.value[j - 1]);
+    int64_t c = 0;
+    for (int64_t i = 0; i < r.n; i++)
+      c += all[i] == r.value[j];
+    ck_assert_int_eq(r.count[j], c);
+    total += r.count[j];
+  }
+  ck_assert_int_eq(total, r.n);
+  int64_t sum = 0;
   for (int64_t i = 0; i < r.n; i++)
-    max = r.tau[i] > max ? r.tau[i] : max;
+    max = all[i] > max ? all[i] : max;
   for (int k = 0; k < r.h.nbins; k++) {
     int64_t in = 0;
     for (int64_t i = 0; i < r.n; i++)
-      in += r.tau[i] >= r.h.lo[k] && r.tau[i] <= r.h.hi[k];
+      in += all[i] >= r.h.lo[k] && all[i] <= r.h.hi[k];
     ck_assert_int_eq(r.h.count[k], in);
     sum += r.h.count[k];
     if (k > 0)
@@ -121,8 +135,45 @@ START_TEST(histogram_merges_in_replica_order) {
   ck_assert_int_eq(sum, r.n);
   ck_assert_int_eq(r.h.lo[0], 1);
   ck_assert_int_ge(r.h.hi[r.h.nbins - 1], max); /* the bins cover 1..max tau */
+  free(all);
   jam_platoon_histogram_free(&r);
-  ck_assert_ptr_null(r.tau);
+  ck_assert_ptr_null(r.value);
+}
+END_TEST
+
+/* A replica's counts survive their bytes (the record of a part file). */
+START_TEST(counts_encode_and_decode) {
+  jam_platoon_spec s = small_spec();
+  jam_platoon_result one;
+  ck_assert_int_eq(jam_platoon_run_replica(&s, 1, &one), JAM_OK);
+  jam_platoon_counts c, back;
+  ck_assert_int_eq(jam_platoon_counts_of(&one, &c), JAM_OK);
+  ck_assert_int_eq(c.n, one.n);
+  ck_assert_int_lt(c.d, c.n);
+  unsigned char *bytes;
+  size_t n;
+  ck_assert_int_eq(jam_platoon_counts_encode(&c, &bytes, &n), JAM_OK);
+  ck_assert_uint_eq(n, (4 + 2 * (size_t)c.d) * 8);
+  ck_assert_int_eq(jam_platoon_counts_decode(bytes, n, &back), JAM_OK);
+  ck_assert_int_eq(back.d, c.d);
+  ck_assert_int_eq(back.n, c.n);
+  ck_assert_int_eq(back.brakings, one.brakings);
+  ck_assert_int_eq(back.episodes, one.episodes);
+  ck_assert_mem_eq(back.value, c.value, (size_t)c.d * sizeof *c.value);
+  ck_assert_mem_eq(back.count, c.count, (size_t)c.d * sizeof *c.count);
+  /* refused: a cut record, values not increasing */
+  ck_assert_int_eq(jam_platoon_counts_decode(bytes, n - 8, &back), JAM_EINVAL);
+  jam_platoon_counts_free(&back);
+  if (c.d >= 2) {
+    int64_t v;
+    memcpy(&v, bytes + 4 * 8, 8);
+    memcpy(bytes + 6 * 8, &v, 8); /* the second value = the first */
+    ck_assert_int_eq(jam_platoon_counts_decode(bytes, n, &back), JAM_EINVAL);
+  }
+  free(bytes);
+  jam_platoon_counts_free(&c);
+  jam_platoon_counts_free(&back);
+  free(one.tau);
 }
 END_TEST
 
@@ -155,16 +206,21 @@ START_TEST(histogram_fits_as_documented) {
   ck_assert_double_eq(r.ls_count.prefactor, fc.prefactor);
   /* the intervals of a platoon are bursty: a falling n(tau) */
   ck_assert_double_lt(r.ls.exponent, 0);
-  int64_t group_end[3], off = 0; /* the replicas are the groups */
+  /* the fit of the intervals themselves, in time order, the replicas as
+     the groups: the counts give the same numbers, bit for bit */
+  int64_t group_end[3], off = 0, *all = NULL;
   for (int64_t k = 0; k < hs.replicas; k++) {
     jam_platoon_result one;
     ck_assert_int_eq(jam_platoon_run_replica(&s, k, &one), JAM_OK);
+    all = realloc(all, (size_t)(off + one.n) * sizeof *all);
+    memcpy(all + off, one.tau, (size_t)one.n * sizeof *one.tau);
     group_end[k] = off += one.n;
     free(one.tau);
   }
   jam_stats_plfit_spec ps = {50, 300, 10, 12, 1, s.seed, NULL};
   jam_stats_plfit_result ml;
-  ck_assert_int_eq(jam_stats_plfit(r.tau, r.n, group_end, hs.replicas, &ps, &ml), JAM_OK);
+  ck_assert_int_eq(jam_stats_plfit(all, off, group_end, hs.replicas, &ps, &ml), JAM_OK);
+  free(all);
   ck_assert_int_eq(r.ml.xmin, ml.xmin);
   ck_assert_int_eq(r.ml.ntail, ml.ntail);
   ck_assert_double_eq(r.ml.alpha, ml.alpha);
@@ -204,7 +260,9 @@ START_TEST(histogram_same_for_any_thread_count) {
     jam_platoon_histogram r;
     ck_assert_int_eq(jam_platoon_histogram_run(&s, &hs, threads, NULL, NULL, NULL, &r), JAM_OK);
     ck_assert_int_eq(r.n, one.n);
-    ck_assert_mem_eq(r.tau, one.tau, (size_t)one.n * sizeof *one.tau);
+    ck_assert_int_eq(r.d, one.d);
+    ck_assert_mem_eq(r.value, one.value, (size_t)one.d * sizeof *one.value);
+    ck_assert_mem_eq(r.count, one.count, (size_t)one.d * sizeof *one.count);
     ck_assert_int_eq(r.h.nbins, one.h.nbins);
     ck_assert_mem_eq(r.h.count, one.h.count, (size_t)one.h.nbins * sizeof *one.h.count);
     ck_assert_mem_eq(&r.ls, &one.ls, sizeof r.ls);
@@ -457,6 +515,7 @@ static Suite *make_platoon_suite(void) {
   tcase_add_test(tc, braking_intervals_counted);
   tcase_add_test(tc, replicas_differ);
   tcase_add_test(tc, histogram_merges_in_replica_order);
+  tcase_add_test(tc, counts_encode_and_decode);
   tcase_add_test(tc, histogram_fits_as_documented);
   tcase_add_test(tc, histogram_same_for_any_thread_count);
   tcase_add_test(tc, histogram_progress_stop_and_errors);

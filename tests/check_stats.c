@@ -544,6 +544,107 @@ START_TEST(loghist_hand_worked) {
 }
 END_TEST
 
+/* Two fits are the same when every field is (NaN equal to NaN). */
+static void assert_same_fit(const jam_stats_plfit_result *a, const jam_stats_plfit_result *b) {
+  const double da[] = {a->alpha, a->alpha_err, a->ks, a->p_value, a->lr_cutoff, a->p_cutoff,
+                       a->lr_lognormal, a->p_lognormal, a->cutoff_alpha, a->cutoff_lambda,
+                       a->lognormal_mu, a->lognormal_sigma};
+  const double db[] = {b->alpha, b->alpha_err, b->ks, b->p_value, b->lr_cutoff, b->p_cutoff,
+                       b->lr_lognormal, b->p_lognormal, b->cutoff_alpha, b->cutoff_lambda,
+                       b->lognormal_mu, b->lognormal_sigma};
+  for (size_t k = 0; k < sizeof da / sizeof *da; k++)
+    ck_assert_msg(memcmp(&da[k], &db[k], sizeof da[k]) == 0 || (isnan(da[k]) && isnan(db[k])),
+                  "field %zu: %.17g against %.17g", k, da[k], db[k]);
+  const int64_t ia[] = {a->xmin, a->ntail, a->alpha_at_bound, a->xmin_at_bound, a->boot, a->gof,
+                        a->groups, a->groups_used, a->group_tail_min, a->group_tail_max, a->n};
+  const int64_t ib[] = {b->xmin, b->ntail, b->alpha_at_bound, b->xmin_at_bound, b->boot, b->gof,
+                        b->groups, b->groups_used, b->group_tail_min, b->group_tail_max, b->n};
+  for (size_t k = 0; k < sizeof ia / sizeof *ia; k++)
+    ck_assert_msg(ia[k] == ib[k], "integer field %zu: %lld against %lld", k, (long long)ia[k],
+                  (long long)ib[k]);
+}
+
+/* jam_stats_plfit_counts over (value, count) entries is jam_stats_plfit of
+   the values written out, bit for bit: grouped (10 random data sets of
+   groups of different sizes, each group's values in a random order, the
+   entries of a group its distinct values in increasing order) and with
+   every value its own group (the entries in the order written out). */
+START_TEST(plfit_counts_equal_the_values) {
+  jam_stats_plsampler *pl;
+  ck_assert_int_eq(jam_stats_plsampler_alloc(&pl, 1.8, 3), JAM_OK);
+  for (int trial = 0; trial < 10; trial++) {
+    jam_rng rng;
+    jam_rng_init(&rng, 4242, (uint64_t)trial);
+    int64_t ngroups = 3 + (int64_t)jam_rng_below(&rng, 8), n = 0, m = 0;
+    int64_t *x = malloc(40000 * sizeof *x), *gend = malloc((size_t)ngroups * sizeof *gend);
+    int64_t *val = malloc(40000 * sizeof *val), *cnt = malloc(40000 * sizeof *cnt);
+    int64_t *cend = malloc((size_t)ngroups * sizeof *cend);
+    for (int64_t g = 0; g < ngroups; g++) {
+      int64_t size = (int64_t)jam_rng_below(&rng, 3000), start = n;
+      for (int64_t i = 0; i < size; i++)
+        x[n++] = jam_rng_uniform(&rng) < 0.2 ? 1 + (int64_t)jam_rng_below(&rng, 3)
+                                             : jam_stats_plsampler_draw(pl, &rng);
+      gend[g] = n;
+      /* the group's counts, values increasing */
+      int64_t *tmp = malloc(((size_t)size + 1) * sizeof *tmp);
+      memcpy(tmp, x + start, (size_t)size * sizeof *tmp);
+      qsort(tmp, (size_t)size, sizeof *tmp, cmp_i64);
+      for (int64_t i = 0; i < size; i++) {
+        if (i == 0 || tmp[i] != tmp[i - 1]) {
+          val[m] = tmp[i];
+          cnt[m++] = 0;
+        }
+        cnt[m - 1]++;
+      }
+      cend[g] = m;
+      free(tmp);
+    }
+    jam_stats_plfit_spec spec = {.min_tail = 30, .xmin_max = 50, .boot = 20, .gof = 20,
+                                 .threads = 2, .seed = 9 + (uint64_t)trial};
+    jam_stats_plfit_result a, b;
+    int sa = jam_stats_plfit(x, n, gend, ngroups, &spec, &a);
+    int sb = jam_stats_plfit_counts(val, cnt, m, cend, ngroups, &spec, &b);
+    ck_assert_int_eq(sa, sb);
+    assert_same_fit(&a, &b);
+    ck_assert_int_lt(m, n); /* the counts are shorter */
+    /* every value its own group: entries in written-out order */
+    int64_t me = 0;
+    for (int64_t i = 0; i < n; i++) {
+      if (me > 0 && val[me - 1] == x[i]) {
+        cnt[me - 1]++;
+        continue;
+      }
+      val[me] = x[i];
+      cnt[me++] = 1;
+    }
+    sa = jam_stats_plfit(x, n, NULL, 0, &spec, &a);
+    sb = jam_stats_plfit_counts(val, cnt, me, NULL, 0, &spec, &b);
+    ck_assert_int_eq(sa, sb);
+    assert_same_fit(&a, &b);
+    /* the log bins from counts: the same bins */
+    jam_stats_loghist ha, hb;
+    ck_assert_int_eq(jam_stats_loghist_make(&ha, x, n, 5000, 10), JAM_OK);
+    ck_assert_int_eq(jam_stats_loghist_make_counts(&hb, val, cnt, me, 5000, 10), JAM_OK);
+    ck_assert_int_eq(ha.nbins, hb.nbins);
+    ck_assert_int_eq(ha.total, hb.total);
+    ck_assert_mem_eq(ha.count, hb.count, (size_t)ha.nbins * sizeof *ha.count);
+    jam_stats_loghist_free(&ha);
+    jam_stats_loghist_free(&hb);
+    free(x);
+    free(gend);
+    free(val);
+    free(cnt);
+    free(cend);
+  }
+  jam_stats_plsampler_free(pl);
+  /* refused: a count below 1 */
+  int64_t v[2] = {2, 5}, c[2] = {3, 0};
+  jam_stats_plfit_spec spec = {.min_tail = 2, .threads = 1};
+  jam_stats_plfit_result f;
+  ck_assert_int_eq(jam_stats_plfit_counts(v, c, 2, NULL, 0, &spec, &f), JAM_EINVAL);
+}
+END_TEST
+
 static Suite *make_stats_suite(void) {
   Suite *s = suite_create("stats");
   TCase *tc = tcase_create("core");
@@ -557,6 +658,7 @@ static Suite *make_stats_suite(void) {
   tcase_add_test(tc, plfit_rejects_a_cutoff);
   tcase_add_test(tc, plfit_bootstraps_whole_groups);
   tcase_add_test(tc, plfit_threads_give_the_same_result);
+  tcase_add_test(tc, plfit_counts_equal_the_values);
   tcase_add_test(tc, alternatives_hand_checked);
   tcase_add_test(tc, linfit_hand_worked);
   tcase_add_test(tc, linfit_exact_line);
