@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "jam_cli.h"
 #include "jam_cmd.h"
@@ -206,6 +207,16 @@ static int exec_merge(int argc, char **argv) {
     jam_cli_error(CMD, "--status prints a report, not a table: drop --output");
     return JAM_EXIT_USAGE;
   }
+  struct stat out_st;
+  if (o.output && strcmp(o.output, "-") != 0 && stat(o.output, &out_st) == 0)
+    for (int i = first; i < argc; i++) {
+      struct stat st;
+      if (stat(argv[i], &st) == 0 && st.st_dev == out_st.st_dev && st.st_ino == out_st.st_ino) {
+        jam_cli_error(CMD, "--output '%s' is the part '%s': it would be overwritten", o.output,
+                      argv[i]);
+        return JAM_EXIT_USAGE;
+      }
+    }
   return merge_parts(&o, argc - first, argv + first);
 }
 

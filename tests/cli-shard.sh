@@ -159,7 +159,12 @@ cmp -s keep.part tr3.part0 || fail "an existing part without --resume was change
 [ $? -eq 2 ] || fail "--resume of another shard's part: not exit 2"
 grep -q "another run" err || fail "--resume of another shard's part: $(cat err)"
 cmp -s keep.part tr3.part0 || fail "--resume of another shard's part changed it"
-# merge: no parts, and --status with -o
+# merge: the output one of the parts, no parts, and --status with -o
+checks=$((checks + 1))
+cp tr3.part0 same.part
+"$JAMLAB" merge -o same.part same.part tr3.part1 tr3.part2 2> err
+[ $? -eq 2 ] || fail "merge -o onto a part: not exit 2"
+cmp -s same.part tr3.part0 || fail "merge -o onto a part overwrote it"
 expect_status 2 "merge without parts" -- merge
 expect_status 2 "merge --status -o" -- merge --status -o x.dat tr3.part0
 
