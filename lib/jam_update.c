@@ -172,42 +172,88 @@ static int32_t left_scan(int32_t N, int32_t L, int32_t cap, int32_t *restrict x,
    suffix minimum is one lane shift (valignd, filling with +inf) and one
    vpminsd, the carry from the block ahead stays in a register (broadcast
    of lane 0), and A = U - idx is kept for the speed. The same arithmetic as
-   left_scan, so the same result bit for bit (tests/check_update). */
-__attribute__((target("avx512f"))) static int32_t left_scan_avx512(int32_t N, int32_t L,
-                                                                   int32_t cap,
-                                                                   int32_t *restrict x,
-                                                                   int32_t *restrict v,
-                                                                   int32_t m) {
-  const __m512i inf = _mm512_set1_epi32(INT32_MAX), vL = _mm512_set1_epi32(L);
-  const __m512i vcap = _mm512_set1_epi32(cap), vx1 = _mm512_set1_epi32(x[1]);
-  const __m512i one = _mm512_set1_epi32(1), sixteen = _mm512_set1_epi32(16);
+   left_scan, so the same result bit for bit (tests/check_update).
+
+   It does cars 1..N-1, not 2..N-1: car 1 is the scan's first term (u_1 =
+   x_1, and a_1 - 1 = w_1 before the minimum), so no car is left to scalar
+   code. The blocks are cars 1..16, 17..32, ..., taken from the top: the top
+   block loads only the cars below N (masked loads do not fault; the lanes
+   past N-1 get +inf, which a suffix minimum never picks), every other block
+   is whole, and none touches car 0. That matters across steps: the next
+   step's scalar code reads x[0] (stored early, by scalar code) and x[1]
+   (the first lane of a whole store, which the CPU forwards; a masked store
+   over it would hold the load until the store retires).
+
+   The cells are unwrapped from car 0's cell x0 at the start of the step
+   (the lap break lies between car N-1 and car 1, where car 0 is), not from
+   car 1's: x0 was known early in the previous step, x[1] only at its end,
+   so the blocks of a step need not wait for the end of the one before, only
+   the carry (through car 0) does. Against the unwrapping from x[1] this
+   shifts all u_i by 0 or by L alike (w_N too), and the speeds S = B - A are
+   differences: the same result. */
+#define LEFT_AVX512 __attribute__((target("avx512f"), always_inline)) static inline
+
+/* One block of 16 cars at x, lanes `mask` read and written (others +inf);
+   mv is w of the car above the block in every lane. Returns the block's own
+   minimum in every lane: the carry is then min(mv, that), one vpminsd on
+   the loop's only sequential path. */
+LEFT_AVX512 __m512i left_block_avx512(int32_t *restrict x, int32_t *restrict v, __m512i idx,
+                                      __m512i mv, __m512i vL, __m512i vcap, __m512i vx0,
+                                      __mmask16 mask) {
+  const __m512i inf = _mm512_set1_epi32(INT32_MAX), one = _mm512_set1_epi32(1);
+  __m512i X, V;
+  if (mask == 0xffff) {
+    X = _mm512_loadu_si512((const void *)x);
+    V = _mm512_loadu_si512((const void *)v);
+  } else {
+    X = _mm512_maskz_loadu_epi32(mask, x);
+    V = _mm512_maskz_loadu_epi32(mask, v);
+  }
+  __m512i U = _mm512_mask_add_epi32(X, _mm512_cmple_epi32_mask(X, vx0), X, vL);
+  __m512i A = _mm512_sub_epi32(U, idx);
+  __m512i B = _mm512_add_epi32(A, _mm512_min_epi32(_mm512_add_epi32(V, one), vcap));
+  if (mask != 0xffff)
+    B = _mm512_mask_mov_epi32(inf, mask, B);
+  B = _mm512_min_epi32(B, _mm512_alignr_epi32(inf, B, 1));
+  B = _mm512_min_epi32(B, _mm512_alignr_epi32(inf, B, 2));
+  B = _mm512_min_epi32(B, _mm512_alignr_epi32(inf, B, 4));
+  B = _mm512_min_epi32(B, _mm512_alignr_epi32(inf, B, 8));
+  __m512i block_min = _mm512_broadcastd_epi32(_mm512_castsi512_si128(B));
+  B = _mm512_min_epi32(B, mv);
+  __m512i S = _mm512_sub_epi32(B, A);
+  __m512i Y = _mm512_add_epi32(X, S);
+  Y = _mm512_mask_sub_epi32(Y, _mm512_cmpge_epi32_mask(Y, vL), Y, vL);
+  if (mask == 0xffff) {
+    _mm512_storeu_si512((void *)v, S);
+    _mm512_storeu_si512((void *)x, Y);
+  } else {
+    _mm512_mask_storeu_epi32(v, mask, S);
+    _mm512_mask_storeu_epi32(x, mask, Y);
+  }
+  return block_min;
+}
+
+/* Cars 1..N-1 (N >= 2) of the scan, unwrapped from x0 (car 0's cell at the
+   start of the step), given w_N = m in that unwrapping. */
+__attribute__((target("avx512f"))) static void left_scan_avx512(int32_t N, int32_t L,
+                                                                int32_t cap,
+                                                                int32_t *restrict x,
+                                                                int32_t *restrict v,
+                                                                int32_t x0, int32_t m) {
+  const __m512i vL = _mm512_set1_epi32(L);
+  const __m512i vcap = _mm512_set1_epi32(cap), vx0 = _mm512_set1_epi32(x0);
+  const __m512i sixteen = _mm512_set1_epi32(16);
+  int32_t b = 1 + ((N - 2) & ~15); /* the top block: cars b..N-1 */
   __m512i idx = _mm512_add_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13,
                                                    14, 15),
-                                 _mm512_set1_epi32(N - 16));
+                                 _mm512_set1_epi32(b));
   __m512i mv = _mm512_set1_epi32(m);
-  int32_t i = N;
-  for (; i - 16 >= 2; i -= 16) {
-    __m512i X = _mm512_loadu_si512((const void *)(x + i - 16));
-    __m512i V = _mm512_loadu_si512((const void *)(v + i - 16));
-    __m512i U = _mm512_mask_add_epi32(X, _mm512_cmplt_epi32_mask(X, vx1), X, vL);
-    __m512i A = _mm512_sub_epi32(U, idx);
-    __m512i B = _mm512_add_epi32(A, _mm512_min_epi32(_mm512_add_epi32(V, one), vcap));
-    B = _mm512_min_epi32(B, _mm512_alignr_epi32(inf, B, 1));
-    B = _mm512_min_epi32(B, _mm512_alignr_epi32(inf, B, 2));
-    B = _mm512_min_epi32(B, _mm512_alignr_epi32(inf, B, 4));
-    B = _mm512_min_epi32(B, _mm512_alignr_epi32(inf, B, 8));
-    __m512i block_min = _mm512_broadcastd_epi32(_mm512_castsi512_si128(B));
-    B = _mm512_min_epi32(B, mv);
-    mv = _mm512_min_epi32(mv, block_min);
-    __m512i S = _mm512_sub_epi32(B, A);
-    __m512i Y = _mm512_add_epi32(X, S);
-    Y = _mm512_mask_sub_epi32(Y, _mm512_cmpge_epi32_mask(Y, vL), Y, vL);
-    _mm512_storeu_si512((void *)(v + i - 16), S);
-    _mm512_storeu_si512((void *)(x + i - 16), Y);
+  __mmask16 top = (__mmask16)((1u << (N - b)) - 1); /* N - b in 1..16 */
+  mv = _mm512_min_epi32(mv, left_block_avx512(x + b, v + b, idx, mv, vL, vcap, vx0, top));
+  for (b -= 16; b > 0; b -= 16) {
     idx = _mm512_sub_epi32(idx, sixteen);
+    mv = _mm512_min_epi32(mv, left_block_avx512(x + b, v + b, idx, mv, vL, vcap, vx0, 0xffff));
   }
-  m = _mm_cvtsi128_si32(_mm512_castsi512_si128(mv));
-  return left_tail(i - 1, L, cap, x, v, m);
 }
 #endif
 
@@ -219,16 +265,23 @@ static void left_sweep(jam_ring *r, int32_t cap) {
     move_one(r, 0);
     return;
   }
+#ifdef JAM_LEFT_AVX512
+  if (__builtin_cpu_supports("avx512f")) {
+    /* car 0 against car 1 unmoved, the cells unwrapped from x0 (car 0 one
+       lap on at x0 + L), then the scan of cars N-1..1 */
+    const int32_t x0 = x[0], u1 = x[1] + (x[1] <= x0 ? L : 0);
+    const int32_t v0 = min3(v[0] + 1, u1 - x0 - 1, cap), y0 = x0 + v0;
+    v[0] = v0;
+    x[0] = y0 >= L ? y0 - L : y0;
+    left_scan_avx512(N, L, cap, x, v, x0, x0 + L + v0 - N);
+    return;
+  }
+#endif
   /* car 0 first, against car 1 unmoved; uN is car 0 unwrapped past car 1 */
   int32_t uN = x[0] + (x[0] < x[1] ? L : 0);
   v[0] = min3(v[0] + 1, x[1] + L - uN - 1, cap);
   move_one(r, 0);
-#ifdef JAM_LEFT_AVX512
-  int32_t m = __builtin_cpu_supports("avx512f") ? left_scan_avx512(N, L, cap, x, v, uN + v[0] - N)
-                                                : left_scan(N, L, cap, x, v, uN + v[0] - N);
-#else
   int32_t m = left_scan(N, L, cap, x, v, uN + v[0] - N);
-#endif
   /* car 1: u_1 = x_1, a_1 = x_1 + min(v_1 + 1, vcap), w_1 = min(a_1 - 1, w_2) */
   int32_t a1 = x[1] + (v[1] + 1 < cap ? v[1] + 1 : cap) - 1;
   int32_t w1 = a1 < m ? a1 : m;
