@@ -209,8 +209,8 @@ LEFT_AVX512 __m512i left_block_avx512(int32_t *restrict x, int32_t *restrict v, 
     X = _mm512_maskz_loadu_epi32(mask, x);
     V = _mm512_maskz_loadu_epi32(mask, v);
   }
-  __m512i U = _mm512_mask_add_epi32(X, _mm512_cmple_epi32_mask(X, vx0), X, vL);
-  __m512i A = _mm512_sub_epi32(U, idx);
+  __m512i A = _mm512_sub_epi32(X, idx); /* A = U - idx, U = X unwrapped */
+  A = _mm512_mask_add_epi32(A, _mm512_cmple_epi32_mask(X, vx0), A, vL);
   __m512i B = _mm512_add_epi32(A, _mm512_min_epi32(_mm512_add_epi32(V, one), vcap));
   if (mask != 0xffff)
     B = _mm512_mask_mov_epi32(inf, mask, B);
@@ -222,7 +222,7 @@ LEFT_AVX512 __m512i left_block_avx512(int32_t *restrict x, int32_t *restrict v, 
   B = _mm512_min_epi32(B, mv);
   __m512i S = _mm512_sub_epi32(B, A);
   __m512i Y = _mm512_add_epi32(X, S);
-  Y = _mm512_mask_sub_epi32(Y, _mm512_cmpge_epi32_mask(Y, vL), Y, vL);
+  Y = _mm512_min_epu32(Y, _mm512_sub_epi32(Y, vL)); /* Y - L unless that wraps below 0 */
   if (mask == 0xffff) {
     _mm512_storeu_si512((void *)v, S);
     _mm512_storeu_si512((void *)x, Y);

@@ -235,6 +235,40 @@ START_TEST(invariants_over_random_starts) {
 }
 END_TEST
 
+START_TEST(long_rings_match_textbook) {
+  /* The kernels work in blocks of 16 cars (left circular: a log-step scan
+     per block, a carry between blocks, a partial top block): 200 rings of
+     L 100..3000 with N = L/20..L (every residue of N mod 16 many times),
+     vmax 5 or unlimited, 40 steps each against the textbook update. */
+  jam_rng rng;
+  jam_rng_init(&rng, 2025, 7);
+  long differ = 0, broken = 0;
+  for (int sample = 0; sample < 200; sample++) {
+    int32_t L = 100 + (int32_t)jam_rng_below(&rng, 2901);
+    int32_t N = L / 20 + (int32_t)jam_rng_below(&rng, (uint64_t)(L - L / 20));
+    int32_t vmax = sample % 2 ? 5 : JAM_RING_VMAX_INF;
+    for (int s = 0; s < 3; s++) {
+      jam_ring *r, *ref;
+      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&ref, L, N, vmax), JAM_OK);
+      jam_ring_random(r, &rng, sample % 4 < 2 ? JAM_RING_VINIT_RING : JAM_RING_VINIT_VMAX);
+      jam_ring_copy(ref, r);
+      for (int t = 0; t < 40; t++) {
+        jam_rule_step(jam_rule_builtin[s], r, NULL);
+        reference_step(ref, jam_rule_builtin[s]);
+        broken += jam_ring_check(r) != JAM_OK;
+        for (int32_t i = 0; i < N; i++)
+          differ += r->x[i] != ref->x[i] || r->v[i] != ref->v[i];
+      }
+      jam_ring_free(r);
+      jam_ring_free(ref);
+    }
+  }
+  ck_assert_int_eq(broken, 0);
+  ck_assert_int_eq(differ, 0);
+}
+END_TEST
+
 static Suite *make_update_suite(void) {
   Suite *s = suite_create("update");
   TCase *tc = tcase_create("hand-worked");
@@ -250,6 +284,7 @@ static Suite *make_update_suite(void) {
   TCase *inv = tcase_create("invariants");
   tcase_set_timeout(inv, 120);
   tcase_add_test(inv, invariants_over_random_starts);
+  tcase_add_test(inv, long_rings_match_textbook);
   suite_add_tcase(s, inv);
   return s;
 }
