@@ -10,13 +10,13 @@
 struct jam_transient {
   int32_t N;
   int pinned;
+  int moves_by_speed; /* a built-in rule: each car moves by its new speed (the stride test) */
   const jam_rule *rule;
-  uint64_t *cur, *prev, *snap;       /* (gap, v) keys: scratch of the exact checks */
+  uint64_t *cur, *snap;              /* (gap, v) keys: scratch of the exact checks */
   int32_t *fail;                     /* KMP failure table */
   int32_t *x0, *v0;                  /* C(0), for the onset replay */
   int32_t *xc, *vc;                  /* the checkpoint */
-  int32_t *xp, *vp;                  /* the configuration before, in a replay */
-  uint32_t *coef;                    /* the random odd words of quick_fp */
+  int32_t *vp;                       /* the speeds before a step, when the stride test needs them */
   jam_steady *ref;                   /* the exact per-step detector, made for a rare replay */
   const volatile sig_atomic_t *stop; /* jam_transient_run gives up when set */
 };
@@ -30,52 +30,114 @@ struct jam_transient {
 #define STRIDE_MIN 8
 #define STRIDE 64
 
-/* The cheap fingerprints of jam_transient_run, straight from the cells and
-   speeds: fp[0] = P_0 and, when `both`, fp[1] = P_-1, where
-   P_s = sum over cars j of c[(j + s) mod N] * key_j (mod 2^32), with
-   key_j = gap_j * 2^16 + v_j and c a fixed table of random odd words. C(t)
-   is C(t-1) rotated by r cars (key_i(t) = key_{i+r}(t-1)) only if
-   P_0(C(t)) = P_-r(C(t-1)): comparing P_0 with P_0 tests r = 0 (what the
-   pinned circular schemes need), with P_-1 tests r = 1, the shift of the
-   parallel scheme's jammed steady states ("each particle assumes the
-   velocity of the car in front"). It is a filter: a match is confirmed
-   exactly before anything is reported. */
+/* The exact stride test. C(t+1) is C(t) rotated by 0 cars (key_i(t+1) =
+   key_i(t) for all i) exactly when every speed of C(t) and of C(t+1) is one
+   and the same value c: each car moves by its new speed, so gap_i(t+1) =
+   gap_i(t) + v_{i+1}(t+1) - v_i(t+1) (mod L), which keeps every gap only if
+   all new speeds are equal. C(t+1) is C(t) rotated by 1 car (key_i(t+1) =
+   key_{i+1}(t), the parallel scheme's jams) exactly when v_i(t+1) =
+   v_{i+1}(t) for all i and, by the same identity, d_i = gap_i(t) -
+   v_{i+1}(t) (mod L) is the same for every i. So the test needs the range
+   of the speeds (and, rules not pinned, of d) before the step, a copy of
+   the speeds only in the rare case that d is constant, and the range of the
+   speeds after it: no fingerprint, no keys, and never a false alarm. That
+   holds for the built-in rules; any other rule gets the keys of C(t) and a
+   comparison of C(t+1)'s with them that stops at the first difference. */
 JAM_KERNEL
-static void quick_fp_body(int32_t N, int32_t L, const int32_t *restrict x,
-                          const int32_t *restrict v, const uint32_t *restrict c, int both,
-                          uint32_t *h0, uint32_t *h1) {
-  uint32_t a = 0, b = 0;
-  if (both) {
-    for (int32_t i = 1; i + 1 < N; i++) {
-      int32_t g = x[i + 1] - x[i] - 1;
-      g += (g >> 31) & L;
-      uint32_t key = (uint32_t)g << 16 ^ (uint32_t)v[i];
-      a += c[i] * key;
-      b += c[i - 1] * key;
-    }
-  } else {
-    for (int32_t i = 1; i + 1 < N; i++) {
-      int32_t g = x[i + 1] - x[i] - 1;
-      g += (g >> 31) & L;
-      a += c[i] * ((uint32_t)g << 16 ^ (uint32_t)v[i]);
-    }
+static void speed_range(int32_t N, const int32_t *restrict v, int32_t out[2]) {
+  int32_t lo = v[0], hi = v[0];
+  for (int32_t i = 1; i < N; i++) {
+    lo = v[i] < lo ? v[i] : lo;
+    hi = v[i] > hi ? v[i] : hi;
   }
-  *h0 = a;
-  *h1 = b;
+  out[0] = lo;
+  out[1] = hi;
 }
 
-static void quick_fp(const jam_transient *s, const jam_ring *r, int both, uint32_t fp[2]) {
-  const int32_t N = r->N;
-  const uint32_t *c = s->coef;
-  quick_fp_body(N, r->L, r->x, r->v, c, both, &fp[0], &fp[1]);
-  uint32_t k0 = (uint32_t)jam_ring_gap(r, 0) << 16 ^ (uint32_t)r->v[0];
-  fp[0] += c[0] * k0;
-  fp[1] += c[N - 1] * k0;
-  if (N > 1) {
-    uint32_t k = (uint32_t)jam_ring_gap(r, N - 1) << 16 ^ (uint32_t)r->v[N - 1];
-    fp[0] += c[N - 1] * k;
-    fp[1] += c[N - 2] * k;
+/* The range of d_i = gap_i - v_{i+1} (mod L, in 0..L-1) over all cars. */
+JAM_KERNEL
+static void lead_range(int32_t N, int32_t L, const int32_t *restrict x, const int32_t *restrict v,
+                       int32_t out[2]) {
+  int32_t g = x[0] - x[N - 1] - 1;
+  g += (g >> 31) & L;
+  int32_t d = g - v[0];
+  d += (d >> 31) & L;
+  int32_t lo = d, hi = d;
+  for (int32_t i = 0; i + 1 < N; i++) {
+    int32_t gi = x[i + 1] - x[i] - 1;
+    gi += (gi >> 31) & L;
+    int32_t di = gi - v[i + 1];
+    di += (di >> 31) & L;
+    lo = di < lo ? di : lo;
+    hi = di > hi ? di : hi;
   }
+  out[0] = lo;
+  out[1] = hi;
+}
+
+/* What the test keeps of C(t) while the rule steps to C(t+1). */
+struct probe {
+  int32_t v[2];   /* the range of the speeds */
+  int lead_const; /* not pinned: d constant (and s->vp holds the speeds) */
+};
+
+/* Exact: key_i(r) == key[(i + rot) mod N] for all i; stops at the first
+   car that differs. */
+static int keys_match_rot(const jam_ring *r, const uint64_t *key, int32_t rot) {
+  const int32_t N = r->N;
+  for (int32_t i = 0, j = rot % N; i < N; i++, j = j + 1 < N ? j + 1 : 0) {
+    int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
+    g += (g >> 31) & r->L;
+    if (key[j] != ((uint64_t)(uint32_t)g << 32 | (uint32_t)r->v[i]))
+      return 0;
+  }
+  return 1;
+}
+
+static int keys_match(const jam_ring *r, const uint64_t *key) {
+  return keys_match_rot(r, key, 0);
+}
+
+/* Probe C(t) = r before a step; v_range, when given, is r's speed range
+   already known. */
+static void probe_before(jam_transient *s, const jam_ring *r, const int32_t *v_range,
+                         struct probe *p) {
+  if (!s->moves_by_speed) {
+    keys_of(r, s->cur);
+    return;
+  }
+  if (v_range) {
+    p->v[0] = v_range[0];
+    p->v[1] = v_range[1];
+  } else {
+    speed_range(r->N, r->v, p->v);
+  }
+  p->lead_const = 0;
+  if (!s->pinned) {
+    int32_t d[2];
+    lead_range(r->N, r->L, r->x, r->v, d);
+    p->lead_const = d[0] == d[1];
+    if (p->lead_const)
+      memcpy(s->vp, r->v, (size_t)r->N * sizeof *r->v);
+  }
+}
+
+/* 1 if C(t+1) = r is C(t) rotated by 0 or (not pinned) 1 cars, p being the
+   probe of C(t); the speed range of r goes to v_range. */
+static int probe_after(const jam_transient *s, const jam_ring *r, const struct probe *p,
+                       int32_t v_range[2]) {
+  if (!s->moves_by_speed)
+    return keys_match_rot(r, s->cur, 0) || (!s->pinned && keys_match_rot(r, s->cur, 1));
+  speed_range(r->N, r->v, v_range);
+  if (p->v[0] == p->v[1] && v_range[0] == v_range[1] && p->v[0] == v_range[0])
+    return 1;
+  if (!p->lead_const)
+    return 0;
+  const int32_t N = r->N;
+  for (int32_t i = 0; i + 1 < N; i++)
+    if (r->v[i] != s->vp[i + 1])
+      return 0;
+  return r->v[N - 1] == s->vp[0];
 }
 
 jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *rule) {
@@ -90,25 +152,20 @@ jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *r
   s->N = N;
   s->rule = rule;
   s->pinned = jam_rule_is_pinned(rule);
+  s->moves_by_speed =
+      rule == &jam_rule_parallel || rule == &jam_rule_right || rule == &jam_rule_left;
   s->cur = malloc((size_t)N * sizeof *s->cur);
-  s->prev = malloc((size_t)N * sizeof *s->prev);
   s->snap = malloc((size_t)N * sizeof *s->snap);
   s->fail = malloc((size_t)N * sizeof *s->fail);
   s->x0 = malloc((size_t)N * sizeof *s->x0);
   s->v0 = malloc((size_t)N * sizeof *s->v0);
   s->xc = malloc((size_t)N * sizeof *s->xc);
   s->vc = malloc((size_t)N * sizeof *s->vc);
-  s->xp = malloc((size_t)N * sizeof *s->xp);
   s->vp = malloc((size_t)N * sizeof *s->vp);
-  s->coef = malloc((size_t)N * sizeof *s->coef);
-  if (!s->cur || !s->prev || !s->snap || !s->fail || !s->x0 || !s->v0 || !s->xc || !s->vc ||
-      !s->xp || !s->vp || !s->coef) {
+  if (!s->cur || !s->snap || !s->fail || !s->x0 || !s->v0 || !s->xc || !s->vc || !s->vp) {
     jam_transient_free(s);
     return JAM_ENOMEM;
   }
-  uint64_t z = 0x243f6a8885a308d3ULL; /* fixed: the table is part of the method */
-  for (int32_t i = 0; i < N; i++)
-    s->coef[i] = (uint32_t)mix64(z += 0x9e3779b97f4a7c15ULL) | 1u;
   *out = s;
   return JAM_OK;
 }
@@ -121,44 +178,34 @@ void jam_transient_free(jam_transient *s) {
   if (!s)
     return;
   free(s->cur);
-  free(s->prev);
   free(s->snap);
   free(s->fail);
   free(s->x0);
   free(s->v0);
   free(s->xc);
   free(s->vc);
-  free(s->xp);
   free(s->vp);
-  free(s->coef);
   jam_steady_free(s->ref);
   free(s);
 }
 
-/* Replay from the checkpoint C(t_cp) for up to n steps, looking for the
-   first t with C(t+1) = C(t) rotated by 0 (or, not pinned, 1) cars. Returns
-   that t with r at C(t+1), or -1 with r at C(t_cp + n) (the check was a
-   fingerprint collision). */
-static int64_t replay_steady(jam_transient *s, jam_ring *r, int64_t t_cp, int64_t n) {
+/* Replay from the checkpoint C(t_cp) (cells cx, speeds cv) for up to n
+   steps, looking for the first t with C(t+1) = C(t) rotated by 0 (or, not
+   pinned, 1) cars. Returns that t with r at C(t+1), or -1 with r at
+   C(t_cp + n). */
+static int64_t replay_steady(jam_transient *s, jam_ring *r, const int32_t *cx, const int32_t *cv,
+                             int64_t t_cp, int64_t n) {
   const size_t bytes = (size_t)s->N * sizeof *r->x;
-  const int both = !s->pinned;
-  memcpy(r->x, s->xc, bytes);
-  memcpy(r->v, s->vc, bytes);
-  uint32_t fp_prev[2], fp[2];
-  quick_fp(s, r, both, fp_prev);
+  memcpy(r->x, cx, bytes);
+  memcpy(r->v, cv, bytes);
+  struct probe p;
+  int32_t range[2];
+  probe_before(s, r, NULL, &p);
   for (int64_t k = 1; k <= n; k++) {
-    memcpy(s->xp, r->x, bytes);
-    memcpy(s->vp, r->v, bytes);
     jam_rule_step(s->rule, r, NULL);
-    quick_fp(s, r, both, fp);
-    if (fp[0] == fp_prev[0] || (both && fp[0] == fp_prev[1])) {
-      keys_from(r->N, r->L, s->xp, s->vp, s->prev);
-      keys_of(r, s->cur);
-      if (rotated_by(s->prev, s->cur, s->N, 0) || (both && rotated_by(s->prev, s->cur, s->N, 1)))
-        return t_cp + k - 1;
-    }
-    fp_prev[0] = fp[0];
-    fp_prev[1] = fp[1];
+    if (probe_after(s, r, &p, range))
+      return t_cp + k - 1;
+    probe_before(s, r, range, &p);
   }
   return -1;
 }
@@ -247,17 +294,12 @@ static int cycle_onset(jam_transient *s, const jam_ring *shape, int64_t p, int64
   status = JAM_EINVARIANT;
   int64_t t = 0;
   for (; t <= bound; t++) {
-    uint32_t fa[2], fb[2];
-    quick_fp(s, a, 0, fa);
-    quick_fp(s, b, 0, fb);
-    /* pinned: equal keys need equal P_0; free: any rotation, so no filter */
-    if (!s->pinned || fa[0] == fb[0]) {
-      keys_of(a, ka);
-      keys_of(b, kb);
-      if (keys_equal(ka, kb, s->N, s->pinned, s->fail)) {
-        status = JAM_OK;
-        break;
-      }
+    /* pinned: the keys of a, compared in place with b's as they come (a
+       difference shows in the first few cars); free: any rotation */
+    keys_of(b, kb);
+    if (s->pinned ? keys_match(a, kb) : (keys_of(a, ka), is_rotation(ka, kb, s->N, s->fail))) {
+      status = JAM_OK;
+      break;
     }
     jam_rule_step(s->rule, a, NULL);
     jam_rule_step(s->rule, b, NULL);
@@ -297,14 +339,11 @@ jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
   if (s->N != r->N)
     return JAM_EINVAL;
   const size_t bytes = (size_t)s->N * sizeof *r->x;
-  const int both = !s->pinned;
-  memcpy(s->x0, r->x, bytes); /* C(0), for the onset replay */
+  memcpy(s->x0, r->x, bytes); /* C(0), for the onset replay, and the first checkpoint */
   memcpy(s->v0, r->v, bytes);
-  memcpy(s->xc, r->x, bytes);
-  memcpy(s->vc, r->v, bytes);
+  const int32_t *cx = s->x0, *cv = s->v0; /* the checkpoint C(t_cp) */
   int64_t t = 0, t_cp = 0, since = 0, power = 1;
   int brent = 0; /* Brent's snapshot (labels pinned), on every STRIDE-th step */
-  uint32_t fp_prev[2], fp[2], fp_snap = 0;
   while (t < max_steps) {
     int64_t stride = t / 8 < STRIDE_MIN ? STRIDE_MIN : t / 8 > STRIDE ? STRIDE : t / 8;
     int64_t tc = t + stride < max_steps ? t + stride : max_steps;
@@ -312,19 +351,23 @@ jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
       return JAM_ECANCELED;
     for (; t < tc - 1; t++)
       jam_rule_step(s->rule, r, NULL);
-    quick_fp(s, r, both, fp_prev); /* C(tc-1) */
+    struct probe p;
+    int32_t range[2];
+    probe_before(s, r, NULL, &p); /* C(tc-1) */
     jam_rule_step(s->rule, r, NULL);
     t++;
-    quick_fp(s, r, 0, fp); /* C(tc) */
-    if (fp[0] == fp_prev[0] || (both && fp[0] == fp_prev[1])) {
-      int64_t tau = replay_steady(s, r, t_cp, t - t_cp);
+    if (probe_after(s, r, &p, range)) { /* C(tc) ~ C(tc-1): the first such t follows */
+      int64_t tau = replay_steady(s, r, cx, cv, t_cp, t - t_cp);
       if (tau >= 0) {
         return finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, tau, 1, t});
       }
+      return JAM_EINVARIANT; /* the test is exact: the replay must find it */
     }
     if (tc - t_cp < STRIDE) { /* Brent waits for the full stride */
       memcpy(s->xc, r->x, bytes);
       memcpy(s->vc, r->v, bytes);
+      cx = s->xc;
+      cv = s->vc;
       t_cp = t;
       continue;
     }
@@ -333,35 +376,33 @@ jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
       since = -1;
     }
     since++;
-    if (since > 0 && fp[0] == fp_snap) {
-      keys_of(r, s->cur);
-      if (rotated_by(s->snap, s->cur, s->N, 0)) {
-        int64_t p = 0, onset = 0;
-        int status = exact_period(s, r, since, &p);
-        if (status == JAM_OK && !s->pinned)
-          status = free_period(s, r, p, &p);
-        if (status == JAM_OK && p == 1) { /* steady, under a rarer translation */
-          status = replay_from_start(s, r, t, &onset);
-          if (status != JAM_OK)
-            return status;
-          return finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, onset, 1, t});
-        }
-        if (status == JAM_OK)
-          status = cycle_onset(s, r, p, t, &onset);
+    if (since > 0 && keys_match(r, s->snap)) {
+      int64_t p = 0, onset = 0;
+      int status = exact_period(s, r, since, &p);
+      if (status == JAM_OK && !s->pinned)
+        status = free_period(s, r, p, &p);
+      if (status == JAM_OK && p == 1) { /* steady, under a rarer translation */
+        status = replay_from_start(s, r, t, &onset);
         if (status != JAM_OK)
           return status;
-        return finish(r, res, (jam_steady_result){JAM_STEADY_CYCLE, onset, p, t});
+        return finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, onset, 1, t});
       }
+      if (status == JAM_OK)
+        status = cycle_onset(s, r, p, t, &onset);
+      if (status != JAM_OK)
+        return status;
+      return finish(r, res, (jam_steady_result){JAM_STEADY_CYCLE, onset, p, t});
     }
     if (since == 0 || since == power) {
       if (since > 0)
         power *= 2;
       keys_of(r, s->snap);
-      fp_snap = fp[0];
       since = 0;
     }
     memcpy(s->xc, r->x, bytes);
     memcpy(s->vc, r->v, bytes);
+    cx = s->xc;
+    cv = s->vc;
     t_cp = t;
   }
   return finish(r, res, (jam_steady_result){JAM_STEADY_CENSORED, -1, 0, max_steps});

@@ -188,6 +188,40 @@ START_TEST(run_matches_step_by_step_detection) {
 }
 END_TEST
 
+START_TEST(own_rule_takes_the_keys_path) {
+  /* A user's rule (here a copy of a built-in descriptor) is not known to
+     move each car by its new speed, so jam_transient_run compares keys
+     instead of speed ranges: on 200 rings per scheme both give the same
+     result, and leave the ring at the same C(tau+1) (or C(cap)). */
+  jam_rng rng;
+  jam_rng_init(&rng, 79, 0);
+  for (int s = 0; s < 3; s++) {
+    const jam_rule own = *jam_rule_builtin[s];
+    for (int k = 0; k < 200; k++) {
+      int32_t L = 2 + (int32_t)jam_rng_below(&rng, 299);
+      int32_t N = 1 + (int32_t)jam_rng_below(&rng, (uint64_t)L);
+      int32_t vmax = (int32_t)jam_rng_below(&rng, 7);
+      jam_ring *r, *q;
+      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax ? vmax : JAM_RING_VMAX_INF), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&q, L, N, r->vmax), JAM_OK);
+      jam_ring_random(r, &rng, JAM_RING_VINIT_RING);
+      jam_ring_copy(q, r);
+      jam_steady_result a = run(r, jam_rule_builtin[s], 100000), b = run(q, &own, 100000);
+      ck_assert_int_eq(a.outcome, b.outcome);
+      ck_assert_int_eq(a.tau, b.tau);
+      ck_assert_int_eq(a.period, b.period);
+      ck_assert_int_eq(a.steps, b.steps);
+      for (int32_t i = 0; i < N; i++) {
+        ck_assert_int_eq(r->x[i], q->x[i]);
+        ck_assert_int_eq(r->v[i], q->v[i]);
+      }
+      jam_ring_free(r);
+      jam_ring_free(q);
+    }
+  }
+}
+END_TEST
+
 /* A random ring of L in lo..hi cells at a density in 0.05..0.95. */
 static jam_ring *random_ring(jam_rng *rng, int32_t lo, int32_t hi, int32_t vmax,
                              int32_t nmin) {
@@ -287,6 +321,7 @@ static Suite *make_steady_suite(void) {
   tcase_set_timeout(facts, 120);
   tcase_add_test(facts, detector_matches_brute_force);
   tcase_add_test(facts, run_matches_step_by_step_detection);
+  tcase_add_test(facts, own_rule_takes_the_keys_path);
   tcase_add_test(facts, parallel_unlimited_mean_speed);
   tcase_add_test(facts, parallel_vmax5_flow);
   tcase_add_test(facts, left_unlimited_one_cluster);
