@@ -110,10 +110,21 @@ static double median(double *t, int64_t n) {
   return n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
 }
 
-/* One row's timing: medians of wall and CPU seconds over the repetitions. */
+/* One row's timing: medians of wall and CPU seconds over the repetitions,
+   and the fastest and slowest repetition's wall seconds (the range). */
 struct timing {
-  double wall, cpu;
+  double wall, cpu, lo, hi;
 };
+
+/* The timing of reps repetitions t (wall) and c (CPU) (sorts both). */
+static struct timing timing_of(double *t, double *c, int64_t reps) {
+  double lo = t[0], hi = t[0];
+  for (int64_t r = 1; r < reps; r++) {
+    lo = t[r] < lo ? t[r] : lo;
+    hi = t[r] > hi ? t[r] : hi;
+  }
+  return (struct timing){median(t, reps), median(c, reps), lo, hi};
+}
 
 /* A ring's stream in a cache line of its own: the threads step different
    rings, and streams sharing a line would make each step's key a transfer
@@ -154,13 +165,13 @@ static struct timing median_time(struct work *w, int threads, int64_t reps,
   char dummy[1];
   for (int64_t r = 0; r < reps; r++) {
     if (*stop)
-      return (struct timing){1.0, 1.0};
+      return (struct timing){1.0, 1.0, 1.0, 1.0};
     double c0 = cpu_seconds(), t0 = now_seconds();
     jam_ensemble_run(w->nrings, threads, step_ring, w, dummy, 0, NULL, NULL);
     t[r] = now_seconds() - t0;
     c[r] = cpu_seconds() - c0;
   }
-  return (struct timing){median(t, reps), median(c, reps)};
+  return timing_of(t, c, reps);
 }
 
 /* The kernel and workload columns are codes (numpy reads the table), with
@@ -187,6 +198,7 @@ static void row(jam_dat *d, const struct opts *o, const char *kernel, const char
                  tm.wall, tm.cpu);
   jam_gridcli_num(d, samples / tm.wall);
   jam_gridcli_num(d, overhead);
+  jam_dat_printf(d, " %.4g %.4g", updates / tm.hi, updates / tm.lo);
   jam_dat_printf(d, "\n");
   ++*o->rows_done;
   if (o->show)
@@ -288,26 +300,43 @@ static void steady_row(jam_dat *d, const struct opts *o, const jam_rule *sch, in
   int64_t steps[256];
   char dummy[1];
   double td[1000], tp[1000], cd_[1000], total = 0;
+  int64_t loops = 1; /* the n runs, repeated to fill the target time of a repetition */
+  int calibrated = 0;
   for (int64_t r = 0; r < o->reps; r++) {
     if (*o->stop)
       return;
     struct steady_work w = {sch, L, N, o->seed + (uint64_t)r, 1, steps};
     double c0 = cpu_seconds(), t0 = now_seconds();
-    jam_ensemble_run(n, 1, steady_ring, &w, dummy, 0, NULL, NULL);
+    for (int64_t k = 0; k < loops; k++)
+      jam_ensemble_run(n, 1, steady_ring, &w, dummy, 0, NULL, NULL);
     td[r] = now_seconds() - t0;
     cd_[r] = cpu_seconds() - c0;
     w.detect = 0;
     t0 = now_seconds();
-    jam_ensemble_run(n, 1, steady_ring, &w, dummy, 0, NULL, NULL);
+    for (int64_t k = 0; k < loops; k++)
+      jam_ensemble_run(n, 1, steady_ring, &w, dummy, 0, NULL, NULL);
     tp[r] = now_seconds() - t0;
-    if (r == 0)
+    if (!calibrated) { /* the first repetition calibrates; it is timed again */
+      calibrated = 1;
       for (int i = 0; i < n; i++)
         total += (double)steps[i] * N;
+      loops = (int64_t)ceil(o->seconds / (td[0] + 1e-9));
+      loops = loops < 1 ? 1 : loops > 100000 ? 100000 : loops;
+      r--;
+    }
   }
-  double sd = median(td, o->reps), sp = median(tp, o->reps), cd = median(cd_, o->reps);
+  total *= (double)loops;
+  double ratio[1000];
+  for (int64_t r = 0; r < o->reps; r++)
+    ratio[r] = td[r] / tp[r] - 1;
+  struct timing tm = timing_of(td, cd_, o->reps);
   char name[32];
   snprintf(name, sizeof name, "%s-steady", sch->name);
-  row(d, o, name, workload, 1, o->reps, total, (struct timing){sd, cd}, n, sd / sp - 1);
+  /* the overhead: the median of the per-repetition ratios (detection and
+     plain stepping timed back to back, so a change of load between
+     repetitions cancels) */
+  row(d, o, name, workload, 1, o->reps, total, tm, (double)n * (double)loops,
+      median(ratio, o->reps));
 }
 
 static void steady_rows(jam_dat *d, const struct opts *o) {
@@ -353,8 +382,7 @@ static void ensemble_row(jam_dat *d, const struct opts *o, int32_t L, int32_t N,
   free(res);
   if (*o->stop)
     return;
-  row(d, o, "parallel", workload, threads, o->reps, updates,
-      (struct timing){median(t, o->reps), median(c, o->reps)}, n, NAN);
+  row(d, o, "parallel", workload, threads, o->reps, updates, timing_of(t, c, o->reps), n, NAN);
 }
 
 static void ensemble_rows(jam_dat *d, const struct opts *o, int threads) {
@@ -405,7 +433,7 @@ static void cont_rows(jam_dat *d, const struct opts *o, int threads) {
       if (!*o->stop)
         row(d, o, prec ? "continuous-float" : "continuous-double", "platoons16-N1900", threads,
             o->reps, 16.0 * 1900 * (double)w.steps,
-            (struct timing){median(t, o->reps), median(ct, o->reps)}, NAN, NAN);
+            timing_of(t, ct, o->reps), NAN, NAN);
     }
     for (int i = 0; i < 16; i++)
       jam_cont_free(c[i]);
@@ -503,13 +531,16 @@ static int exec_bench(int argc, char **argv) {
                     "2000 of 1000 cells at density 0.2 and 256 of 6000 at rho_c; cpu_seconds: the "
                     "process's CPU time in the median repetition's place (all threads); the "
                     "1-thread rows are measured first, before the runtime has started any other "
-                    "thread\n");
+                    "thread; car_updates_per_s_min/_max: the slowest and the fastest repetition; "
+                    "transient-*: each repetition runs the rings often enough to fill "
+                    "seconds_per_rep, detect_overhead is the median of the repetitions' ratios\n");
   for (int k = 0; kernel_names[k]; k++)
     jam_dat_printf(d, "# kernel %d = %s\n", k, kernel_names[k]);
   for (int k = 0; workload_names[k]; k++)
     jam_dat_printf(d, "# workload %d = %s\n", k, workload_names[k]);
   jam_dat_columns(d, "kernel workload threads reps car_updates_per_s median_seconds "
-                     "cpu_seconds samples_per_s detect_overhead");
+                     "cpu_seconds samples_per_s detect_overhead car_updates_per_s_min "
+                     "car_updates_per_s_max");
   /* every row on 1 thread first: no other thread of the OpenMP runtime
      exists yet, so none spins beside them (whatever OMP_WAIT_POLICY says) */
   for (int c = 0; c < ncfg && !*o.stop; c++) {
@@ -522,6 +553,11 @@ static int exec_bench(int argc, char **argv) {
     cont_rows(d, &o, threads);
   }
   jam_progress_finish(&prog);
+  if (!*o.stop) { /* a load that changed during the run shows here */
+    char buf[512];
+    first_line("/proc/loadavg", "", buf, sizeof buf);
+    jam_dat_printf(d, "# load at end: /proc/loadavg %s\n", buf);
+  }
   if (*o.stop) { /* the temporary file goes with jam_out_abort below */
     code = jam_cli_stopped(CMD);
     goto done;
