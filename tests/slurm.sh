@@ -275,7 +275,7 @@ checks=$((checks + 1))
 if submit 0-1; then
   aid=$jid
   end=$((t1 + 60))
-  until [ "$(cat part.0 2>/dev/null | grep -c '^r ')" -ge 1 ] || [ "$(date +%s)" -ge "$end" ]; do
+  until [ "$(grep -c '^r ' part.0 2>/dev/null || :)" -ge 1 ] 2>/dev/null || [ "$(date +%s)" -ge "$end" ]; do
     sleep 0.2
   done
   sl timeout 10 scancel --signal=TERM --batch "${aid}_0" 2> scancel.err ||
