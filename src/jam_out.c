@@ -29,6 +29,11 @@ struct jam_out {
     ino_t ino;
     int exists;
     jam_dat *d;
+    /* under several MPI ranks: written to memory, the file made at commit
+       (a rank killed by the launcher leaves no temporary file) */
+    FILE *mem;
+    char *buf;
+    size_t len;
   } out[MAX_OUTPUTS];
 };
 
@@ -106,6 +111,19 @@ int jam_out_open(jam_out *o, const char *path, jam_dat **d) {
     }
   }
   int s = path ? jam_dat_open(&o->out[k].d, path) : jam_dat_use_stream(&o->out[k].d, stdout);
+  if (s == JAM_OK && path && jam_mpi_size() > 1) {
+    /* the file could be made (checked before the work); the table waits
+       in memory until the commit */
+    jam_dat_discard(o->out[k].d);
+    o->out[k].d = NULL;
+    o->out[k].mem = open_memstream(&o->out[k].buf, &o->out[k].len);
+    s = o->out[k].mem ? jam_dat_use_stream(&o->out[k].d, o->out[k].mem) : JAM_EIO;
+    if (s != JAM_OK && o->out[k].mem) {
+      fclose(o->out[k].mem);
+      free(o->out[k].buf);
+      o->out[k].mem = NULL;
+    }
+  }
   if (s != JAM_OK) {
     jam_cli_error(o->cmd, "cannot write '%s': %s", path ? path : "standard output",
                   s == JAM_ENOMEM ? "out of memory" : strerror(errno));
@@ -118,16 +136,45 @@ int jam_out_open(jam_out *o, const char *path, jam_dat **d) {
 }
 
 static void release(jam_out *o) {
-  for (int k = 0; k < o->n; k++)
+  for (int k = 0; k < o->n; k++) {
+    if (o->out[k].mem)
+      fclose(o->out[k].mem);
+    free(o->out[k].buf);
     free(o->out[k].key);
+  }
   free(o);
+}
+
+/* A table kept in memory (several MPI ranks) into its file, finished but
+   not yet renamed: the writer in o->out[k].d is replaced by the file's.
+   JAM_OK, or JAM_EIO with errno set. */
+static jam_status materialize(jam_out *o, int k) {
+  int s = jam_dat_close(o->out[k].d); /* flushes the memory stream */
+  o->out[k].d = NULL;
+  int e = errno;
+  if (fclose(o->out[k].mem) != 0 && s == JAM_OK) {
+    s = JAM_EIO;
+    e = errno;
+  }
+  o->out[k].mem = NULL;
+  if (s == JAM_OK && (s = jam_dat_open(&o->out[k].d, o->out[k].path)) == JAM_OK) {
+    FILE *f = jam_dat_stream(o->out[k].d);
+    if (o->out[k].len && fwrite(o->out[k].buf, 1, o->out[k].len, f) != o->out[k].len)
+      s = JAM_EIO;
+    if (s == JAM_OK)
+      s = jam_dat_finish(o->out[k].d);
+    e = errno;
+  }
+  errno = e;
+  return s == JAM_OK ? JAM_OK : JAM_EIO;
 }
 
 int jam_out_commit(jam_out *o) {
   int failed = -1, e = 0, to_stdout = 0;
   for (int k = 0; k < o->n; k++) {
     to_stdout |= !o->out[k].path;
-    if (jam_dat_finish(o->out[k].d) != JAM_OK && failed < 0) {
+    if ((o->out[k].mem ? materialize(o, k) : jam_dat_finish(o->out[k].d)) != JAM_OK &&
+        failed < 0) {
       failed = k;
       e = errno;
     }

@@ -351,7 +351,7 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
         len = buf ? sizeof head : 0;
       }
       if (jam_mpi_gather(env->cmd, buf, len, (void **)&all, &alln) != 0) {
-        code = JAM_EXIT_FAILURE;
+        code = *env->stop ? 128 + (int)*env->stop : JAM_EXIT_FAILURE; /* (message printed) */
       } else if (rank == 0) {
         st = unpack(job, all, alln, ranks, job->ntasks);
         code = st == JAM_OK ? JAM_SHARD_ALL : failed(env, st);

@@ -110,6 +110,24 @@ ls | grep -q '^out\.dat' && fail "SIGTERM to $MPIEXEC: left $(ls | grep '^out\.d
 [ "$(cat term.err)" = "jamlab transient: stopped by SIGTERM; no output written" ] ||
   fail "SIGTERM to $MPIEXEC: $(cat term.err)"
 
+# A rank killed outright (SIGKILL: the launcher ends the job): rank 0 holds
+# its table in memory until the end, so no file, not even a temporary one,
+# exists during the run or after it.
+checks=$((checks + 1))
+$launch -n 2 "$JAMLAB" transient -L 1000 -r 0.1:0.9:0.1 -n 20000 -u left -j 1 -o kill.dat \
+  2> kill.err &
+pid=$!
+sleep 2
+ls | grep -q '^kill\.dat' && fail "an MPI run with -o: $(ls | grep '^kill\.dat') exists during the run"
+victim=$(pgrep -n -f 'jamlab transient -L 1000 -r 0.1:0.9:0.1 -n 20000 -u left -j 1 -o kill.dat')
+[ -n "$victim" ] && kill -KILL "$victim"
+n=0
+while kill -0 "$pid" 2>/dev/null && [ "$n" -lt 100 ]; do sleep 0.1; n=$((n + 1)); done
+kill -KILL "$pid" 2>/dev/null
+wait "$pid"
+sleep 0.5
+ls | grep -q '^kill\.dat' && fail "a rank killed: left $(ls | grep '^kill\.dat')"
+
 # Another MPI's launcher: each process would find itself alone and print
 # the whole table; it is refused once, exit 1.
 if command -v "$other" > /dev/null 2>&1; then
