@@ -16,4 +16,24 @@
 #define JAM_KERNEL
 #endif
 
+#include <stdint.h>
+
+#include "jam_ring.h"
+
+/* Library-internal kernels (this header is not installed). */
+
+/* jam_kernel_step_probe: one step C(t) -> C(t+1) of jam_update_parallel
+   (right = 0) or jam_update_right (right = 1) from r (N >= 2, unchanged)
+   into nx[0..N-1], nv[0..N-1] (arrays apart from r's), the same result bit
+   for bit, with the exact tests of jam_transient's checks in the same
+   pass. Returns JAM_KERNEL_FIXED when every speed of C(t) and of C(t+1) is
+   one value (C(t+1) is C(t) rotated by 0 cars) and JAM_KERNEL_SHIFT1 when
+   v_i(t+1) = v_{i+1}(t) and gap_i(t) - v_{i+1}(t) (mod L) is the same for
+   all i (rotated by 1 car; jam_transient.c derives both), or'ed. */
+#define JAM_KERNEL_FIXED 1
+#define JAM_KERNEL_SHIFT1 2
+__attribute__((visibility("hidden"))) int jam_kernel_step_probe(const jam_ring *r, int right,
+                                                              int32_t *restrict nx,
+                                                              int32_t *restrict nv);
+
 #endif

@@ -11,11 +11,19 @@ struct jam_transient {
   int32_t N;
   int pinned;
   int moves_by_speed; /* a built-in rule: each car moves by its new speed (the stride test) */
+  int fused;          /* parallel or right circular, N >= 2: jam_kernel_step_probe */
+  int right;          /* fused: the right circular scheme */
   const jam_rule *rule;
   uint64_t *cur, *snap;              /* (gap, v) keys: scratch of the exact checks */
   int32_t *fail;                     /* KMP failure table */
   int32_t *x0, *v0;                  /* C(0), for the onset replay */
   int32_t *xc, *vc;                  /* the checkpoint */
+  int32_t *bx[3], *bv[3];            /* fused: the ring's own arrays (during a run) and two
+                                        more of the same shape; the run steps out of place
+                                        into them at every check, so that the state before
+                                        is the checkpoint without a copy */
+  char *spare;                       /* fused: the memory of bx[1], bv[1], bx[2], bv[2] */
+  size_t span;                       /* its bytes per array */
   int32_t *vp;                       /* the speeds before a step, when the stride test needs them */
   jam_steady *ref;                   /* the exact per-step detector, made for a rare replay */
   const volatile sig_atomic_t *stop; /* jam_transient_run gives up when set */
@@ -94,8 +102,33 @@ static int keys_match_rot(const jam_ring *r, const uint64_t *key, int32_t rot) {
   return 1;
 }
 
+/* Exact: key_i(r) == key[i] for all i. Blocks of 32 cars, branch-free
+   inside (they vectorize), stopping after the first block that differs. */
+JAM_KERNEL
+static int keys_match_cells(int32_t N, int32_t L, const int32_t *restrict x,
+                            const int32_t *restrict v, const uint64_t *restrict key) {
+  int32_t i = 0;
+  for (; i + 32 < N; i += 32) { /* cars i..i+31, the car ahead of each below N */
+    uint64_t diff = 0;
+    for (int32_t k = i; k < i + 32; k++) {
+      int32_t g = x[k + 1] - x[k] - 1;
+      g += (g >> 31) & L;
+      diff |= key[k] ^ ((uint64_t)(uint32_t)g << 32 | (uint32_t)v[k]);
+    }
+    if (diff)
+      return 0;
+  }
+  uint64_t diff = 0;
+  for (; i < N; i++) {
+    int32_t g = (i + 1 < N ? x[i + 1] : x[0]) - x[i] - 1;
+    g += (g >> 31) & L;
+    diff |= key[i] ^ ((uint64_t)(uint32_t)g << 32 | (uint32_t)v[i]);
+  }
+  return diff == 0;
+}
+
 static int keys_match(const jam_ring *r, const uint64_t *key) {
-  return keys_match_rot(r, key, 0);
+  return keys_match_cells(r->N, r->L, r->x, r->v, key);
 }
 
 /* Probe C(t) = r before a step; v_range, when given, is r's speed range
@@ -140,6 +173,12 @@ static int probe_after(const jam_transient *s, const jam_ring *r, const struct p
   return r->v[N - 1] == s->vp[0];
 }
 
+/* The translations the fused step found (jam_kernel_step_probe's bits):
+   by 0 cars, or (not pinned) by 1. */
+static int fused_hit(const jam_transient *s, int bits) {
+  return (bits & JAM_KERNEL_FIXED) || (!s->pinned && (bits & JAM_KERNEL_SHIFT1));
+}
+
 jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *rule) {
   *out = NULL;
   if (N < 1 || jam_rule_check(rule) != JAM_OK)
@@ -162,7 +201,15 @@ jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *r
   s->xc = malloc((size_t)N * sizeof *s->xc);
   s->vc = malloc((size_t)N * sizeof *s->vc);
   s->vp = malloc((size_t)N * sizeof *s->vp);
-  if (!s->cur || !s->snap || !s->fail || !s->x0 || !s->v0 || !s->xc || !s->vc || !s->vp) {
+  s->fused = N >= 2 && (rule == &jam_rule_parallel || rule == &jam_rule_right);
+  s->right = rule == &jam_rule_right;
+  if (s->fused) { /* 4 arrays of N+1 cells, each in a span of its own (see place_spares) */
+    s->span = ((size_t)(N + 1) * sizeof(int32_t) + 4095) / 4096 * 4096 + 4096;
+    s->spare = aligned_alloc(4096, 4 * s->span);
+  }
+  const int spares = !s->fused || s->spare;
+  if (!s->cur || !s->snap || !s->fail || !s->x0 || !s->v0 || !s->xc || !s->vc || !s->vp ||
+      !spares) {
     jam_transient_free(s);
     return JAM_ENOMEM;
   }
@@ -185,6 +232,7 @@ void jam_transient_free(jam_transient *s) {
   free(s->xc);
   free(s->vc);
   free(s->vp);
+  free(s->spare);
   jam_steady_free(s->ref);
   free(s);
 }
@@ -334,6 +382,150 @@ static int finish(const jam_ring *r, jam_steady_result *res, jam_steady_result v
   return JAM_OK;
 }
 
+/* Brent's cycle search at the end of a full stride, at step t: the
+   snapshot's bookkeeping in *brent, *since, *power. Returns 0 to go on,
+   or 1 with the run's status in *status and (JAM_OK) its result in *res. */
+static int brent_check(jam_transient *s, jam_ring *r, int64_t t, int *brent, int64_t *since,
+                       int64_t *power, jam_steady_result *res, int *status) {
+  if (!*brent) { /* its first snapshot */
+    *brent = 1;
+    *since = -1;
+  }
+  ++*since;
+  if (*since > 0 && keys_match(r, s->snap)) {
+    int64_t p = 0, onset = 0;
+    int st = exact_period(s, r, *since, &p);
+    if (st == JAM_OK && !s->pinned)
+      st = free_period(s, r, p, &p);
+    if (st == JAM_OK && p == 1) { /* steady, under a rarer translation */
+      st = replay_from_start(s, r, t, &onset);
+      *status = st == JAM_OK
+                    ? finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, onset, 1, t})
+                    : st;
+      return 1;
+    }
+    if (st == JAM_OK)
+      st = cycle_onset(s, r, p, t, &onset);
+    *status = st == JAM_OK ? finish(r, res, (jam_steady_result){JAM_STEADY_CYCLE, onset, p, t})
+                           : st;
+    return 1;
+  }
+  if (*since == 0 || *since == *power) {
+    if (*since > 0)
+      *power *= 2;
+    keys_of(r, s->snap);
+    *since = 0;
+  }
+  return 0;
+}
+
+/* The stride of the checks at step t (see STRIDE). */
+static int64_t stride_at(int64_t t) {
+  return t / 8 < STRIDE_MIN ? STRIDE_MIN : t / 8 > STRIDE ? STRIDE : t / 8;
+}
+
+/* The fused checks (jam_rule_parallel, jam_rule_right, N >= 2) test C(t)
+   ~ C(t-1) every SUB steps at least, inside the strides of the schedule
+   too. A steady state by a translation of 0 or 1 cars stays one (the rules
+   commute with it), so the first check that sees it is at or after tau + 1
+   and the replay from the check before finds tau; the schedule's own
+   check at the end of that stride (whose step the result reports, as
+   every other answer of the schedule) would have seen it as well, and
+   nothing else of the schedule happens in between. The checks cost a
+   fraction of a step each (jam_kernel_step_probe), the replay is at most
+   SUB steps. */
+#define SUB 64
+
+static jam_status fused_run(jam_transient *s, jam_ring *r, int64_t max_steps,
+                            jam_steady_result *res) {
+  int cur = 0, ck = -1; /* the buffers of r and of the checkpoint C(t_cp) (-1: x0, v0) */
+  int64_t t = 0, t_cp = 0, since = 0, power = 1;
+  int brent = 0, status;
+  while (t < max_steps) {
+    const int64_t t_start = t, tc = t + stride_at(t) < max_steps ? t + stride_at(t) : max_steps;
+    if (s->stop && *s->stop)
+      return JAM_ECANCELED;
+    while (t < tc) {
+      const int64_t te = t + SUB < tc ? t + SUB : tc;
+      for (; t < te - 1; t++)
+        jam_rule_step(s->rule, r, NULL);
+      /* C(te-1) -> C(te) into a free buffer f; C(te-1) becomes the checkpoint */
+      const int f = cur != 0 && ck != 0 ? 0 : cur != 1 && ck != 1 ? 1 : 2;
+      const int hit = fused_hit(s, jam_kernel_step_probe(r, s->right, s->bx[f], s->bv[f]));
+      const int old = cur;
+      cur = f;
+      r->x = s->bx[cur];
+      r->v = s->bv[cur];
+      t = te;
+      if (!hit) {
+        ck = old;
+        t_cp = te - 1;
+        continue;
+      }
+      /* C(te) ~ C(te-1): tau is the first k in t_cp..te-1 with C(k+1) ~
+         C(k). Replay from the checkpoint, out of place, between the two
+         buffers other than the checkpoint's (old and f, free now), the
+         ring's own first where it is one of them. */
+      int p = old, q = f;
+      if (q == 0) {
+        q = p;
+        p = 0;
+      } else if (ck == -1 && p != 0 && q != 0) {
+        p = 0;
+      }
+      jam_ring from = *r;
+      from.x = ck >= 0 ? s->bx[ck] : s->x0;
+      from.v = ck >= 0 ? s->bv[ck] : s->v0;
+      for (int64_t k = t_cp; k < te; k++) { /* from = C(k) */
+        const int h = fused_hit(s, jam_kernel_step_probe(&from, s->right, s->bx[p], s->bv[p]));
+        r->x = s->bx[p];
+        r->v = s->bv[p];
+        if (h)
+          return finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, k, 1, tc});
+        from = *r;
+        const int n = p;
+        p = q;
+        q = n;
+      }
+      return JAM_EINVARIANT; /* the test is exact: the replay must find it */
+    }
+    if (tc - t_start >= STRIDE && brent_check(s, r, t, &brent, &since, &power, res, &status))
+      return status;
+  }
+  return finish(r, res, (jam_steady_result){JAM_STEADY_CENSORED, -1, 0, max_steps});
+}
+
+/* The checkpoint becomes C(t) = r, copied into s->xc, s->vc. */
+static void checkpoint(jam_transient *s, const jam_ring *r, const int32_t **cx,
+                       const int32_t **cv) {
+  const size_t bytes = (size_t)s->N * sizeof *r->x;
+  memcpy(s->xc, r->x, bytes);
+  memcpy(s->vc, r->v, bytes);
+  *cx = s->xc;
+  *cv = s->vc;
+}
+
+/* Place bx[1], bv[1], bx[2], bv[2] in s->spare at offsets (mod 4096) away
+   from r's x and v and from each other, by 512 bytes at least: a store to
+   one array at an address 4096 * k + a little below a load from another
+   that follows it makes the load wait (4K aliasing), and the kernels read
+   the cars ahead of those they write. */
+static void place_spares(jam_transient *s, const jam_ring *r) {
+  const uintptr_t bx = (uintptr_t)r->x % 4096, dv = ((uintptr_t)r->v - (uintptr_t)r->x) % 4096;
+  int k = 0;
+  for (uintptr_t o = 512; o < 4096 && k < 4; o += 512) {
+    uintptr_t d = (o + 4096 - dv) % 4096; /* distance to r->v, both ways */
+    if (d < 512 || d > 4096 - 512)
+      continue;
+    int32_t *a = (int32_t *)(void *)(s->spare + (size_t)k * s->span + (bx + o) % 4096);
+    if (k % 2)
+      s->bv[1 + k / 2] = a;
+    else
+      s->bx[1 + k / 2] = a;
+    k++;
+  }
+}
+
 jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
                              jam_steady_result *res) {
   if (s->N != r->N)
@@ -341,12 +533,25 @@ jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
   const size_t bytes = (size_t)s->N * sizeof *r->x;
   memcpy(s->x0, r->x, bytes); /* C(0), for the onset replay, and the first checkpoint */
   memcpy(s->v0, r->v, bytes);
+  if (s->fused) { /* r's arrays lent to the run; r gets them back, holding its last state */
+    s->bx[0] = r->x;
+    s->bv[0] = r->v;
+    place_spares(s, r);
+    int status = fused_run(s, r, max_steps, res);
+    if (r->x != s->bx[0]) {
+      memcpy(s->bx[0], r->x, bytes);
+      memcpy(s->bv[0], r->v, bytes);
+      r->x = s->bx[0];
+      r->v = s->bv[0];
+    }
+    s->bx[0] = s->bv[0] = NULL;
+    return status;
+  }
   const int32_t *cx = s->x0, *cv = s->v0; /* the checkpoint C(t_cp) */
   int64_t t = 0, t_cp = 0, since = 0, power = 1;
   int brent = 0; /* Brent's snapshot (labels pinned), on every STRIDE-th step */
   while (t < max_steps) {
-    int64_t stride = t / 8 < STRIDE_MIN ? STRIDE_MIN : t / 8 > STRIDE ? STRIDE : t / 8;
-    int64_t tc = t + stride < max_steps ? t + stride : max_steps;
+    int64_t tc = t + stride_at(t) < max_steps ? t + stride_at(t) : max_steps;
     if (s->stop && *s->stop)
       return JAM_ECANCELED;
     for (; t < tc - 1; t++)
@@ -355,8 +560,9 @@ jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
     int32_t range[2];
     probe_before(s, r, NULL, &p); /* C(tc-1) */
     jam_rule_step(s->rule, r, NULL);
+    const int hit = probe_after(s, r, &p, range); /* C(tc) ~ C(tc-1): the first such t follows */
     t++;
-    if (probe_after(s, r, &p, range)) { /* C(tc) ~ C(tc-1): the first such t follows */
+    if (hit) {
       int64_t tau = replay_steady(s, r, cx, cv, t_cp, t - t_cp);
       if (tau >= 0) {
         return finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, tau, 1, t});
@@ -364,45 +570,14 @@ jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
       return JAM_EINVARIANT; /* the test is exact: the replay must find it */
     }
     if (tc - t_cp < STRIDE) { /* Brent waits for the full stride */
-      memcpy(s->xc, r->x, bytes);
-      memcpy(s->vc, r->v, bytes);
-      cx = s->xc;
-      cv = s->vc;
+      checkpoint(s, r, &cx, &cv);
       t_cp = t;
       continue;
     }
-    if (!brent) { /* its first snapshot */
-      brent = 1;
-      since = -1;
-    }
-    since++;
-    if (since > 0 && keys_match(r, s->snap)) {
-      int64_t p = 0, onset = 0;
-      int status = exact_period(s, r, since, &p);
-      if (status == JAM_OK && !s->pinned)
-        status = free_period(s, r, p, &p);
-      if (status == JAM_OK && p == 1) { /* steady, under a rarer translation */
-        status = replay_from_start(s, r, t, &onset);
-        if (status != JAM_OK)
-          return status;
-        return finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, onset, 1, t});
-      }
-      if (status == JAM_OK)
-        status = cycle_onset(s, r, p, t, &onset);
-      if (status != JAM_OK)
-        return status;
-      return finish(r, res, (jam_steady_result){JAM_STEADY_CYCLE, onset, p, t});
-    }
-    if (since == 0 || since == power) {
-      if (since > 0)
-        power *= 2;
-      keys_of(r, s->snap);
-      since = 0;
-    }
-    memcpy(s->xc, r->x, bytes);
-    memcpy(s->vc, r->v, bytes);
-    cx = s->xc;
-    cv = s->vc;
+    int status;
+    if (brent_check(s, r, t, &brent, &since, &power, res, &status))
+      return status;
+    checkpoint(s, r, &cx, &cv);
     t_cp = t;
   }
   return finish(r, res, (jam_steady_result){JAM_STEADY_CENSORED, -1, 0, max_steps});

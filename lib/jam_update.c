@@ -49,6 +49,36 @@ static void step_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
   }
 }
 
+/* step_cells for cars 0..n-1 from x, v (the car ahead of the last at
+   x[n], v[n]) into nx, nv: out of place, so the old state survives (the
+   transient detector's checkpoint) at no cost. The tests of the step go to
+   acc: acc[0] the bits in which a speed before or after differs from c,
+   acc[1] those in which a new speed differs from the old speed of the car
+   ahead, acc[2] those in which gap_i - v_{i+1} (mod L) differs from d0. */
+JAM_KERNEL
+static void probe_cells(int32_t n, int32_t L, int32_t cap, const int32_t *restrict x,
+                        const int32_t *restrict v, int32_t *restrict nx, int32_t *restrict nv,
+                        int32_t c, int32_t d0, int32_t *restrict acc) {
+  int32_t a0 = 0, a1 = 0, a2 = 0;
+  for (int32_t i = 0; i < n; i++) {
+    int32_t g = x[i + 1] - x[i] - 1;
+    g += (g >> 31) & L;
+    int32_t vo = v[i], vn = v[i + 1];
+    int32_t w = min3(vo + 1, g, cap);
+    int32_t y = x[i] + w;
+    nv[i] = w;
+    nx[i] = y >= L ? y - L : y;
+    int32_t e = g - vn;
+    e += (e >> 31) & L;
+    a0 |= (vo ^ c) | (w ^ c);
+    a1 |= w ^ vn;
+    a2 |= e ^ d0;
+  }
+  acc[0] = a0;
+  acc[1] = a1;
+  acc[2] = a2;
+}
+
 /* Speed of car i from its gap to a car ahead at cell `ahead`. */
 static inline int32_t speed_to(const jam_ring *r, int32_t i, int32_t ahead, int32_t cap) {
   int32_t g = ahead - r->x[i] - 1;
@@ -346,6 +376,28 @@ int jam_update_right_disturbed_by(jam_ring *r, jam_rng *rng, int32_t dv, int32_t
   }
   jam_update_move(r);
   return status;
+}
+
+int jam_kernel_step_probe(const jam_ring *r, int right, int32_t *restrict nx,
+                          int32_t *restrict nv) {
+  const int32_t cap = jam_ring_vcap(r), N = r->N, L = r->L;
+  const int32_t *x = r->x, *v = r->v;
+  /* car N-1 of C(t): its gap and d, the reference d0 of the others */
+  int32_t gl = x[0] - x[N - 1] - 1;
+  gl += (gl >> 31) & L;
+  int32_t d0 = gl - v[0];
+  d0 += (d0 >> 31) & L;
+  int32_t acc[3];
+  probe_cells(N - 1, L, cap, x, v, nx, nv, v[0], d0, acc);
+  /* car N-1: it sees car 0 at its old cell (parallel) or at its new one (right) */
+  int32_t g = right ? nx[0] - x[N - 1] - 1 : gl;
+  g += (g >> 31) & L;
+  int32_t w = min3(v[N - 1] + 1, g, cap), y = x[N - 1] + w;
+  nv[N - 1] = w;
+  nx[N - 1] = y >= L ? y - L : y;
+  acc[0] |= (v[N - 1] ^ v[0]) | (w ^ v[0]);
+  acc[1] |= w ^ v[0];
+  return (acc[0] == 0 ? JAM_KERNEL_FIXED : 0) | ((acc[1] | acc[2]) == 0 ? JAM_KERNEL_SHIFT1 : 0);
 }
 
 void jam_update_left(jam_ring *r, jam_rng *rng) {
