@@ -808,6 +808,8 @@ static int merge_platoon(int argc, char **argv, const struct jam_merge *m) {
   o.argc = argc;
   o.argv = argv;
   o.merge = m;
+  if (m && m->threads)
+    o.threads = m->threads; /* the fits' threads (merge -j) */
   code = code >= 0 ? code : jam_cli_run(CMD, argc, argv, run_any, &o);
   free(o.lengths);
   return code;

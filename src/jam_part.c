@@ -3,11 +3,14 @@
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
+#include <ctype.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -33,7 +36,12 @@ const char *jam_part_abi(void) {
 
 static const char hexdig[] = "0123456789abcdef";
 
-static int write_header(FILE *f, const struct jam_part_header *h) {
+/* The header's text (malloc'ed, *len bytes), or NULL when out of memory. */
+static char *header_text(const struct jam_part_header *h, size_t *len) {
+  char *buf = NULL;
+  FILE *f = open_memstream(&buf, len);
+  if (!f)
+    return NULL;
   fprintf(f, "%s\n# version: %s\n# abi: %s\n# command: %s\n# argv:", JAM_SHARD_FORMAT,
           PACKAGE_STRING, jam_part_abi(), h->cmdline);
   for (int i = 0; i < h->argc; i++) {
@@ -45,7 +53,11 @@ static int write_header(FILE *f, const struct jam_part_header *h) {
   }
   fprintf(f, "\n# shard: %" PRId64 "/%" PRId64 "\n# tasks: %" PRId64 "\n# record_bytes: %zu\n",
           h->shard_index, h->shard_count, h->ntasks, h->record_bytes);
-  return fflush(f) == 0 && !ferror(f) ? 0 : -1;
+  if (fclose(f) != 0) {
+    free(buf);
+    return NULL;
+  }
+  return buf;
 }
 
 int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t n) {
@@ -53,13 +65,13 @@ int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t
   size_t need = 2 * n + 64;
   if (need > sizeof stackbuf && !(line = malloc(need)))
     return -1;
-  int at = sprintf(line, "r %" PRId64 " ", k);
+  size_t at = (size_t)sprintf(line, "r %" PRId64 " ", k);
   for (size_t i = 0; i < n; i++) {
     line[at++] = hexdig[bytes[i] >> 4];
     line[at++] = hexdig[bytes[i] & 15];
   }
-  at += sprintf(line + at, " %016" PRIx64 "\n", jam_shard_checksum(k, bytes, n));
-  int ok = fwrite(line, 1, (size_t)at, f) == (size_t)at && fflush(f) == 0;
+  at += (size_t)sprintf(line + at, " %016" PRIx64 "\n", jam_shard_checksum(k, bytes, n));
+  int ok = fwrite(line, 1, at, f) == at && fflush(f) == 0;
   if (line != stackbuf)
     free(line);
   return ok ? 0 : -1;
@@ -168,6 +180,8 @@ static int parse_record(const char *line, size_t len, int64_t ntasks, int64_t *t
     return -1;
   char *end;
   errno = 0;
+  if (!isdigit((unsigned char)line[2]))
+    return -1;
   long long k = strtoll(line + 2, &end, 10);
   if (end == line + 2 || *end != ' ' || errno || k < 0 || k >= ntasks)
     return -1;
@@ -275,7 +289,7 @@ int jam_part_read(const char *cmd, const char *path, jam_part *p) {
     if (parse_record(line, (size_t)got, nt, &k, blob + blob_used, &n) != 0 ||
         (h->record_bytes && n != h->record_bytes)) {
       int c = getc(f);
-      if (c == EOF) { /* the last line: torn by a kill */
+      if (c == EOF) { /* the last line: torn by a kill (or corrupt: redone all the same) */
         p->torn = 1;
         break;
       }
@@ -284,6 +298,10 @@ int jam_part_read(const char *cmd, const char *path, jam_part *p) {
     }
     if (seen[k]) {
       why = "a task recorded twice";
+      break;
+    }
+    if (k % sn != si) {
+      why = "a task of another shard than the header's";
       break;
     }
     seen[k] = 1;
@@ -344,53 +362,116 @@ int jam_part_same_run(const struct jam_part_header *a, const struct jam_part_hea
   return *what == NULL;
 }
 
+/* 1 when the file at fd holds a proper prefix of the header text (also
+   nothing): a part killed while its header was written */
+static int torn_header(int fd, const char *text, size_t len) {
+  char *buf = malloc(len + 1);
+  if (!buf)
+    return 0;
+  ssize_t got = pread(fd, buf, len + 1, 0);
+  int torn = got >= 0 && (size_t)got < len && memcmp(buf, text, (size_t)got) == 0;
+  free(buf);
+  return torn;
+}
+
+int jam_part_busy(const char *path) {
+  int fd = open(path, O_RDONLY);
+  if (fd < 0)
+    return 0;
+  int busy = flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  close(fd);
+  return busy;
+}
+
 int jam_part_open(const char *cmd, const char *path, const struct jam_part_header *h, int resume,
                   char *done, struct jam_part_file *pf) {
   pf->f = NULL;
+  pf->created = 0;
   struct stat st;
   int exists = stat(path, &st) == 0;
+  if (exists && !S_ISREG(st.st_mode)) {
+    jam_cli_error(cmd, "--part '%s' is not a regular file", path);
+    return JAM_EXIT_USAGE;
+  }
   if (exists && !resume) {
     jam_cli_error(cmd, "'%s' exists: --resume continues it (or remove it)", path);
     return JAM_EXIT_USAGE;
   }
-  if (exists) {
-    jam_part old;
-    int code = jam_part_read(cmd, path, &old);
-    if (code) {
-      jam_part_free(&old);
-      return code;
-    }
-    const char *what;
-    if (!jam_part_same_run(&old.h, h, &what) || old.h.shard_index != h->shard_index ||
-        old.h.shard_count != h->shard_count) {
-      jam_cli_error(cmd, "'%s' is a part of another run (its %s differs): not resumed", path,
-                    what ? what : "shard");
-      jam_part_free(&old);
-      return JAM_EXIT_USAGE;
-    }
-    for (int64_t j = 0; j < old.nrec; j++)
-      done[old.task[j]] = 1;
-    long end = old.good_end;
-    int torn = old.torn;
-    jam_part_free(&old);
-    if (torn && truncate(path, end) != 0) {
-      jam_cli_error(cmd, "cannot cut the torn record off '%s': %s", path, strerror(errno));
-      return JAM_EXIT_FAILURE;
-    }
-    pf->f = fopen(path, "a");
-  } else {
-    pf->f = fopen(path, "wx");
-    if (pf->f && write_header(pf->f, h) != 0) {
-      int e = errno;
-      fclose(pf->f);
-      pf->f = NULL;
-      unlink(path);
-      errno = e;
-    }
-  }
-  if (!pf->f) {
-    jam_cli_error(cmd, "cannot write '%s': %s", path, strerror(errno));
+  size_t hlen = 0;
+  char *text = header_text(h, &hlen);
+  if (!text) {
+    jam_cli_error(cmd, "out of memory");
     return JAM_EXIT_FAILURE;
   }
-  return -1;
+  /* one writer per part: a second run of the shard is refused, not mixed in */
+  int fd = exists ? open(path, O_RDWR) : open(path, O_WRONLY | O_CREAT | O_EXCL, 0666);
+  int code = -1;
+  if (fd < 0) {
+    jam_cli_error(cmd, "cannot write '%s': %s", path, strerror(errno));
+    code = JAM_EXIT_FAILURE;
+  } else if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (errno == EWOULDBLOCK) {
+      jam_cli_error(cmd, "'%s' is being written by another run (is this shard still running?)",
+                    path);
+      code = JAM_EXIT_USAGE;
+    } else {
+      jam_cli_error(cmd, "cannot lock '%s': %s", path, strerror(errno));
+      code = JAM_EXIT_FAILURE;
+    }
+  }
+  int fresh = !exists; /* the header still to be written */
+  if (code < 0 && exists && torn_header(fd, text, hlen)) {
+    fresh = 1; /* killed while its header was written: no record in it */
+    if (ftruncate(fd, 0) != 0) {
+      jam_cli_error(cmd, "cannot write '%s': %s", path, strerror(errno));
+      code = JAM_EXIT_FAILURE;
+    }
+  } else if (code < 0 && exists) {
+    jam_part old;
+    code = jam_part_read(cmd, path, &old);
+    code = code ? code : -1;
+    const char *what;
+    if (code < 0 && (!jam_part_same_run(&old.h, h, &what) || old.h.shard_index != h->shard_index ||
+                     old.h.shard_count != h->shard_count)) {
+      if (what && strcmp(what, "command") == 0)
+        jam_cli_error(cmd, "'%s' is a part of another run: not resumed (its command '%s', this "
+                           "one '%s')",
+                      path, old.h.cmdline, h->cmdline);
+      else
+        jam_cli_error(cmd, "'%s' is a part of another run (its %s differs): not resumed", path,
+                      what ? what : "shard");
+      code = JAM_EXIT_USAGE;
+    }
+    for (int64_t j = 0; code < 0 && j < old.nrec; j++)
+      done[old.task[j]] = 1;
+    if (code < 0 && old.torn && ftruncate(fd, old.good_end) != 0) {
+      jam_cli_error(cmd, "cannot cut the torn record off '%s': %s", path, strerror(errno));
+      code = JAM_EXIT_FAILURE;
+    }
+    jam_part_free(&old);
+  }
+  if (code < 0) {
+    pf->f = fdopen(fd, "a");
+    if (!pf->f) {
+      jam_cli_error(cmd, "cannot write '%s': %s", path, strerror(errno));
+      code = JAM_EXIT_FAILURE;
+    } else {
+      fd = -1; /* the stream has it */
+      pf->created = !exists;
+    }
+  }
+  if (code < 0 && fresh &&
+      (fwrite(text, 1, hlen, pf->f) != hlen || fflush(pf->f) != 0)) {
+    int e = errno;
+    fclose(pf->f);
+    pf->f = NULL;
+    if (!exists)
+      unlink(path);
+    jam_cli_error(cmd, "cannot write '%s': %s", path, strerror(e));
+    code = JAM_EXIT_FAILURE;
+  }
+  if (fd >= 0)
+    close(fd);
+  free(text);
+  return code;
 }

@@ -36,14 +36,18 @@ struct jam_part_header {
 /* A part file open for appending records. */
 struct jam_part_file {
   FILE *f;
+  int created; /* this run made the file */
 };
 
 /* jam_part_open: open path for a shard's records with header h: a new file
    (refused, exit 2, when it exists and resume is 0), or with resume an
-   existing part of the same run (header equal but for nothing; else refused,
-   exit 2) whose records mark done[k] = 1 and whose torn last line is cut
-   off. Returns -1 with *pf open for jam_part_write_record, or an exit
-   status after the message. */
+   existing part of the same run (refused, exit 2, when any header line
+   differs) whose records mark done[k] = 1 and whose torn last line is cut
+   off; a part that holds only the start of its header (killed while
+   writing it) starts again. The file is locked (flock) until it is
+   closed: a second run of the shard is refused (exit 2). Returns -1 with
+   *pf open for jam_part_write_record, or an exit status after the
+   message. */
 int jam_part_open(const char *cmd, const char *path, const struct jam_part_header *h, int resume,
                   char *done, struct jam_part_file *pf);
 
@@ -74,6 +78,10 @@ int jam_part_read(const char *cmd, const char *path, jam_part *p);
 
 /* jam_part_free: release p's memory and zero it. */
 void jam_part_free(jam_part *p);
+
+/* jam_part_busy: whether another process holds the lock of the part at
+   path (a shard still running). */
+int jam_part_busy(const char *path);
 
 /* jam_part_same_run: whether two headers describe the same run (version,
    abi, command, tasks, record size; not the shard); if not, *what names

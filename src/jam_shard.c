@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <config.h>
 
+#include <ctype.h>
 #include <errno.h>
 #include <inttypes.h>
 #include <pthread.h>
@@ -44,7 +45,7 @@ int jam_shard_check(const char *cmd, struct jam_shard_opts *so, const char *outp
       const char *p = end + 1;
       n = strtoll(p, &end, 10);
       ok = end != p && *end == '\0' && errno == 0 && n >= 1 && n <= 1000000 && i >= 0 && i < n &&
-           so->shard[0] != '-' && so->shard[0] != '+' && p[0] != '-' && p[0] != '+';
+           isdigit((unsigned char)so->shard[0]) && isdigit((unsigned char)p[0]);
     }
     if (!ok) {
       jam_cli_error(cmd, "--shard: '%s' is not I/N with 0 <= I < N <= 1000000", so->shard);
@@ -109,6 +110,7 @@ struct share {
   FILE *part;          /* NULL: no records written */
   pthread_mutex_t lock;
   int write_errno;     /* the first failed write's errno */
+  int64_t written;     /* records written */
 };
 
 /* task k's record bytes: the slot, or the encoder's (malloc'ed, *owned) */
@@ -143,6 +145,7 @@ static int share_task(void *ctx, int64_t j, void *unused) {
   pthread_mutex_lock(&s->lock);
   if (!s->write_errno && jam_part_write_record(s->part, k, bytes, n) != 0)
     s->write_errno = errno ? errno : EIO;
+  s->written += !s->write_errno;
   st = s->write_errno ? JAM_EIO : JAM_OK;
   pthread_mutex_unlock(&s->lock);
   free(owned);
@@ -269,6 +272,7 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
   const struct jam_shard_opts *so = env->opts;
   int ranks = jam_mpi_size(), rank = jam_mpi_rank();
   int64_t index = so && so->part ? so->index : 0, count = so && so->part ? so->count : 1;
+  jam_mpi_warn_binding(env->cmd, jam_ensemble_threads(job->threads)); /* (under a launcher) */
   if (!jam_shard_active(so) && ranks == 1) { /* (a) as it always was */
     jam_progress prog;
     jam_ensemble_progress show = jam_progress_start(&prog, env->cmd, job->unit, 0);
@@ -282,6 +286,11 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
                             "on one rank, or use the ranks without --part",
                   ranks);
     return JAM_EXIT_USAGE;
+  }
+  /* the threads first: a system that refuses them leaves no part file */
+  if (jam_ensemble_probe(jam_ensemble_threads(job->threads)) != JAM_OK) {
+    jam_cli_error(env->cmd, "%s", jam_status_string(JAM_ETHREADS));
+    return JAM_EXIT_FAILURE;
   }
   /* the tasks of this shard, and of this rank within it */
   int64_t in_shard = job->ntasks > index ? (job->ntasks - index + count - 1) / count : 0;
@@ -317,8 +326,6 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
       s.part = pf.f;
     }
   }
-  if (code == JAM_SHARD_ALL && ranks > 1)
-    jam_mpi_warn_binding(env->cmd, jam_ensemble_threads(job->threads));
   if (code == JAM_SHARD_ALL) {
     jam_progress prog;
     jam_ensemble_progress show = jam_progress_start(&prog, env->cmd, job->unit, 0);
@@ -328,8 +335,9 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
     if (s.part) {
       int close_errno = jam_part_close(&pf) ? errno : 0;
       if (s.write_errno || close_errno) {
-        jam_cli_error(env->cmd, "cannot write '%s': %s", so->part,
-                      strerror(s.write_errno ? s.write_errno : close_errno));
+        jam_cli_error(env->cmd, "cannot write '%s': %s; the finished records stay in it "
+                                "(--resume continues it)",
+                      so->part, strerror(s.write_errno ? s.write_errno : close_errno));
         code = JAM_EXIT_FAILURE;
       } else if (st == JAM_ECANCELED) {
         code = jam_cli_stopped_keeping(env->cmd, so->part);
@@ -338,6 +346,8 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
       } else {
         code = JAM_EXIT_OK; /* the part is complete */
       }
+      if (code == JAM_EXIT_FAILURE && pf.created && s.written == 0)
+        unlink(so->part); /* nothing of this run's in it */
     } else { /* (d) several ranks: gather to rank 0 */
       unsigned char *buf = NULL, *all = NULL;
       size_t len = 0, alln = 0;
@@ -356,7 +366,7 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
         st = unpack(job, all, alln, ranks, job->ntasks);
         code = st == JAM_OK ? JAM_SHARD_ALL : failed(env, st);
       } else {
-        code = st == JAM_ECANCELED ? 128 + SIGTERM : JAM_EXIT_OK;
+        code = st == JAM_ECANCELED ? 128 + (*env->stop ? (int)*env->stop : SIGTERM) : JAM_EXIT_OK;
       }
       free(buf);
       free(all);

@@ -47,6 +47,7 @@ struct jam_merge {
   const unsigned char **rec;   /* rec[k]: task k's bytes */
   const size_t *len;           /* len[k]: their number */
   const char *output;          /* the table's path (merge -o), NULL: standard output */
+  int threads;                 /* merge -j: a reduction's threads; 0: the default */
 };
 
 /* jam_shard_usage: the help lines of --shard, --part and --resume. */

@@ -159,6 +159,61 @@ cmp -s keep.part tr3.part0 || fail "an existing part without --resume was change
 [ $? -eq 2 ] || fail "--resume of another shard's part: not exit 2"
 grep -q "another run" err || fail "--resume of another shard's part: $(cat err)"
 cmp -s keep.part tr3.part0 || fail "--resume of another shard's part changed it"
+# One writer per part: a second run of a shard while the first still writes
+# its part is refused (exit 2), and the first one's part stays good.
+checks=$((checks + 1))
+L="transient -L 200000 -r 0.1:0.9:0.1 -n 4 --seed 8"
+"$JAMLAB" $L --shard 0/2 --part busy.part -j 1 2> busy1.err &
+pid=$!
+n=0
+while [ ! -s busy.part ] && [ "$n" -lt 200 ]; do sleep 0.05; n=$((n + 1)); done
+"$JAMLAB" merge --status busy.part > st
+grep -q 'being written' st || fail "--status does not see a shard still running: $(cat st)"
+"$JAMLAB" $L --shard 0/2 --part busy.part --resume -j 1 2> busy2.err
+[ $? -eq 2 ] || fail "a second run of a running shard: not exit 2"
+grep -q 'being written by another run' busy2.err || fail "second writer: $(cat busy2.err)"
+wait "$pid" || fail "the first writer failed: $(cat busy1.err)"
+"$JAMLAB" merge --status busy.part > st
+grep -q '^shard 0/2: 18 of 18 tasks in busy.part$' st || fail "after two writers: $(cat st)"
+
+# Parts of another version are refused by merge, and named by --status
+checks=$((checks + 1))
+for i in 0 1 2; do sed '2s/^# version: .*/# version: jamlab 0.0.9/' tr3.part$i > old.part$i; done
+"$JAMLAB" merge old.part0 old.part1 old.part2 > out 2> err
+[ $? -eq 2 ] || fail "merge of another version's parts: not exit 2"
+grep -q "written by jamlab 0.0.9" err || fail "another version: $(cat err)"
+# --status goes on past a bad part, names it, exits 1
+: > empty.part
+"$JAMLAB" merge --status tr3.part0 empty.part tr3.part1 tr3.part2 > st 2> err
+[ $? -eq 1 ] || fail "--status with a bad part: not exit 1"
+grep -q '^bad part: empty.part' st || fail "--status does not name the bad part: $(cat st)"
+grep -q '^complete' st || fail "--status stopped at the bad part: $(cat st)"
+# another command line: both named
+"$JAMLAB" transient -L 60,100 -r 0.1:0.9:0.2 -n 14 --seed=11 --shard 1/3 --part spelled.part
+"$JAMLAB" merge tr3.part0 spelled.part tr3.part2 > out 2> err
+grep -q -- "--seed=11" err && grep -q -- "--seed 11" err || fail "other command: $(cat err)"
+# a record moved into another shard's part
+checks=$((checks + 1))
+{ cat tr3.part0; grep '^r ' tr3.part1 | head -n 1; } > moved.part
+expect_merge_refused "a record of another shard" "moved.part" moved.part tr3.part1 tr3.part2
+
+# A part killed while its header was written (empty, or cut inside it)
+# starts again under --resume.
+checks=$((checks + 1))
+head -c 100 tr3.part1 > hdr.part
+$JAMLAB $T --shard 1/3 --part hdr.part --resume || fail "--resume of a torn header failed"
+: > nohdr.part
+$JAMLAB $T --shard 1/3 --part nohdr.part --resume || fail "--resume of an empty part failed"
+"$JAMLAB" merge tr3.part0 hdr.part tr3.part2 | cmp -s - tr3.one || fail "torn header: merge differs"
+"$JAMLAB" merge tr3.part0 nohdr.part tr3.part2 | cmp -s - tr3.one || fail "empty part: merge differs"
+# a directory is not a part
+mkdir adir
+expect_bad_part "a directory as part" $T --shard 1/3 --part adir --resume
+# merge -j: the platoon's fits on 1 thread, the same table
+checks=$((checks + 1))
+"$JAMLAB" merge -j 1 platoon.part0 platoon.part1 platoon.part2 | cmp -s - platoon.one ||
+  fail "merge -j 1 of the platoon differs"
+
 # merge: the output one of the parts, no parts, and --status with -o
 checks=$((checks + 1))
 cp tr3.part0 same.part
