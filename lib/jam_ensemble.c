@@ -76,12 +76,19 @@ jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn
   if (jam_ensemble_probe(threads) != JAM_OK)
     return JAM_ETHREADS;
   (void)threads;
-  JAM_OMP(omp parallel for schedule(dynamic, 1) num_threads(threads))
+  /* chunks of samples: fewer trips to the shared counter for short samples,
+     still about 64 chunks per thread for the balance at the end */
+  int64_t chunk = threads > 1 ? n / ((int64_t)threads * 64) : 1;
+  chunk = chunk < 1 ? 1 : chunk > 64 ? 64 : chunk;
+  (void)chunk;
+  JAM_OMP(omp parallel for schedule(dynamic, chunk) num_threads(threads))
   for (int64_t i = 0; i < n; i++) {
     int status = stop && *stop ? JAM_ECANCELED : fn(ctx, i, slots + (size_t)i * result_size);
-    int64_t now;
-    JAM_OMP(omp atomic capture)
-    now = ++done;
+    int64_t now = 0;
+    if (progress) {
+      JAM_OMP(omp atomic capture)
+      now = ++done;
+    }
     if (status != JAM_OK) {
       JAM_OMP(omp critical(jam_ensemble_failure))
       if (i < first_failed) {
