@@ -60,7 +60,7 @@ static char *header_text(const struct jam_part_header *h, size_t *len) {
   return buf;
 }
 
-int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t n) {
+int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t n, int flush) {
   char stackbuf[1024], *line = stackbuf;
   size_t need = 2 * n + 64;
   if (need > sizeof stackbuf && !(line = malloc(need)))
@@ -71,7 +71,7 @@ int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t
     line[at++] = hexdig[bytes[i] & 15];
   }
   at += (size_t)sprintf(line + at, " %016" PRIx64 "\n", jam_shard_checksum(k, bytes, n));
-  int ok = fwrite(line, 1, at, f) == at && fflush(f) == 0;
+  int ok = fwrite(line, 1, at, f) == at && (!flush || fflush(f) == 0);
   if (line != stackbuf)
     free(line);
   return ok ? 0 : -1;
@@ -452,6 +452,8 @@ int jam_part_open(const char *cmd, const char *path, const struct jam_part_heade
   }
   if (code < 0) {
     pf->f = fdopen(fd, "a");
+    if (pf->f) /* records are flushed by the caller, about every 0.1 s */
+      setvbuf(pf->f, NULL, _IOFBF, 1 << 16);
     if (!pf->f) {
       jam_cli_error(cmd, "cannot write '%s': %s", path, strerror(errno));
       code = JAM_EXIT_FAILURE;

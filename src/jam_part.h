@@ -51,9 +51,11 @@ struct jam_part_file {
 int jam_part_open(const char *cmd, const char *path, const struct jam_part_header *h, int resume,
                   char *done, struct jam_part_file *pf);
 
-/* jam_part_write_record: append task k's n bytes as one record and flush.
-   Returns 0, or -1 with errno set. */
-int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t n);
+/* jam_part_write_record: append task k's n bytes as one record, and flush
+   the stream when `flush` (a record left in the buffer reaches the file
+   with a later flush or the close; a kill in between leaves at most a torn
+   last line). Returns 0, or -1 with errno set. */
+int jam_part_write_record(FILE *f, int64_t k, const unsigned char *bytes, size_t n, int flush);
 
 /* jam_part_close: flush, sync to the disk and close. Returns 0 or -1 (errno). */
 int jam_part_close(struct jam_part_file *pf);

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "jam_cli.h"
@@ -111,7 +112,19 @@ struct share {
   pthread_mutex_t lock;
   int write_errno;     /* the first failed write's errno */
   int64_t written;     /* records written */
+  int64_t flushed_ns;  /* CLOCK_MONOTONIC of the last flush */
 };
+
+/* Records reach the file at least every FLUSH_NS (and at the end, and when
+   the run stops): one write per record would cost more than a short
+   sample (2.7 us against 2 us measured for 38000 rings of 100 cells). */
+#define FLUSH_NS 100000000
+
+static int64_t now_ns(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (int64_t)t.tv_sec * 1000000000 + t.tv_nsec;
+}
 
 /* task k's record bytes: the slot, or the encoder's (malloc'ed, *owned) */
 static int record_of(const jam_shard_job *job, int64_t k, const unsigned char **bytes, size_t *n,
@@ -143,8 +156,12 @@ static int share_task(void *ctx, int64_t j, void *unused) {
   if (st != JAM_OK)
     return st;
   pthread_mutex_lock(&s->lock);
-  if (!s->write_errno && jam_part_write_record(s->part, k, bytes, n) != 0)
+  int64_t t = now_ns();
+  int flush = t - s->flushed_ns >= FLUSH_NS;
+  if (!s->write_errno && jam_part_write_record(s->part, k, bytes, n, flush) != 0)
     s->write_errno = errno ? errno : EIO;
+  if (flush)
+    s->flushed_ns = t;
   s->written += !s->write_errno;
   st = s->write_errno ? JAM_EIO : JAM_OK;
   pthread_mutex_unlock(&s->lock);
@@ -304,7 +321,7 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
   for (int64_t j = 0; j < in_shard; j++)
     if (j % ranks == rank)
       task[ntask++] = index + j * count;
-  struct share s = {.job = job, .task = task};
+  struct share s = {.job = job, .task = task, .flushed_ns = now_ns()};
   pthread_mutex_init(&s.lock, NULL);
   struct jam_part_file pf;
   int code = JAM_SHARD_ALL;
