@@ -52,8 +52,17 @@ AC_CACHE_CHECK([whether the compiler supports target_clones],
    [jam_cv_target_clones=yes], [jam_cv_target_clones=no])])
 AC_ARG_ENABLE([multiversioning],
   [AS_HELP_STRING([--disable-multiversioning],
-                  [do not build AVX-512/AVX2 clones of the hot kernels])],
-  [], [enable_multiversioning=yes])
+                  [do not build AVX-512/AVX2 clones of the hot kernels (the
+                   default when CFLAGS name an -march: that CPU is the target)])],
+  [], [enable_multiversioning=auto])
+dnl With -march=... in CFLAGS the clones would be compiled for less than the
+dnl rest of the code, and gcc does not inline helpers (the noise hash) into
+dnl a clone with fewer features than theirs: the noisy kernel ran 16x slower.
+AS_IF([test "x$enable_multiversioning" = xauto],
+  [AS_CASE([" $CFLAGS "],
+     [*" -march="*], [enable_multiversioning=no
+                      AC_MSG_NOTICE([CFLAGS name an -march: no kernel clones])],
+     [enable_multiversioning=yes])])
 AS_IF([test "x$jam_cv_target_clones" = xyes && test "x$enable_multiversioning" = xyes],
   [AC_DEFINE([JAM_HAVE_TARGET_CLONES], [1],
              [Define to 1 to build target_clones variants of the hot kernels.])])
