@@ -194,7 +194,8 @@ static int32_t left_scan(int32_t N, int32_t L, int32_t cap, int32_t *restrict x,
   return left_tail(i - 1, L, cap, x, v, m);
 }
 
-#if defined(JAM_HAVE_TARGET_CLONES) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#if (defined(JAM_HAVE_TARGET_CLONES) || defined(__AVX512F__)) && defined(__x86_64__) && \
+    !defined(__SANITIZE_ADDRESS__)
 #include <immintrin.h>
 #define JAM_LEFT_AVX512 1
 /* left_scan in AVX-512 intrinsics: gcc turns the vector-extension min and
