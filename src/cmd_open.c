@@ -524,10 +524,8 @@ static int merge_open(int argc, char **argv, const struct jam_merge *m) {
     jam_cli_error(CMD, "--shard and --part split --variants' samples: one run has none");
     code = JAM_EXIT_USAGE;
   }
-  if (code < 0 && m && (o.output || o.shard.part)) {
-    jam_cli_error(CMD, "the run of the parts names an output or a part: not a shard's command");
+  if (code < 0 && jam_shard_merge_check(CMD, m, o.output, &o.shard) < 0)
     code = JAM_EXIT_USAGE;
-  }
   o.argc = argc;
   o.argv = argv;
   o.merge = m;

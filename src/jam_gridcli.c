@@ -368,10 +368,8 @@ int jam_gridcli_exec(const char *cmd, int argc, char **argv, const char *default
   struct jam_gridcli_opts o;
   int code = jam_gridcli_parse(cmd, argc, argv, &o, default_lengths, default_densities,
                                default_samples, cmd_usage);
-  if (code < 0 && merge && (o.output || o.shard.part)) {
-    jam_cli_error(cmd, "the run of the parts names an output or a part: not a shard's command");
+  if (code < 0 && jam_shard_merge_check(cmd, merge, o.output, &o.shard) < 0)
     code = JAM_EXIT_USAGE;
-  }
   if (code >= 0) {
     jam_gridcli_free(&o);
     return code;

@@ -70,6 +70,14 @@ int jam_shard_check(const char *cmd, struct jam_shard_opts *so, const char *outp
 
 int jam_shard_active(const struct jam_shard_opts *so) { return so && so->part; }
 
+int jam_shard_merge_check(const char *cmd, const struct jam_merge *m, const char *output,
+                          const struct jam_shard_opts *so) {
+  if (!m || (!output && !so->part))
+    return 0;
+  jam_cli_error(cmd, "the run of the parts names an output or a part: not a shard's command");
+  return -1;
+}
+
 uint64_t jam_shard_checksum(int64_t k, const unsigned char *bytes, size_t n) {
   uint64_t h = 0xcbf29ce484222325ULL;
   for (int b = 0; b < 8; b++) {

@@ -59,6 +59,12 @@ void jam_shard_usage(void);
    after the message (exit 2). */
 int jam_shard_check(const char *cmd, struct jam_shard_opts *so, const char *output);
 
+/* jam_shard_merge_check: under `jamlab merge` (m non-NULL) the run of the
+   parts must name no output (-o) and no part: 0, or -1 after the message
+   (exit 2). */
+int jam_shard_merge_check(const char *cmd, const struct jam_merge *m, const char *output,
+                          const struct jam_shard_opts *so);
+
 /* jam_shard_active: whether the run writes a part file instead of a table. */
 int jam_shard_active(const struct jam_shard_opts *so);
 
