@@ -162,8 +162,8 @@ START_TEST(counts_encode_and_decode) {
   ck_assert_mem_eq(back.value, c.value, (size_t)c.d * sizeof *c.value);
   ck_assert_mem_eq(back.count, c.count, (size_t)c.d * sizeof *c.count);
   /* refused: a cut record, values not increasing */
-  ck_assert_int_eq(jam_platoon_counts_decode(bytes, n - 8, &back), JAM_EINVAL);
   jam_platoon_counts_free(&back);
+  ck_assert_int_eq(jam_platoon_counts_decode(bytes, n - 8, &back), JAM_EINVAL);
   if (c.d >= 2) {
     int64_t v;
     memcpy(&v, bytes + 4 * 8, 8);
