@@ -124,16 +124,25 @@ static int histogram_fit(const jam_platoon_spec *spec, const jam_platoon_histspe
   return st;
 }
 
+/* A histogram with nothing in it yet (NaN fits), and whether hs is valid. */
+static jam_platoon_histogram histogram_empty(void) {
+  return (jam_platoon_histogram){.ls = {0, NAN, NAN, NAN, NAN},
+                                 .ls_count = {0, NAN, NAN, NAN, NAN},
+                                 .ml = {.alpha = NAN, .alpha_err = NAN, .ks = NAN,
+                                        .p_value = NAN}};
+}
+
+static int histspec_ok(const jam_platoon_histspec *hs) {
+  return hs->replicas >= 1 && hs->per_decade >= 1 && hs->boot >= 0 && hs->gof >= 0;
+}
+
 jam_status jam_platoon_histogram_reduce(const jam_platoon_spec *spec,
                                         const jam_platoon_histspec *hs,
                                         const jam_platoon_counts *c, int threads,
                                         const volatile sig_atomic_t *stop,
                                         jam_platoon_histogram *out) {
-  *out = (jam_platoon_histogram){.ls = {0, NAN, NAN, NAN, NAN},
-                                 .ls_count = {0, NAN, NAN, NAN, NAN},
-                                 .ml = {.alpha = NAN, .alpha_err = NAN, .ks = NAN,
-                                        .p_value = NAN}};
-  if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0 || hs->gof < 0)
+  *out = histogram_empty();
+  if (!histspec_ok(hs))
     return JAM_EINVAL;
   int64_t m = 0, max = 0;
   for (int64_t k = 0; k < hs->replicas; k++) { /* summed in replica order */
@@ -146,87 +155,84 @@ jam_status jam_platoon_histogram_reduce(const jam_platoon_spec *spec,
     if (c[k].d > 0 && c[k].value[c[k].d - 1] > max)
       max = c[k].value[c[k].d - 1];
   }
-  /* the replicas' entries one after the other (the groups), and merged */
+  /* the replicas' entries one after the other (the groups: value[], then
+     count[]), and as (value, count) pairs to merge */
   int64_t *ent = malloc((size_t)(2 * m + 1) * sizeof *ent);
+  int64_t *pairs = malloc((size_t)(2 * m + 1) * sizeof *pairs);
   int64_t *group_end = malloc((size_t)hs->replicas * sizeof *group_end);
-  out->value = malloc((size_t)(2 * m + 1) * sizeof *out->value);
-  int st = ent && group_end && out->value ? JAM_OK : JAM_ENOMEM;
-  if (st == JAM_OK) {
-    int64_t *value = ent, *count = ent + m, e = 0;
-    for (int64_t k = 0; k < hs->replicas; k++) {
-      if (c[k].d > 0) {
-        memcpy(value + e, c[k].value, (size_t)c[k].d * sizeof *value);
-        memcpy(count + e, c[k].count, (size_t)c[k].d * sizeof *count);
-      }
-      e += c[k].d;
-      group_end[k] = e;
+  if (!ent || !pairs || !group_end) {
+    free(ent);
+    free(pairs);
+    free(group_end);
+    return JAM_ENOMEM;
+  }
+  int64_t *value = ent, *count = ent + m, e = 0;
+  for (int64_t k = 0; k < hs->replicas; k++) {
+    for (int64_t i = 0; i < c[k].d; i++, e++) {
+      value[e] = pairs[2 * e] = c[k].value[i];
+      count[e] = pairs[2 * e + 1] = c[k].count[i];
     }
-    /* the merged table: the distinct values of every replica, counts summed */
-    int64_t *pairs = malloc((size_t)(2 * m + 1) * sizeof *pairs);
-    if (!pairs) {
-      st = JAM_ENOMEM;
-    } else {
-      for (int64_t i = 0; i < m; i++) {
-        pairs[2 * i] = value[i];
-        pairs[2 * i + 1] = count[i];
-      }
-      qsort(pairs, (size_t)m, 2 * sizeof *pairs, cmp_i64);
-      out->count = out->value + m;
-      for (int64_t i = 0; i < m; i++) {
-        if (out->d > 0 && out->value[out->d - 1] == pairs[2 * i]) {
-          out->count[out->d - 1] += pairs[2 * i + 1];
-          continue;
-        }
-        out->value[out->d] = pairs[2 * i];
-        out->count[out->d++] = pairs[2 * i + 1];
-      }
-      memmove(out->value + out->d, out->count, (size_t)out->d * sizeof *out->count);
-      out->count = out->value + out->d;
-      free(pairs);
-      st = histogram_fit(spec, hs, value, count, m, group_end, out->n, max, threads, stop, out);
+    group_end[k] = e;
+  }
+  /* the merged table: every replica's distinct values, counts summed, the
+     pairs compacted in place */
+  qsort(pairs, (size_t)m, 2 * sizeof *pairs, cmp_i64);
+  int64_t d = 0;
+  for (int64_t i = 0; i < m; i++) {
+    if (d > 0 && pairs[2 * (d - 1)] == pairs[2 * i]) {
+      pairs[2 * (d - 1) + 1] += pairs[2 * i + 1];
+      continue;
     }
+    pairs[2 * d] = pairs[2 * i];
+    pairs[2 * d + 1] = pairs[2 * i + 1];
+    d++;
+  }
+  int st = JAM_ENOMEM;
+  if ((out->value = malloc((size_t)(2 * d + 1) * sizeof *out->value))) {
+    out->d = d;
+    out->count = out->value + d;
+    for (int64_t i = 0; i < d; i++) {
+      out->value[i] = pairs[2 * i];
+      out->count[i] = pairs[2 * i + 1];
+    }
+    st = histogram_fit(spec, hs, value, count, m, group_end, out->n, max, threads, stop, out);
   }
   free(ent);
+  free(pairs);
   free(group_end);
   return st;
 }
 
-/* The histogram's replica: run it, keep its counts. */
-struct counts_ctx {
-  const jam_platoon_spec *spec;
-};
+jam_status jam_platoon_run_counts(const jam_platoon_spec *spec, int64_t r, jam_platoon_counts *c) {
+  jam_platoon_result one;
+  int st = jam_platoon_run_replica(spec, r, &one);
+  jam_platoon_counts_free(c);
+  if (st != JAM_ECANCELED && jam_platoon_counts_of(&one, c) != JAM_OK)
+    st = JAM_ENOMEM;
+  free(one.tau);
+  return st == JAM_ECANCELED || st == JAM_ENOMEM ? st : JAM_OK; /* the replica's is in c */
+}
 
 static int counts_task(void *ctx, int64_t r, void *result) {
-  const struct counts_ctx *c = ctx;
-  jam_platoon_result one;
-  int st = jam_platoon_run_replica(c->spec, r, &one);
-  jam_platoon_counts *out = result;
-  if (st == JAM_ECANCELED || jam_platoon_counts_of(&one, out) != JAM_OK)
-    st = st == JAM_ECANCELED ? st : JAM_ENOMEM;
-  free(one.tau);
-  return st == JAM_ECANCELED || st == JAM_ENOMEM ? st : JAM_OK; /* its status is in *out */
+  return jam_platoon_run_counts(ctx, r, result);
 }
 
 jam_status jam_platoon_histogram_run(const jam_platoon_spec *spec, const jam_platoon_histspec *hs,
                               int threads, const volatile sig_atomic_t *stop,
                               jam_ensemble_progress progress, void *progress_arg,
                               jam_platoon_histogram *out) {
-  if (hs->replicas < 1 || hs->per_decade < 1 || hs->boot < 0 || hs->gof < 0)
-    return jam_platoon_histogram_reduce(spec, hs, NULL, threads, stop, out); /* its EINVAL */
+  *out = histogram_empty();
+  if (!histspec_ok(hs))
+    return JAM_EINVAL;
   jam_platoon_counts *res = calloc((size_t)hs->replicas, sizeof *res);
-  if (!res) {
-    *out = (jam_platoon_histogram){0};
+  if (!res)
     return JAM_ENOMEM;
-  }
   jam_platoon_spec s = *spec;
   s.stop = stop;
-  struct counts_ctx ctx = {&s};
-  int st = jam_ensemble_run_stoppable(hs->replicas, threads, counts_task, &ctx, res, sizeof *res,
+  int st = jam_ensemble_run_stoppable(hs->replicas, threads, counts_task, &s, res, sizeof *res,
                                       progress, progress_arg, stop);
   if (st == JAM_OK)
     st = jam_platoon_histogram_reduce(spec, hs, res, threads, stop, out);
-  else
-    *out = (jam_platoon_histogram){0};
   for (int64_t k = 0; k < hs->replicas; k++)
     jam_platoon_counts_free(&res[k]);
   free(res);

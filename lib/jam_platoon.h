@@ -139,6 +139,13 @@ typedef struct jam_platoon_counts {
    JAM_ENOMEM. */
 jam_status jam_platoon_counts_of(const jam_platoon_result *r, jam_platoon_counts *c);
 
+/* jam_platoon_run_counts: replica r of spec (jam_platoon_run_replica)
+   into *c as its counts (c's old arrays released first; c->status is the
+   replica's). Returns JAM_OK, JAM_ECANCELED (*spec->stop) or JAM_ENOMEM:
+   the status of an ensemble task, a replica that failed otherwise being
+   recorded in c->status. */
+jam_status jam_platoon_run_counts(const jam_platoon_spec *spec, int64_t r, jam_platoon_counts *c);
+
 /* jam_platoon_counts_free: release c's arrays and zero it. */
 void jam_platoon_counts_free(jam_platoon_counts *c);
 

@@ -375,15 +375,7 @@ static int replica_task(void *ctx, int64_t k, void *slot) {
   const struct replicas_ctx *c = ctx;
   jam_platoon_spec spec = scan_spec(c->o, c->o->nscan ? (int)(k / c->o->replicas) : -1);
   spec.stop = c->stop;
-  jam_platoon_result one;
-  int st = jam_platoon_run_replica(&spec, k % c->o->replicas, &one);
-  jam_platoon_counts *r = slot;
-  jam_platoon_counts_free(r);
-  if (st != JAM_ECANCELED && jam_platoon_counts_of(&one, r) != JAM_OK)
-    st = JAM_ENOMEM;
-  free(one.tau);
-  /* a replica that failed is recorded as such (the reduction reports it) */
-  return st == JAM_ECANCELED || st == JAM_ENOMEM ? st : JAM_OK;
+  return jam_platoon_run_counts(&spec, k % c->o->replicas, slot);
 }
 
 static int replica_encode(void *ctx, const void *slot, unsigned char **bytes, size_t *n) {
