@@ -4,7 +4,10 @@
 #include <stddef.h>
 #include <stdlib.h>
 
+#include "jam_kernel.h"
+#include "jam_lanes_impl.h"
 #include "jam_measure.h"
+#include "jam_measure_impl.h"
 #include "jam_status.h"
 
 uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i) {
@@ -45,35 +48,41 @@ static void tight_chains(const jam_ring *s, int32_t c, jam_measure_result *res) 
   res->chain_longest = longest;
 }
 
-jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
-  jam_ring *r = NULL, *st = NULL, *un = NULL, *dis = NULL;
-  jam_transient *det = NULL;
-  *res = (jam_measure_result){JAM_STEADY_CENSORED, JAM_MEASURE_DAMAGE_SKIPPED, -1, 0, -1, NAN, 0,
-                              -1, -1, -1, -1, -1};
+const jam_measure_result jam_measure_placeholder = {JAM_STEADY_CENSORED, JAM_MEASURE_DAMAGE_SKIPPED,
+                                               -1, 0, -1, NAN, 0, -1, -1, -1, -1, -1};
+
+/* The disturbance of spec: the rule's own, or the one asked for (in *own). */
+static jam_status damage_rule(const jam_measure_spec *spec, jam_rule *own, const jam_rule **drule) {
+  *drule = spec->rule;
+  if (spec->damage && (spec->damage_when != JAM_RULE_DAMAGE_NONE || spec->damage_dv != 0)) {
+    int ds = jam_rule_with_damage(spec->rule, spec->damage_when, spec->damage_dv, own);
+    if (ds != JAM_OK)
+      return ds;
+    *drule = own;
+  }
+  return JAM_OK;
+}
+
+jam_status jam_measure_check(const jam_measure_spec *spec) {
   if (!spec->rule || spec->max_steps < 1 ||
       (spec->vinit != JAM_RING_VINIT_RING && spec->vinit != JAM_RING_VINIT_VMAX))
     return JAM_EINVAL;
-  /* the disturbance: the rule's own, or the one asked for */
-  const jam_rule *drule = spec->rule;
   jam_rule own;
-  if (spec->damage && (spec->damage_when != JAM_RULE_DAMAGE_NONE || spec->damage_dv != 0)) {
-    int ds = jam_rule_with_damage(spec->rule, spec->damage_when, spec->damage_dv, &own);
-    if (ds != JAM_OK)
-      return ds;
-    drule = &own;
-  }
-  int status = jam_ring_alloc(&r, spec->L, spec->N, spec->vmax);
-  if (status == JAM_OK)
-    status = jam_transient_alloc(&det, spec->N, spec->rule);
+  const jam_rule *drule;
+  return damage_rule(spec, &own, &drule);
+}
+
+jam_status jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, jam_transient *det,
+                                   jam_rng *rngp, const jam_steady_result *runp,
+                                   jam_measure_result *res) {
+  jam_ring *st = NULL, *un = NULL, *dis = NULL;
+  jam_rng rng = *rngp;
+  const jam_steady_result run = *runp;
+  jam_rule own;
+  const jam_rule *drule;
+  int status = damage_rule(spec, &own, &drule);
   if (status != JAM_OK)
-    goto done;
-  jam_transient_set_stop(det, spec->stop);
-  jam_rng rng;
-  jam_rng_init(&rng, spec->seed, jam_measure_stream(spec->L, spec->N, i));
-  jam_ring_random(r, &rng, spec->vinit);
-  jam_steady_result run;
-  if ((status = jam_transient_run(det, r, spec->max_steps, &run)) != JAM_OK)
-    goto done;
+    return status;
   res->outcome = (int8_t)run.outcome;
   res->tau_t = run.tau;
   res->period = run.period;
@@ -137,11 +146,63 @@ jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measu
     res->same_state = (int8_t)eq;
   }
 done:
-  jam_transient_free(det);
-  jam_ring_free(r);
   jam_ring_free(st);
   jam_ring_free(un);
   jam_ring_free(dis);
+  return status;
+}
+
+jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
+  jam_ring *r = NULL;
+  jam_transient *det = NULL;
+  *res = jam_measure_placeholder;
+  int status = jam_measure_check(spec);
+  if (status != JAM_OK)
+    return status;
+  status = jam_ring_alloc(&r, spec->L, spec->N, spec->vmax);
+  if (status == JAM_OK)
+    status = jam_transient_alloc(&det, spec->N, spec->rule);
+  if (status != JAM_OK)
+    goto done;
+  jam_transient_set_stop(det, spec->stop);
+  jam_rng rng;
+  jam_rng_init(&rng, spec->seed, jam_measure_stream(spec->L, spec->N, i));
+  jam_ring_random(r, &rng, spec->vinit);
+  jam_steady_result run;
+  if ((status = jam_transient_run(det, r, spec->max_steps, &run)) != JAM_OK)
+    goto done;
+  status = jam_measure_sample_rest(spec, r, det, &rng, &run, res);
+done:
+  jam_transient_free(det);
+  jam_ring_free(r);
+  return status;
+}
+
+/* The fewest samples worth a lanes run (the lanes left idle cost as much
+   as busy ones). */
+#define LANES_MIN 8
+
+jam_status jam_measure_samples(const jam_measure_spec *spec, const int64_t *samples, int64_t n,
+                               jam_measure_result *out) {
+  for (int64_t j = 0; j < n; j++)
+    out[j] = jam_measure_placeholder;
+  int status = n < 1 ? JAM_EINVAL : jam_measure_check(spec);
+  if (status != JAM_OK)
+    return status;
+  const int lanes = jam_lanes_supports(spec->rule) && spec->N >= 2;
+  int64_t j = 0;
+  while (j < n) {
+    int64_t k = n - j < JAM_LANES ? n - j : JAM_LANES;
+    int st;
+    if (lanes && k >= LANES_MIN) {
+      st = jam_lanes_measure(spec, samples + j, (int)k, out + j);
+    } else {
+      k = 1;
+      st = jam_measure_sample(spec, samples[j], &out[j]);
+    }
+    status = status == JAM_OK ? st : status;
+    j += k;
+  }
   return status;
 }
 

@@ -82,6 +82,19 @@ uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i);
    of the lowest-numbered failed sample) before summarizing. */
 jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res);
 
+/* jam_measure_samples: samples[0..n-1] (n >= 1) of the grid point spec,
+   out[j] bit for bit what jam_measure_sample(spec, samples[j], &out[j])
+   gives. For the parallel and right circular rules the transient runs of
+   up to JAM_LANES samples at a time share the SIMD lanes (jam_lanes.h),
+   each sample still drawing its start from its own stream and each lane
+   with its own exact steady-state test; other rules run one by one.
+   Returns JAM_OK, JAM_EINVAL (n < 1, or a spec jam_measure_sample
+   refuses), or the status of the lowest-numbered sample that failed;
+   out[] holds every sample's result (the placeholder where one failed or
+   was not run). */
+jam_status jam_measure_samples(const jam_measure_spec *spec, const int64_t *samples, int64_t n,
+                               jam_measure_result *out);
+
 /* The reduction of one grid point's samples, in sample order. Means and
    errors are over the samples that reached the state in question only;
    censored runs and cycles are counted, never averaged in. */

@@ -11,6 +11,7 @@
 #include "jam_diagram.h"
 #include "jam_ensemble.h"
 #include "jam_jams.h"
+#include "jam_lanes.h"
 #include "jam_measure.h"
 #include "jam_noise.h"
 #include "jam_open.h"

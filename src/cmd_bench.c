@@ -17,6 +17,7 @@
 #include "jam_dat.h"
 #include "jam_cont.h"
 #include "jam_ensemble.h"
+#include "jam_lanes.h"
 #include "jam_gridcli.h"
 #include "jam_noise.h"
 #include "jam_ring.h"
@@ -49,10 +50,12 @@ struct opts {
 static void usage(void) {
   printf("Usage: jamlab bench [OPTION]...\n"
          "Measure car-updates per second (cars x steps / seconds) of the parallel,\n"
-         "right circular and left circular kernels at density 0.2, vmax 5, on two\n"
-         "workloads: 'rings64', 64 rings of 1000 cells spread over the threads, and\n"
-         "'ring1e6', one ring of 10^6 cells per thread. Each row is the median of\n"
-         "several repetitions, on 1 thread and on all threads. Rows 'parallel-steady'\n"
+         "right circular and left circular kernels at density 0.2, vmax 5, on three\n"
+         "workloads: 'rings64', 64 rings of 1000 cells spread over the threads, one\n"
+         "at a time; 'rings64-lanes', the same rings 16 at a time in the SIMD lanes\n"
+         "(jam_lanes: the parallel and right circular updates); 'ring1e6', one ring\n"
+         "of 10^6 cells per thread. Each row is the median of several repetitions,\n"
+         "on 1 thread and on all threads. Rows 'parallel-steady'\n"
          "and 'left-steady' time transient runs (random start, then stepping with\n"
          "steady-state detection) against the same start and plain stepping of the\n"
          "same number of steps (column detect_overhead): 256 runs of 1000 cells at\n"
@@ -157,21 +160,40 @@ static int cmp_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-/* Medians of `reps` timed runs of w on `threads` threads (1 s at once
-   after a stop: the callers' loops then end). */
-static struct timing median_time(struct work *w, int threads, int64_t reps,
-                                 const volatile sig_atomic_t *stop) {
+/* Medians of `reps` timed runs of the n tasks fn(ctx, i) on `threads`
+   threads (1 s at once after a stop: the callers' loops then end). */
+static struct timing median_time_of(jam_ensemble_fn fn, void *ctx, int64_t n, int threads,
+                                    int64_t reps, const volatile sig_atomic_t *stop) {
   double t[1000], c[1000];
   char dummy[1];
   for (int64_t r = 0; r < reps; r++) {
     if (*stop)
       return (struct timing){1.0, 1.0, 1.0, 1.0};
     double c0 = cpu_seconds(), t0 = now_seconds();
-    jam_ensemble_run(w->nrings, threads, step_ring, w, dummy, 0, NULL, NULL);
+    jam_ensemble_run(n, threads, fn, ctx, dummy, 0, NULL, NULL);
     t[r] = now_seconds() - t0;
     c[r] = cpu_seconds() - c0;
   }
   return timing_of(t, c, reps);
+}
+
+static struct timing median_time(struct work *w, int threads, int64_t reps,
+                                 const volatile sig_atomic_t *stop) {
+  return median_time_of(step_ring, w, w->nrings, threads, reps, stop);
+}
+
+/* The lanes workload: the 64 rings in JAM_LANES-ring groups (jam_lanes),
+   each group stepped `steps` times, one group per ensemble sample. */
+struct lanes_work {
+  jam_lanes **groups;
+  int64_t steps;
+};
+
+static int step_group(void *ctx, int64_t i, void *result) {
+  const struct lanes_work *w = ctx;
+  jam_lanes_step(w->groups[i], w->steps);
+  (void)result;
+  return JAM_OK;
 }
 
 /* The kernel and workload columns are codes (numpy reads the table), with
@@ -181,7 +203,8 @@ static const char *const kernel_names[] = {"parallel", "right", "left", "continu
                                            "left-steady", NULL};
 static const char *const workload_names[] = {"rings64", "ring1e6", "transient-L1000",
                                              "transient-rhoc-L6000", "platoons16-N1900",
-                                             "ensemble-L1000", "ensemble-rhoc-L6000", NULL};
+                                             "ensemble-L1000", "ensemble-rhoc-L6000",
+                                             "rings64-lanes", NULL};
 
 static int code_of(const char *const *names, const char *name) {
   int k = 0;
@@ -215,6 +238,38 @@ static int make_rings(jam_ring **rings, int n, int32_t L, uint64_t seed) {
     jam_ring_random(rings[i], &rng, JAM_RING_VINIT_VMAX);
   }
   return 0;
+}
+
+/* The rows of the 64 rings stepped in the SIMD lanes, JAM_LANES rings at
+   a time (the rules jam_lanes supports), calibrated and timed as
+   kernel_rows. */
+static void lanes_rows(jam_dat *d, const struct opts *o, jam_ring **rings, int threads) {
+  enum { GROUPS = 64 / JAM_LANES };
+  const jam_rule *rules[] = {&jam_rule_parallel, &jam_rule_right};
+  for (int k = 0; k < 2 && !*o->stop; k++) {
+    jam_lanes *groups[GROUPS] = {NULL};
+    int ok = 1;
+    for (int g = 0; g < GROUPS && ok; g++) {
+      ok = jam_lanes_alloc(&groups[g], rules[k], rings[0]->L, rings[0]->N, rings[0]->vmax) ==
+           JAM_OK;
+      for (int l = 0; l < JAM_LANES && ok; l++)
+        ok = jam_lanes_load(groups[g], l, rings[g * JAM_LANES + l]) == JAM_OK;
+    }
+    if (ok) {
+      struct lanes_work w = {groups, 1};
+      while (median_time_of(step_group, &w, GROUPS, threads, 1, o->stop).wall < 0.1 * o->seconds &&
+             w.steps < (INT64_C(1) << 40))
+        w.steps *= 2;
+      w.steps = (int64_t)ceil(
+          (double)w.steps * o->seconds /
+          (median_time_of(step_group, &w, GROUPS, threads, 1, o->stop).wall + 1e-9));
+      struct timing tm = median_time_of(step_group, &w, GROUPS, threads, o->reps, o->stop);
+      row(d, o, rules[k]->name, "rings64-lanes", threads, o->reps,
+          64.0 * rings[0]->N * (double)w.steps, tm, NAN, NAN);
+    }
+    for (int g = 0; g < GROUPS; g++)
+      jam_lanes_free(groups[g]);
+  }
 }
 
 /* The kernel rows of one workload: calibrate the steps to the target time
@@ -497,8 +552,8 @@ static int exec_bench(int argc, char **argv) {
   o.prog = &prog;
   o.rows_done = &rows_done;
   /* per thread count: kernel_rows twice (the schemes and parallel-p),
-     ensemble_rows, cont_rows; steady_rows on 1 thread */
-  o.rows_total = (2 * (nrules + 1) + 2 + 2) * ncfg + 3;
+     lanes_rows, ensemble_rows, cont_rows; steady_rows on 1 thread */
+  o.rows_total = (2 * (nrules + 1) + 2 + 2 + 2) * ncfg + 3;
   o.show = jam_progress_start(&prog, CMD, "rows", o.rows_total);
   jam_ring *small[64] = {NULL}, **big = calloc((size_t)all, sizeof *big);
   char *cmdline = jam_cli_cmdline(argc, argv);
@@ -521,7 +576,8 @@ static int exec_bench(int argc, char **argv) {
   jam_dat_param(d, "all_threads", "%d", all);
   write_machine(d);
   jam_dat_printf(d, "# car_updates_per_s = cars x steps / median seconds; rings64: 64 rings of "
-                    "1000 cells over the threads; ring1e6: one ring of 10^6 cells per thread; "
+                    "1000 cells over the threads, one ring at a time; rings64-lanes: the same 64 rings "
+                    "stepped 16 at a time in the SIMD lanes (jam_lanes), 4 groups over the threads; ring1e6: one ring of 10^6 cells per thread; "
                     "platoons16-N1900: 16 platoons of 1900 cars (continuous model) over the threads; "
                     "transient-*: transient runs (drawing the start included), detect_overhead "
                     "= time with detection / time of plain stepping of the same steps - 1; parallel-p: the "
@@ -546,6 +602,7 @@ static int exec_bench(int argc, char **argv) {
   for (int c = 0; c < ncfg && !*o.stop; c++) {
     int threads = c == 0 ? 1 : all;
     kernel_rows(d, &o, "rings64", small, 0, threads);
+    lanes_rows(d, &o, small, threads);
     kernel_rows(d, &o, "ring1e6", big, 1, threads);
     if (threads == 1)
       steady_rows(d, &o);

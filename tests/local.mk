@@ -10,6 +10,7 @@ CHECK_SUITES = tests/check_rng tests/check_ring tests/check_update tests/check_r
 	tests/check_noise \
 	tests/check_stationary tests/check_jams
 CHECK_SUITES += tests/check_spectrum
+CHECK_SUITES += tests/check_lanes
 check_PROGRAMS += $(CHECK_SUITES)
 # the progress line is part of the program (src/), tested from its source
 tests_check_progress_SOURCES = tests/check_progress.c src/jam_progress.c

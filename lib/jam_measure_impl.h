@@ -1,0 +1,28 @@
+/* jam_measure_impl.h -- jam_measure_sample in its two halves, for the lanes (internal). */
+/* SPDX-License-Identifier: MIT */
+#ifndef JAM_MEASURE_IMPL_H
+#define JAM_MEASURE_IMPL_H
+
+/* Not installed: jam_lanes.c runs the transient of JAM_LANES samples at
+   once and hands each sample to the rest of jam_measure_sample. */
+
+#include "jam_measure.h"
+
+/* The result jam_measure_sample starts from (and leaves where it fails). */
+__attribute__((visibility("hidden"))) extern const jam_measure_result jam_measure_placeholder;
+
+/* jam_measure_check: JAM_OK, or the status jam_measure_sample returns for a
+   spec it refuses before any work. */
+__attribute__((visibility("hidden"))) jam_status jam_measure_check(const jam_measure_spec *spec);
+
+/* jam_measure_sample_rest: everything of jam_measure_sample after the
+   transient run, given its outcome *run, r in the state the run left it
+   (C(tau+1) when settled, C(max_steps) when censored), the sample's stream
+   *rng as the draw of the start left it, and a detector det of the rule
+   for the damage run. *res must hold jam_measure_placeholder; it gets the
+   sample's result, and the status is jam_measure_sample's. */
+__attribute__((visibility("hidden"))) jam_status
+jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, jam_transient *det,
+                        jam_rng *rng, const jam_steady_result *run, jam_measure_result *res);
+
+#endif
