@@ -107,3 +107,46 @@ jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn
     return JAM_ECANCELED;
   return failed_status;
 }
+
+jam_status jam_ensemble_run_batches(int64_t n, int64_t batch, int threads,
+                                    jam_ensemble_batch_fn fn, void *ctx,
+                                    jam_ensemble_progress progress, void *progress_arg,
+                                    const volatile sig_atomic_t *stop) {
+  if (n < 0 || batch < 1 || !fn)
+    return JAM_EINVAL;
+  const int64_t nb = n / batch + (n % batch != 0);
+  int64_t done = 0, first_failed = nb;
+  int failed_status = JAM_OK;
+  threads = jam_ensemble_threads(threads);
+  if (nb > 0 && threads > nb)
+    threads = (int)nb;
+  if (jam_ensemble_probe(threads) != JAM_OK)
+    return JAM_ETHREADS;
+  (void)threads;
+  JAM_OMP(omp parallel for schedule(dynamic, 1) num_threads(threads))
+  for (int64_t b = 0; b < nb; b++) {
+    const int64_t first = b * batch, count = n - first < batch ? n - first : batch;
+    int status = stop && *stop ? JAM_ECANCELED : fn(ctx, first, count);
+    int64_t now = 0;
+    if (progress) {
+      JAM_OMP(omp atomic capture)
+      now = done += count;
+    }
+    if (status != JAM_OK) {
+      JAM_OMP(omp critical(jam_ensemble_failure))
+      if (b < first_failed) {
+        first_failed = b;
+        failed_status = status;
+      }
+    }
+#ifdef _OPENMP
+    if (progress && omp_get_thread_num() == 0)
+#else
+    if (progress)
+#endif
+      progress(progress_arg, now, n);
+  }
+  if (stop && *stop)
+    return JAM_ECANCELED;
+  return failed_status;
+}

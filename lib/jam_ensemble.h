@@ -56,6 +56,23 @@ jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn
                                jam_ensemble_progress progress, void *progress_arg,
                                const volatile sig_atomic_t *stop);
 
+/* A batch of samples: compute samples first..first+count-1 (count >= 1)
+   into the caller's slots, each from its own stream as jam_ensemble_fn
+   says. Returns JAM_OK or the status of the lowest-numbered sample of the
+   batch that failed. */
+typedef int (*jam_ensemble_batch_fn)(void *ctx, int64_t first, int64_t count);
+
+/* jam_ensemble_run_batches: jam_ensemble_run_stoppable over batches of
+   `batch` consecutive samples (the last one shorter), handed out
+   dynamically: for a fn that computes several samples at once
+   (jam_measure_samples). The progress counts samples. Returns JAM_OK,
+   JAM_EINVAL (n < 0, batch < 1, no fn), JAM_ECANCELED after a stop, or the
+   status of the lowest-numbered batch that failed. */
+jam_status jam_ensemble_run_batches(int64_t n, int64_t batch, int threads,
+                                    jam_ensemble_batch_fn fn, void *ctx,
+                                    jam_ensemble_progress progress, void *progress_arg,
+                                    const volatile sig_atomic_t *stop);
+
 #ifdef __cplusplus
 }
 #endif

@@ -26,6 +26,7 @@
 #include "jam_out.h"
 #include "jam_progress.h"
 #include "jam_rule.h"
+#include "jam_shard.h"
 #include "jam_transient.h"
 #include "jam_measure.h"
 #include "jam_version.h"
@@ -400,7 +401,7 @@ static void steady_rows(jam_dat *d, const struct opts *o) {
   steady_row(d, o, &jam_rule_parallel, 6000, 1000, 32, "transient-rhoc-L6000");
 }
 
-/* The workload users run: `jamlab transient` samples (jam_measure_sample:
+/* The workload users run: `jamlab transient` samples (jam_measure_samples:
    random start, steady-state detection, the damage run) over the threads,
    in samples and car-updates per second. */
 struct ens_work {
@@ -408,17 +409,20 @@ struct ens_work {
   jam_measure_result *res;
 };
 
-static int ens_sample(void *ctx, int64_t i, void *result) {
+/* Samples first..first+count-1 (jam_measure_samples: the lanes), as
+   `jamlab transient` runs them. */
+static int ens_batch(void *ctx, int64_t first, int64_t count) {
   const struct ens_work *w = ctx;
-  (void)result;
-  return jam_measure_sample(&w->spec, i, &w->res[i]);
+  int64_t idx[JAM_SHARD_BATCH_MAX];
+  for (int64_t j = 0; j < count; j++)
+    idx[j] = first + j;
+  return jam_measure_samples(&w->spec, idx, count, w->res + first);
 }
 
 static void ensemble_row(jam_dat *d, const struct opts *o, int32_t L, int32_t N, int n,
                          const char *workload, int threads) {
   jam_measure_result *res = calloc((size_t)n, sizeof *res);
   double t[1000], c[1000], updates = 0;
-  char dummy[1];
   if (!res)
     return;
   struct ens_work w = {{.rule = &jam_rule_parallel, .L = L, .N = N, .vmax = VMAX,
@@ -427,7 +431,8 @@ static void ensemble_row(jam_dat *d, const struct opts *o, int32_t L, int32_t N,
                        res};
   for (int64_t r = 0; r < o->reps && !*o->stop; r++) {
     double c0 = cpu_seconds(), t0 = now_seconds();
-    jam_ensemble_run_stoppable(n, threads, ens_sample, &w, dummy, 0, NULL, NULL, o->stop);
+    jam_ensemble_run_batches(n, jam_shard_batch_size(n, threads), threads, ens_batch, &w, NULL,
+                             NULL, o->stop);
     t[r] = now_seconds() - t0;
     c[r] = cpu_seconds() - c0;
     if (r == 0)

@@ -198,6 +198,8 @@ struct grid_kind {
   void (*fill)(const struct jam_gridcli_opts *o, const void *arg, int32_t L, int32_t N,
                const volatile sig_atomic_t *stop, void *spec);
   int (*sample)(const void *spec, int64_t i, void *result);
+  /* samples[0..n-1] at once into results[0..n-1] (as sample), or NULL */
+  int (*samples)(const void *spec, const int64_t *samples, int64_t n, void *results);
   int (*summarize)(const void *spec, const void *results, int64_t n, void *summary);
 };
 
@@ -212,6 +214,29 @@ static int grid_task(void *ctx, int64_t k, void *result) {
   const struct grid_ctx *g = ctx;
   return g->kind->sample(g->specs + (size_t)(k / g->samples) * g->kind->spec_size,
                          k % g->samples, result);
+}
+
+/* A batch of tasks (ascending): each run of them at one grid point by
+   kind->samples, the results copied to their slots. */
+static int grid_batch(void *ctx, const int64_t *tasks, int64_t count, void *results) {
+  const struct grid_ctx *g = ctx;
+  const size_t size = g->kind->result_size;
+  int64_t idx[JAM_SHARD_BATCH_MAX];
+  char *out = calloc((size_t)count, size); /* zeroed as the slots: a record holds the padding too */
+  if (!out)
+    return JAM_ENOMEM;
+  int status = JAM_OK;
+  for (int64_t a = 0, b; a < count; a = b) {
+    const int64_t p = tasks[a] / g->samples;
+    for (b = a; b < count && tasks[b] / g->samples == p; b++)
+      idx[b - a] = tasks[b] % g->samples;
+    int st = g->kind->samples(g->specs + (size_t)p * g->kind->spec_size, idx, b - a, out);
+    for (int64_t j = a; j < b; j++)
+      memcpy((char *)results + (size_t)tasks[j] * size, out + (size_t)(j - a) * size, size);
+    status = status == JAM_OK ? st : status;
+  }
+  free(out);
+  return status;
 }
 
 /* Every grid point's samples on all threads (progress on a terminal),
@@ -244,7 +269,7 @@ static int grid_run(const char *cmd, const struct jam_gridcli_opts *o,
   struct grid_ctx ctx = {kind, specs, o->samples};
   jam_shard_job job = {.ntasks = (int64_t)np * o->samples, .result_size = kind->result_size,
                        .fn = grid_task, .ctx = &ctx, .results = res, .threads = o->threads,
-                       .unit = "samples"};
+                       .unit = "samples", .batch = kind->samples ? grid_batch : NULL};
   int code = jam_shard_run(o->env, &job);
   int status = JAM_OK;
   for (k = 0; code == JAM_SHARD_ALL && status == JAM_OK && k < np; k++)
@@ -279,12 +304,15 @@ static void measure_fill(const struct jam_gridcli_opts *o, const void *arg, int3
 static int measure_sample(const void *spec, int64_t i, void *result) {
   return jam_measure_sample(spec, i, result);
 }
+static int measure_samples(const void *spec, const int64_t *samples, int64_t n, void *results) {
+  return jam_measure_samples(spec, samples, n, results);
+}
 static int measure_summarize(const void *spec, const void *results, int64_t n, void *summary) {
   return jam_measure_summarize(spec, results, n, summary);
 }
 static const struct grid_kind measure_kind = {
     sizeof(jam_measure_spec), sizeof(jam_measure_result), sizeof(jam_measure_summary),
-    measure_fill, measure_sample, measure_summarize};
+    measure_fill, measure_sample, measure_samples, measure_summarize};
 
 static int run_measure(const char *cmd, const struct jam_gridcli_opts *o, int damage,
                        jam_measure_summary **out, int *n) {
@@ -311,7 +339,7 @@ static int noisy_summarize(const void *spec, const void *results, int64_t n, voi
 }
 static const struct grid_kind noisy_kind = {
     sizeof(jam_stationary_spec), sizeof(jam_stationary_result), sizeof(jam_stationary_summary),
-    noisy_fill, noisy_sample, noisy_summarize};
+    noisy_fill, noisy_sample, NULL, noisy_summarize};
 
 static int run_noisy(const char *cmd, const struct jam_gridcli_opts *o, const jam_rule *rule,
                      jam_stationary_summary **out, int *n) {

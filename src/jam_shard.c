@@ -149,18 +149,13 @@ static int record_of(const jam_shard_job *job, int64_t k, const unsigned char **
   return st;
 }
 
-static int share_task(void *ctx, int64_t j, void *unused) {
-  (void)unused;
-  struct share *s = ctx;
+/* Task k's record appended to the part (flushed every FLUSH_NS). */
+static int share_record(struct share *s, int64_t k) {
   const jam_shard_job *job = s->job;
-  int64_t k = s->task[j];
-  int st = job->fn(job->ctx, k, (char *)job->results + (size_t)k * job->result_size);
-  if (st != JAM_OK || !s->part)
-    return st;
   const unsigned char *bytes;
   unsigned char *owned;
   size_t n;
-  st = record_of(job, k, &bytes, &n, &owned);
+  int st = record_of(job, k, &bytes, &n, &owned);
   if (st != JAM_OK)
     return st;
   pthread_mutex_lock(&s->lock);
@@ -174,6 +169,55 @@ static int share_task(void *ctx, int64_t j, void *unused) {
   st = s->write_errno ? JAM_EIO : JAM_OK;
   pthread_mutex_unlock(&s->lock);
   free(owned);
+  return st;
+}
+
+static int share_task(void *ctx, int64_t j, void *unused) {
+  (void)unused;
+  struct share *s = ctx;
+  const jam_shard_job *job = s->job;
+  int64_t k = s->task[j];
+  int st = job->fn(job->ctx, k, (char *)job->results + (size_t)k * job->result_size);
+  return st != JAM_OK || !s->part ? st : share_record(s, k);
+}
+
+/* The share's tasks first..first+count-1 as one batch, then their records
+   (none of a batch that failed: --resume redoes it). */
+static int share_batch(void *ctx, int64_t first, int64_t count) {
+  struct share *s = ctx;
+  const jam_shard_job *job = s->job;
+  int st = job->batch(job->ctx, s->task + first, count, job->results);
+  for (int64_t j = first; st == JAM_OK && s->part && j < first + count; j++)
+    st = share_record(s, s->task[j]);
+  return st;
+}
+
+/* A plain run's batch: tasks first..first+count-1. */
+static int plain_batch(void *ctx, int64_t first, int64_t count) {
+  const jam_shard_job *job = ctx;
+  int64_t task[JAM_SHARD_BATCH_MAX];
+  for (int64_t j = 0; j < count; j++)
+    task[j] = first + j;
+  return job->batch(job->ctx, task, count, job->results);
+}
+
+int64_t jam_shard_batch_size(int64_t n, int threads) {
+  int64_t b = n / ((int64_t)jam_ensemble_threads(threads) * 8) / 16 * 16;
+  return b < 16 ? 16 : b > JAM_SHARD_BATCH_MAX ? JAM_SHARD_BATCH_MAX : b;
+}
+
+/* Run the n tasks of fn (one by one) or of job->batch (ctx: a share, or
+   the job itself for the plain run's tasks 0..n-1), the progress line on. */
+static int run_tasks(const jam_shard_env *env, const jam_shard_job *job, int64_t n,
+                     jam_ensemble_fn fn, jam_ensemble_batch_fn batch, void *ctx, void *results,
+                     size_t result_size) {
+  jam_progress prog;
+  jam_ensemble_progress show = jam_progress_start(&prog, env->cmd, job->unit, 0);
+  int st = job->batch ? jam_ensemble_run_batches(n, jam_shard_batch_size(n, job->threads), job->threads,
+                                                 batch, ctx, show, &prog, env->stop)
+                      : jam_ensemble_run_stoppable(n, job->threads, fn, ctx, results,
+                                                   result_size, show, &prog, env->stop);
+  jam_progress_finish(&prog);
   return st;
 }
 
@@ -299,11 +343,8 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
   int64_t index = so && so->part ? so->index : 0, count = so && so->part ? so->count : 1;
   jam_mpi_warn_binding(env->cmd, jam_ensemble_threads(job->threads)); /* (under a launcher) */
   if (!jam_shard_active(so) && ranks == 1) { /* (a) as it always was */
-    jam_progress prog;
-    jam_ensemble_progress show = jam_progress_start(&prog, env->cmd, job->unit, 0);
-    int st = jam_ensemble_run_stoppable(job->ntasks, job->threads, job->fn, job->ctx,
-                                        job->results, job->result_size, show, &prog, env->stop);
-    jam_progress_finish(&prog);
+    int st = run_tasks(env, job, job->ntasks, job->fn, plain_batch,
+                       job->batch ? (void *)job : job->ctx, job->results, job->result_size);
     return st == JAM_OK ? JAM_SHARD_ALL : failed(env, st);
   }
   if (jam_shard_active(so) && ranks > 1) {
@@ -352,11 +393,7 @@ int jam_shard_run(const jam_shard_env *env, const jam_shard_job *job) {
     }
   }
   if (code == JAM_SHARD_ALL) {
-    jam_progress prog;
-    jam_ensemble_progress show = jam_progress_start(&prog, env->cmd, job->unit, 0);
-    int st = jam_ensemble_run_stoppable(ntask, job->threads, share_task, &s, NULL, 0, show, &prog,
-                                        env->stop);
-    jam_progress_finish(&prog);
+    int st = run_tasks(env, job, ntask, share_task, share_batch, &s, NULL, 0);
     if (s.part) {
       int close_errno = jam_part_close(&pf) ? errno : 0;
       if (s.write_errno || close_errno) {

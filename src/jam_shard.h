@@ -83,7 +83,20 @@ typedef struct jam_shard_job {
   const char *unit;  /* the progress line's word: "samples", "replicas" */
   int (*encode)(void *ctx, const void *slot, unsigned char **bytes, size_t *n);
   int (*decode)(void *ctx, const unsigned char *bytes, size_t n, void *slot);
+  /* Optional: tasks[0..count-1] (count <= JAM_SHARD_BATCH_MAX) at once,
+     each into its slot, bit for bit what fn gives (jam_measure_samples);
+     the status of the lowest failed. The run then hands out batches. */
+  int (*batch)(void *ctx, const int64_t *tasks, int64_t count, void *results);
 } jam_shard_job;
+
+/* The most tasks of a batch. */
+#define JAM_SHARD_BATCH_MAX 64
+
+/* jam_shard_batch_size: the batch of a run of n tasks on `threads`
+   threads (0: the default): whole groups of lanes (16), at most
+   JAM_SHARD_BATCH_MAX, and some 8 batches per thread for the balance at
+   the end. */
+int64_t jam_shard_batch_size(int64_t n, int threads);
 
 /* Where a command runs its ensemble. */
 typedef struct jam_shard_env {

@@ -44,6 +44,51 @@ START_TEST(results_by_slot_for_any_thread_count) {
 }
 END_TEST
 
+/* A batch of toy samples into ctx's doubles: the status of the lowest
+   failing one. */
+static int toy_batch(void *ctx, int64_t first, int64_t count) {
+  double *out = ctx;
+  int status = JAM_OK;
+  for (int64_t i = first; i < first + count; i++) {
+    int st = toy_sample(NULL, i, &out[i]);
+    status = status == JAM_OK ? st : status;
+  }
+  return status;
+}
+
+static void count_done(void *arg, int64_t done, int64_t total) {
+  int64_t *last = arg;
+  ck_assert_int_le(done, total);
+  *last = done;
+}
+
+START_TEST(batches_give_the_samples_results) {
+  /* batches of 1, 7, 16 and 64 on 1, 2 and 3 threads: the results of the
+     samples one by one, the lowest failing sample's status (37 is in an
+     earlier batch than 55 for every size), and progress counting samples */
+  double ref[200], got[200];
+  jam_ensemble_run(200, 1, toy_sample, NULL, ref, sizeof ref[0], NULL, NULL);
+  const int64_t sizes[] = {1, 7, 16, 64};
+  for (int b = 0; b < 4; b++)
+    for (int t = 1; t <= 3; t++) {
+      memset(got, 0, sizeof got);
+      int64_t last = -1;
+      ck_assert_int_eq(jam_ensemble_run_batches(200, sizes[b], t, toy_batch, got, count_done,
+                                                &last, NULL),
+                       JAM_EINVAL);
+      ck_assert_mem_eq(ref, got, sizeof ref);
+      if (t == 1)
+        ck_assert_int_eq(last, 200);
+    }
+  ck_assert_int_eq(jam_ensemble_run_batches(0, 16, 2, toy_batch, got, NULL, NULL, NULL), JAM_OK);
+  ck_assert_int_eq(jam_ensemble_run_batches(10, 0, 2, toy_batch, got, NULL, NULL, NULL),
+                   JAM_EINVAL);
+  volatile sig_atomic_t stop = 1;
+  ck_assert_int_eq(jam_ensemble_run_batches(10, 4, 2, toy_batch, got, NULL, NULL, &stop),
+                   JAM_ECANCELED);
+}
+END_TEST
+
 static int measure_task(void *ctx, int64_t i, void *result) {
   return jam_measure_sample(ctx, i, result);
 }
@@ -123,6 +168,7 @@ static Suite *make_ensemble_suite(void) {
   TCase *tc = tcase_create("core");
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, results_by_slot_for_any_thread_count);
+  tcase_add_test(tc, batches_give_the_samples_results);
   tcase_add_test(tc, left_damage_mean_is_3_minus_1_over_N);
   tcase_add_test(tc, summary_keeps_censored_and_cycles_apart);
   tcase_add_test(tc, parallel_vmax5_flow_law);
