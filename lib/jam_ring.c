@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "jam_ring.h"
+#include "jam_rng_impl.h"
 #include "jam_status.h"
 
 /* 64-byte aligned array of n int32 (at least one element). */
@@ -60,14 +61,19 @@ void jam_ring_random(jam_ring *r, jam_rng *rng, enum jam_ring_vinit vinit) {
   /* Knuth's selection sampling (Algorithm S): cell c is taken with
      probability (cars still to place) / (cells left); every N-subset is
      equally likely and the cells come out sorted. */
+  uint64_t s[4] = {rng->s[0], rng->s[1], rng->s[2], rng->s[3]}; /* in registers */
   int32_t placed = 0;
-  for (int32_t c = 0; c < r->L && placed < r->N; c++)
-    if (jam_rng_below(rng, (uint64_t)(r->L - c)) < (uint64_t)(r->N - placed))
-      r->x[placed++] = c;
-  uint64_t vtop = vinit == JAM_RING_VINIT_VMAX ? (uint64_t)jam_ring_vcap(r)
-                                          : (uint64_t)(r->L - 1);
-  for (int32_t i = 0; i < r->N; i++)
-    r->v[i] = (int32_t)jam_rng_below(rng, vtop + 1);
+  const int32_t L = r->L, N = r->N;
+  int32_t *restrict x = r->x, *restrict v = r->v;
+  for (int32_t c = 0; c < L && placed < N; c++) { /* branch-free: the taken cells are random */
+    x[placed] = c;
+    placed += jam_rng_below_(s, (uint64_t)(L - c)) < (uint64_t)(N - placed);
+  }
+  uint64_t vtop = vinit == JAM_RING_VINIT_VMAX ? (uint64_t)jam_ring_vcap(r) : (uint64_t)(L - 1);
+  for (int32_t i = 0; i < N; i++)
+    v[i] = (int32_t)jam_rng_below_(s, vtop + 1);
+  for (int k = 0; k < 4; k++)
+    rng->s[k] = s[k];
 }
 
 int32_t jam_ring_gap(const jam_ring *r, int32_t i) {

@@ -1,16 +1,13 @@
 /* jam_rng.c -- xoshiro256** streams seeded through the splitmix64 finalizer. */
 /* SPDX-License-Identifier: MIT */
 #include "jam_rng.h"
+#include "jam_rng_impl.h"
 
 uint64_t jam_rng_mix(uint64_t z) {
   z += 0x9e3779b97f4a7c15ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
-}
-
-static inline uint64_t rotl(uint64_t x, int k) {
-  return (x << k) | (x >> (64 - k));
 }
 
 void jam_rng_init(jam_rng *r, uint64_t seed, uint64_t stream) {
@@ -27,31 +24,11 @@ void jam_rng_init(jam_rng *r, uint64_t seed, uint64_t stream) {
 }
 
 uint64_t jam_rng_next(jam_rng *r) {
-  uint64_t *s = r->s;
-  const uint64_t result = rotl(s[1] * 5, 7) * 9;
-  const uint64_t t = s[1] << 17;
-  s[2] ^= s[0];
-  s[3] ^= s[1];
-  s[1] ^= s[2];
-  s[0] ^= s[3];
-  s[2] ^= t;
-  s[3] = rotl(s[3], 45);
-  return result;
+  return jam_rng_next_(r->s);
 }
 
 uint64_t jam_rng_below(jam_rng *r, uint64_t n) {
-  if (n == 0)
-    return 0;
-  unsigned __int128 m = (unsigned __int128)jam_rng_next(r) * n;
-  uint64_t low = (uint64_t)m;
-  if (low < n) {
-    uint64_t threshold = -n % n;
-    while (low < threshold) {
-      m = (unsigned __int128)jam_rng_next(r) * n;
-      low = (uint64_t)m;
-    }
-  }
-  return (uint64_t)(m >> 64);
+  return jam_rng_below_(r->s, n);
 }
 
 double jam_rng_uniform(jam_rng *r) {

@@ -26,7 +26,7 @@ lib_libjamlab_la_SOURCES = \
 	lib/jam_chaos.c lib/jam_noise.c lib/jam_kernel.h \
 	lib/jam_jams.c \
 	lib/jam_stationary.c \
-	lib/jam_lanes.c lib/jam_lanes_impl.h lib/jam_measure_impl.h
+	lib/jam_lanes.c lib/jam_lanes_impl.h lib/jam_measure_impl.h lib/jam_rng_impl.h
 
 # libtool's current:revision:age; bump it by the libtool rules when the
 # interface changes. Only the jam_ names are exported.

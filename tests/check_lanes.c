@@ -55,6 +55,41 @@ START_TEST(step_matches_rule) {
 }
 END_TEST
 
+START_TEST(big_rings) {
+  /* rings whose lanes spill out of the first-level cache: 24 shapes of
+     200..2000 cars, both rules, 1..100 steps, against jam_rule_step */
+  jam_rng g;
+  jam_rng_init(&g, 43, 0);
+  for (int k = 0; k < 24; k++) {
+    const int32_t N = 200 + (int32_t)jam_rng_below(&g, 1800),
+                  L = N + 1 + (int32_t)jam_rng_below(&g, (uint64_t)(5 * N)),
+                  vmax = k % 3 == 0 ? JAM_RING_VMAX_INF : 1 + (int32_t)jam_rng_below(&g, 8);
+    const jam_rule *rule = lane_rules[k % 2];
+    jam_lanes *s;
+    jam_ring *r[JAM_LANES], *out;
+    ck_assert_int_eq(jam_lanes_alloc(&s, rule, L, N, vmax), JAM_OK);
+    ck_assert_int_eq(jam_ring_alloc(&out, L, N, vmax), JAM_OK);
+    for (int l = 0; l < JAM_LANES; l++) {
+      ck_assert_int_eq(jam_ring_alloc(&r[l], L, N, vmax), JAM_OK);
+      jam_ring_random(r[l], &g, JAM_RING_VINIT_RING);
+      ck_assert_int_eq(jam_lanes_load(s, l, r[l]), JAM_OK);
+    }
+    const int64_t steps = 1 + (int64_t)jam_rng_below(&g, 100);
+    jam_lanes_step(s, steps);
+    for (int l = 0; l < JAM_LANES; l++) {
+      for (int64_t t = 0; t < steps; t++)
+        jam_rule_step(rule, r[l], NULL);
+      ck_assert_int_eq(jam_lanes_store(s, l, out), JAM_OK);
+      ck_assert_mem_eq(out->x, r[l]->x, (size_t)N * sizeof *out->x);
+      ck_assert_mem_eq(out->v, r[l]->v, (size_t)N * sizeof *out->v);
+      jam_ring_free(r[l]);
+    }
+    jam_ring_free(out);
+    jam_lanes_free(s);
+  }
+}
+END_TEST
+
 START_TEST(hand_worked) {
   /* L = 10, N = 2, vmax 5: cars at 0 (v 0) and 6 (v 3). Parallel: car 0
      sees gap 5 -> v 1 -> cell 1; car 1 sees car 0 at 0, gap 3 -> v 3 (it
@@ -223,6 +258,7 @@ static Suite *make_lanes_suite(void) {
   TCase *tc = tcase_create("core");
   tcase_set_timeout(tc, 120);
   tcase_add_test(tc, step_matches_rule);
+  tcase_add_test(tc, big_rings);
   tcase_add_test(tc, hand_worked);
   tcase_add_test(tc, refusals);
   tcase_add_test(tc, samples_match_one_by_one);
