@@ -7,7 +7,6 @@
 #include "jam_lanes.h"
 #include "jam_lanes_impl.h"
 #include "jam_measure_impl.h"
-#include "jam_transient.h"
 
 #define W JAM_LANES
 
@@ -270,128 +269,350 @@ static void lanes_match(int32_t N, int32_t L, int32_t *restrict x, const int32_t
 /* What became of a lane. */
 enum lane_state {
   LANE_RUNNING = 0,
-  LANE_DONE = 1,   /* out[] final */
-  LANE_SCALAR = 2, /* Brent saw a repeat: a cycle or a rarer translation, left to
-                      jam_measure_sample */
-  LANE_IDLE = 3    /* no sample */
+  LANE_DONE = 1,   /* its run's outcome and final state are known */
+  LANE_SCALAR = 2, /* Brent saw a repeat (a cycle, or a rarer translation):
+                      the sample is left to jam_measure_sample */
+  LANE_IDLE = 3    /* no run */
 };
 
-jam_status jam_lanes_measure(const jam_measure_spec *spec, const int64_t *samples, int n,
-                             jam_measure_result *out) {
-  const int32_t N = spec->N, L = spec->L;
-  const int right = spec->rule == &jam_rule_right;
-  const int mask = JAM_KERNEL_FIXED | (jam_rule_is_pinned(spec->rule) ? 0 : JAM_KERNEL_SHIFT1);
-  jam_ring *r = NULL, *b = NULL;
-  jam_transient *det = NULL;
-  int32_t *buf = NULL;
-  jam_rng rng[W];
-  int state[W], lst[W];
-  const size_t rows = (size_t)(N + 1) * W;
-  int status = jam_ring_alloc(&r, L, N, spec->vmax);
-  if (status == JAM_OK)
-    status = jam_ring_alloc(&b, L, N, spec->vmax);
-  if (status == JAM_OK)
-    status = jam_transient_alloc(&det, N, spec->rule);
-  if (status == JAM_OK && !(buf = aligned_alloc(64, 8 * rows * sizeof(int32_t))))
-    status = JAM_ENOMEM;
-  if (status != JAM_OK)
-    goto done;
-  jam_transient_set_stop(det, spec->stop);
-  const int32_t cap = jam_ring_vcap(r);
-  /* three buffers (x, v each): the state, the checkpoint, the next state;
-     then Brent's snapshot (gaps, speeds) */
-  int32_t *bx[3], *bv[3], *sg = buf + 6 * rows, *sv = buf + 7 * rows;
-  for (int k = 0; k < 3; k++) {
-    bx[k] = buf + (size_t)(2 * k) * rows;
-    bv[k] = buf + (size_t)(2 * k + 1) * rows;
-  }
-  for (int j = 0; j < n; j++)
-    out[j] = jam_measure_placeholder;
-  for (int l = 0; l < W; l++) { /* each sample's start from its own stream; idle lanes copy lane 0 */
-    const int j = l < n ? l : 0;
-    jam_rng_init(&rng[l], spec->seed, jam_measure_stream(L, N, samples[j]));
-    jam_ring_random(r, &rng[l], spec->vinit);
-    lane_in(bx[0], bv[0], l, N, r->x, r->v);
-    state[l] = l < n ? LANE_RUNNING : LANE_IDLE;
-    lst[l] = JAM_OK;
-  }
-  memcpy(bx[1], bx[0], rows * sizeof(int32_t)); /* the first checkpoint: C(0) */
-  memcpy(bv[1], bv[0], rows * sizeof(int32_t));
-  int cur = 0, ck = 1, running = n, brent = 0;
-  int64_t t = 0, t_cp = 0, since = 0, power = 1;
-  while (running > 0 && t < spec->max_steps) {
-    if (spec->stop && *spec->stop) {
-      status = JAM_ECANCELED;
-      goto done;
+/* The buffers of the lanes' runs. */
+struct lanes_run {
+  const jam_rule *rule;
+  int32_t N, L, cap;
+  int right, mask; /* jam_rule_right; the translations the rule's test accepts */
+  int32_t *bx[3], *bv[3], *sg, *sv; /* state, checkpoint, next; Brent's snapshot */
+  jam_ring *b, *c;                  /* scratch of a replay, of a lane alone */
+  int32_t *kg, *kv;                 /* a lane alone: its snapshot */
+  int64_t paid, used;               /* lane-steps run, and of those of running lanes */
+};
+
+/* Where jam_transient's schedule stands: step t, the checkpoint's step,
+   Brent's bookkeeping. */
+struct sched {
+  int64_t t, t_cp, since, power;
+  int brent;
+};
+
+/* Below this many lanes still running, a group's runs go on one by one:
+   the lanes cost as much busy as idle, about 1.7 single rings' steps. */
+#ifndef LANES_ALONE /* (tests/check_lanes_alone.c sets it) */
+#define LANES_ALONE 8
+#endif
+
+/* Lane l alone from where the lanes left it: C(t) in rings[l], the
+   checkpoint C(t_cp) in z->c, Brent's snapshot in z->kg, z->kv: the loop
+   of lanes_transient over one ring, with jam_rule_step and
+   jam_kernel_step_probe, the same schedule and the same tests, so the
+   lane ends exactly as it would have in the lanes. */
+static int lane_alone(struct lanes_run *z, jam_ring *r, struct sched sc, int64_t max_steps,
+                      const volatile sig_atomic_t *stop, int *state, jam_steady_result *run,
+                      int *lst) {
+  const int32_t N = z->N, L = z->L;
+  jam_ring *cp = z->c, *b = z->b;
+  while (sc.t < max_steps) {
+    if (stop && *stop)
+      return JAM_ECANCELED;
+    const int64_t t_start = sc.t,
+                  tc = sc.t + stride_at(sc.t) < max_steps ? sc.t + stride_at(sc.t) : max_steps;
+    for (; sc.t < tc - 1; sc.t++)
+      jam_rule_step(z->rule, r, NULL);
+    const int h = jam_kernel_step_probe(r, z->right, b->x, b->v) & z->mask;
+    sc.t = tc;
+    if (h) { /* tau from the checkpoint, as in the lanes */
+      const int64_t tau = lane_replay(cp, b, z->right, z->mask, sc.t_cp, tc);
+      jam_ring_copy(r, cp);
+      *state = LANE_DONE;
+      *lst = tau < 0 ? JAM_EINVARIANT : JAM_OK;
+      *run = (jam_steady_result){JAM_STEADY_SETTLED, tau, 1, tc};
+      return JAM_OK;
     }
-    const int64_t t_start = t,
-                  tc = t + stride_at(t) < spec->max_steps ? t + stride_at(t) : spec->max_steps;
+    /* C(tc-1) (r's arrays) is the checkpoint, C(tc) (b's) the state */
+    int32_t *ox = cp->x, *ov = cp->v;
+    cp->x = r->x;
+    cp->v = r->v;
+    r->x = b->x;
+    r->v = b->v;
+    b->x = ox;
+    b->v = ov;
+    sc.t_cp = tc - 1;
+    if (tc - t_start < STRIDE)
+      continue;
+    if (!sc.brent) {
+      sc.brent = 1;
+      sc.since = -1;
+    }
+    ++sc.since;
+    if (sc.since > 0) {
+      int32_t diff = 0;
+      for (int32_t i = 0; i < N && !diff; i++) {
+        int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
+        g += (g >> 31) & L;
+        diff = (g ^ z->kg[i]) | (r->v[i] ^ z->kv[i]);
+      }
+      if (!diff) {
+        *state = LANE_SCALAR;
+        return JAM_OK;
+      }
+    }
+    if (sc.since == 0 || sc.since == sc.power) {
+      if (sc.since > 0)
+        sc.power *= 2;
+      for (int32_t i = 0; i < N; i++) {
+        int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
+        z->kg[i] = g + ((g >> 31) & L);
+        z->kv[i] = r->v[i];
+      }
+      sc.since = 0;
+    }
+  }
+  *state = LANE_DONE; /* censored at the cap, in C(max_steps) */
+  *lst = JAM_OK;
+  *run = (jam_steady_result){JAM_STEADY_CENSORED, -1, 0, max_steps};
+  return JAM_OK;
+}
+
+/* jam_transient_run of every lane l with state[l] == LANE_RUNNING, the
+   lanes' start in bx[0], to max_steps, all at jam_transient's schedule.
+   Each such lane ends LANE_DONE, with its outcome in run[l] and rings[l]
+   in its final state (C(tau+1) settled, C(max_steps) censored) and lst[l]
+   JAM_OK (JAM_EINVARIANT if a replay failed), or LANE_SCALAR. Returns
+   JAM_OK, or JAM_ECANCELED once *stop is set. */
+static int lanes_transient(struct lanes_run *z, int *state, int64_t max_steps,
+                           const volatile sig_atomic_t *stop, jam_steady_result *run,
+                           jam_ring **rings, int *lst) {
+  const int32_t N = z->N, L = z->L, cap = z->cap;
+  const size_t rows = (size_t)(N + 1) * W;
+  int running = 0;
+  for (int l = 0; l < W; l++)
+    running += state[l] == LANE_RUNNING;
+  memcpy(z->bx[1], z->bx[0], rows * sizeof(int32_t)); /* the first checkpoint: C(0) */
+  memcpy(z->bv[1], z->bv[0], rows * sizeof(int32_t));
+  int cur = 0, ck = 1, brent = 0;
+  int64_t t = 0, t_cp = 0, since = 0, power = 1;
+  while (running > 0 && t < max_steps) {
+    if (stop && *stop)
+      return JAM_ECANCELED;
+    const int64_t t_start = t, tc = t + stride_at(t) < max_steps ? t + stride_at(t) : max_steps;
     for (; t < tc - 1; t++)
-      lanes_step(N, L, cap, right, bx[cur], bv[cur]);
+      lanes_step(N, L, cap, z->right, z->bx[cur], z->bv[cur]);
     const int f = 3 - cur - ck;
     int32_t hit[W];
-    lanes_probe(N, L, cap, right, bx[cur], bv[cur], bx[f], bv[f], hit);
+    lanes_probe(N, L, cap, z->right, z->bx[cur], z->bv[cur], z->bx[f], z->bv[f], hit);
     t = tc;
+    z->paid += W * (tc - t_start);
+    z->used += running * (tc - t_start);
     for (int l = 0; l < W; l++) {
-      if (state[l] != LANE_RUNNING || !(hit[l] & mask))
+      if (state[l] != LANE_RUNNING || !(hit[l] & z->mask))
         continue;
       /* C(tc) ~ C(tc-1): tau is the first k in t_cp..tc-1 with C(k+1) ~ C(k) */
-      lane_out(bx[ck], bv[ck], l, N, r->x, r->v);
-      const int64_t tau = lane_replay(r, b, right, mask, t_cp, tc);
+      jam_ring *r = rings[l];
+      lane_out(z->bx[ck], z->bv[ck], l, N, r->x, r->v);
+      const int64_t tau = lane_replay(r, z->b, z->right, z->mask, t_cp, tc);
       state[l] = LANE_DONE;
       running--;
-      if (tau < 0) { /* the test is exact: the replay must find it */
-        lst[l] = JAM_EINVARIANT;
-        continue;
-      }
-      const jam_steady_result run = {JAM_STEADY_SETTLED, tau, 1, tc};
-      lst[l] = jam_measure_sample_rest(spec, r, det, &rng[l], &run, &out[l]);
+      lst[l] = tau < 0 ? JAM_EINVARIANT : JAM_OK; /* the test is exact: it must find it */
+      run[l] = (jam_steady_result){JAM_STEADY_SETTLED, tau, 1, tc};
     }
     ck = cur; /* C(tc-1) is the next checkpoint */
     cur = f;
     t_cp = tc - 1;
-    if (tc - t_start < STRIDE || running == 0)
-      continue;
-    /* Brent's cycle search, as jam_transient's brent_check (its bookkeeping
-       is the same for every lane: they all started at t = 0) */
-    if (!brent) {
-      brent = 1;
-      since = -1;
+    if (tc - t_start >= STRIDE && running > 0) {
+      /* Brent's cycle search, as jam_transient's brent_check (its
+         bookkeeping is the same for every lane: they all started at t = 0) */
+      if (!brent) {
+        brent = 1;
+        since = -1;
+      }
+      ++since;
+      if (since > 0) {
+        int live[W], eq[W];
+        for (int l = 0; l < W; l++)
+          live[l] = state[l] == LANE_RUNNING;
+        lanes_match(N, L, z->bx[cur], z->bv[cur], z->sg, z->sv, live, eq);
+        for (int l = 0; l < W; l++)
+          if (live[l] && eq[l]) {
+            state[l] = LANE_SCALAR;
+            running--;
+          }
+      }
+      if (since == 0 || since == power) {
+        if (since > 0)
+          power *= 2;
+        lanes_keys(N, L, z->bx[cur], z->bv[cur], z->sg, z->sv);
+        since = 0;
+      }
     }
-    ++since;
-    if (since > 0) {
-      int live[W], eq[W];
-      for (int l = 0; l < W; l++)
-        live[l] = state[l] == LANE_RUNNING;
-      lanes_match(N, L, bx[cur], bv[cur], sg, sv, live, eq);
-      for (int l = 0; l < W; l++)
-        if (live[l] && eq[l]) {
-          state[l] = LANE_SCALAR;
-          running--;
-        }
-    }
-    if (since == 0 || since == power) {
-      if (since > 0)
-        power *= 2;
-      lanes_keys(N, L, bx[cur], bv[cur], sg, sv);
-      since = 0;
+    if (running > 0 && running < LANES_ALONE && t < max_steps) { /* the rest one by one */
+      for (int l = 0; l < W; l++) {
+        if (state[l] != LANE_RUNNING)
+          continue;
+        lane_out(z->bx[cur], z->bv[cur], l, N, rings[l]->x, rings[l]->v);
+        lane_out(z->bx[ck], z->bv[ck], l, N, z->c->x, z->c->v);
+        if (brent)
+          lane_out(z->sg, z->sv, l, N, z->kg, z->kv);
+        const struct sched sc = {t, t_cp, since, power, brent};
+        int st = lane_alone(z, rings[l], sc, max_steps, stop, &state[l], &run[l], &lst[l]);
+        if (st != JAM_OK)
+          return st;
+      }
+      running = 0;
     }
   }
-  for (int l = 0; l < n; l++) {
+  for (int l = 0; l < W; l++)
     if (state[l] == LANE_RUNNING) { /* censored at the cap, in C(max_steps) */
-      lane_out(bx[cur], bv[cur], l, N, r->x, r->v);
-      const jam_steady_result run = {JAM_STEADY_CENSORED, -1, 0, spec->max_steps};
-      lst[l] = jam_measure_sample_rest(spec, r, det, &rng[l], &run, &out[l]);
-    } else if (state[l] == LANE_SCALAR) {
+      lane_out(z->bx[cur], z->bv[cur], l, N, rings[l]->x, rings[l]->v);
+      state[l] = LANE_DONE;
+      lst[l] = JAM_OK;
+      run[l] = (jam_steady_result){JAM_STEADY_CENSORED, -1, 0, max_steps};
+    }
+  return JAM_OK;
+}
+
+/* The lanes' starts: lane l from rings[l] where use[l], else from the
+   first such lane (idle lanes run a copy). */
+static void lanes_load(struct lanes_run *z, jam_ring **rings, const int *use) {
+  int first = 0;
+  while (first < W - 1 && !use[first])
+    first++;
+  for (int l = 0; l < W; l++) {
+    const jam_ring *r = rings[use[l] ? l : first];
+    lane_in(z->bx[0], z->bv[0], l, z->N, r->x, r->v);
+  }
+}
+
+/* The samples samples[0..n-1] (1 <= n <= W) in the lanes of z, with the
+   rings of rings[]: jam_lanes_measure's work for one group. */
+static jam_status lanes_group(struct lanes_run *z, jam_ring **rings,
+                              const jam_measure_spec *spec, const int64_t *samples, int n,
+                              jam_measure_result *out) {
+  const int32_t N = spec->N, L = spec->L;
+  jam_rng rng[W];
+  int state[W], lst[W], need[W] = {0}, use[W];
+  jam_steady_result run[W];
+  jam_measure_damage_ctx dctx[W] = {{NULL}};
+  int status = JAM_OK;
+  for (int j = 0; j < n; j++)
+    out[j] = jam_measure_placeholder;
+  for (int l = 0; l < W; l++) { /* each sample's start from its own stream */
+    use[l] = l < n;
+    state[l] = use[l] ? LANE_RUNNING : LANE_IDLE;
+    lst[l] = JAM_OK;
+    if (use[l]) {
+      jam_rng_init(&rng[l], spec->seed, jam_measure_stream(L, N, samples[l]));
+      jam_ring_random(rings[l], &rng[l], spec->vinit);
+    }
+  }
+  lanes_load(z, rings, use);
+  if ((status = lanes_transient(z, state, spec->max_steps, spec->stop, run, rings, lst)) !=
+      JAM_OK)
+    goto done;
+  int damage_runs = 0; /* the flow, the disturbance: who needs a damage run */
+  for (int l = 0; l < n; l++) {
+    if (state[l] == LANE_DONE && lst[l] == JAM_OK)
+      lst[l] = jam_measure_damage_begin(spec, rings[l], &rng[l], &run[l], &out[l], &dctx[l],
+                                        &need[l]);
+    damage_runs += need[l];
+  }
+  if (damage_runs > 0) { /* the damage runs side by side, from each disturbed state */
+    int state2[W];
+    jam_steady_result dmg[W];
+    for (int l = 0; l < W; l++)
+      state2[l] = need[l] ? LANE_RUNNING : LANE_IDLE;
+    lanes_load(z, rings, need);
+    if ((status = lanes_transient(z, state2, spec->max_steps, spec->stop, dmg, rings, lst)) !=
+        JAM_OK)
+      goto done;
+    for (int l = 0; l < n; l++) {
+      if (!need[l])
+        continue;
+      need[l] = 0;
+      if (state2[l] == LANE_SCALAR) {
+        jam_measure_damage_free(&dctx[l]);
+        state[l] = LANE_SCALAR;
+      } else if (lst[l] != JAM_OK) {
+        jam_measure_damage_free(&dctx[l]);
+      } else {
+        lst[l] = jam_measure_damage_end(spec, rings[l], &dmg[l], &out[l], &dctx[l]);
+      }
+    }
+  }
+  for (int l = 0; l < n; l++) /* what Brent saw repeat, one by one from the start */
+    if (state[l] == LANE_SCALAR) {
+      out[l] = jam_measure_placeholder;
       lst[l] = jam_measure_sample(spec, samples[l], &out[l]);
     }
-  }
   for (int l = 0; l < n && status == JAM_OK; l++) /* the lowest-numbered failure */
     status = lst[l];
 done:
+  for (int l = 0; l < W; l++)
+    if (need[l])
+      jam_measure_damage_free(&dctx[l]);
+  return status;
+}
+
+/* The fewest samples worth a group in the lanes (idle lanes cost as much
+   as busy ones); fewer run one by one. */
+#define LANES_MIN 8
+
+/* The share of idle lane-steps above which the lanes stop paying: a lane
+   step of 16 rings costs about 16 / 1.7 single-ring steps (N = 200; less
+   of a gain for larger rings). */
+#define LANES_IDLE 0.35
+
+jam_status jam_lanes_measure(const jam_measure_spec *spec, const int64_t *samples, int64_t n,
+                             jam_measure_result *out) {
+  const int32_t N = spec->N, L = spec->L;
+  struct lanes_run z = {.rule = spec->rule, .N = N, .L = L, .right = spec->rule == &jam_rule_right};
+  z.mask = JAM_KERNEL_FIXED | (jam_rule_is_pinned(spec->rule) ? 0 : JAM_KERNEL_SHIFT1);
+  jam_ring *rings[W] = {NULL};
+  int32_t *buf = NULL;
+  const size_t rows = (size_t)(N + 1) * W;
+  int status = JAM_OK;
+  if (n >= LANES_MIN) { /* one workspace for all the groups */
+    status = jam_ring_alloc(&z.b, L, N, spec->vmax);
+    if (status == JAM_OK)
+      status = jam_ring_alloc(&z.c, L, N, spec->vmax);
+    for (int l = 0; l < W && status == JAM_OK; l++)
+      status = jam_ring_alloc(&rings[l], L, N, spec->vmax);
+    if (status == JAM_OK &&
+        !(buf = aligned_alloc(64, (8 * rows + 2 * (size_t)N) * sizeof(int32_t))))
+      status = JAM_ENOMEM;
+    if (status != JAM_OK) {
+      for (int64_t j = 0; j < n; j++)
+        out[j] = jam_measure_placeholder;
+      goto done;
+    }
+    z.cap = jam_ring_vcap(z.b);
+    for (int k = 0; k < 3; k++) {
+      z.bx[k] = buf + (size_t)(2 * k) * rows;
+      z.bv[k] = buf + (size_t)(2 * k + 1) * rows;
+    }
+    z.sg = buf + 6 * rows;
+    z.sv = buf + 7 * rows;
+    z.kg = buf + 8 * rows;
+    z.kv = z.kg + N;
+  }
+  for (int64_t j = 0; j < n;) {
+    int64_t k = n - j < W ? n - j : W;
+    int st;
+    /* the lanes go on while they are busy enough to pay: a group that
+       left more than LANES_IDLE of its lane-steps idle (transients of very
+       different lengths) sends the rest one by one (the results are the
+       same either way) */
+    if (k >= LANES_MIN && z.used >= (1 - LANES_IDLE) * (double)z.paid) {
+      st = lanes_group(&z, rings, spec, samples + j, (int)k, out + j);
+    } else {
+      k = 1;
+      st = jam_measure_sample(spec, samples[j], &out[j]);
+    }
+    status = status == JAM_OK ? st : status;
+    j += k;
+  }
+done:
+  for (int l = 0; l < W; l++)
+    jam_ring_free(rings[l]);
   free(buf);
-  jam_transient_free(det);
-  jam_ring_free(r);
-  jam_ring_free(b);
+  jam_ring_free(z.b);
+  jam_ring_free(z.c);
   return status;
 }

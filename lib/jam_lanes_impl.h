@@ -7,15 +7,17 @@
 #include "jam_measure.h"
 
 /* jam_lanes_measure: what jam_measure_samples gives, for a spec that
-   jam_measure_check accepts, a rule jam_lanes supports, N >= 2 and
-   1 <= n <= JAM_LANES: the samples' transient runs side by side in the
-   lanes, each lane with its own exact test at the checks of
-   jam_transient_run's schedule, the rest of each sample (flow, damage run)
-   one by one. A lane whose configuration Brent's search sees repeat (a
-   cycle, or a steady state of a rarer translation) is run again alone by
-   jam_measure_sample. */
+   jam_measure_check accepts, a rule jam_lanes supports, N >= 2 and n >= 1:
+   groups of JAM_LANES samples (the last one shorter; a short one runs one
+   by one) whose transient and damage runs go side by side in the lanes,
+   each lane with its own exact test at the checks of jam_transient_run's
+   schedule, the few runs still going at the end of a group one by one
+   from where the lanes left them (the same schedule), the rest of each
+   sample (flow, disturbance) one by one. A sample whose configuration
+   Brent's search sees repeat (a cycle, or a steady state of a rarer
+   translation) is run again alone by jam_measure_sample. */
 __attribute__((visibility("hidden"))) jam_status
-jam_lanes_measure(const jam_measure_spec *spec, const int64_t *samples, int n,
+jam_lanes_measure(const jam_measure_spec *spec, const int64_t *samples, int64_t n,
                   jam_measure_result *out);
 
 #endif

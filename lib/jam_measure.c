@@ -72,14 +72,16 @@ jam_status jam_measure_check(const jam_measure_spec *spec) {
   return damage_rule(spec, &own, &drule);
 }
 
-jam_status jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, jam_transient *det,
-                                   jam_rng *rngp, const jam_steady_result *runp,
-                                   jam_measure_result *res) {
-  jam_ring *st = NULL, *un = NULL, *dis = NULL;
+jam_status jam_measure_damage_begin(const jam_measure_spec *spec, jam_ring *r, jam_rng *rngp,
+                                    const jam_steady_result *runp, jam_measure_result *res,
+                                    jam_measure_damage_ctx *ctx, int *need) {
+  jam_ring *un = NULL, *dis = NULL;
   jam_rng rng = *rngp;
   const jam_steady_result run = *runp;
   jam_rule own;
   const jam_rule *drule;
+  *ctx = (jam_measure_damage_ctx){NULL};
+  *need = 0;
   int status = damage_rule(spec, &own, &drule);
   if (status != JAM_OK)
     return status;
@@ -103,11 +105,11 @@ jam_status jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, ja
     goto done;
   int32_t car;
   if (spec->damage_stats) { /* S and the undisturbed step from it */
-    if ((status = jam_ring_alloc(&st, spec->L, spec->N, spec->vmax)) != JAM_OK ||
+    if ((status = jam_ring_alloc(&ctx->st, spec->L, spec->N, spec->vmax)) != JAM_OK ||
         (status = jam_ring_alloc(&un, spec->L, spec->N, spec->vmax)) != JAM_OK ||
         (status = jam_ring_alloc(&dis, spec->L, spec->N, spec->vmax)) != JAM_OK)
       goto done;
-    jam_ring_copy(st, r);
+    jam_ring_copy(ctx->st, r);
     jam_ring_copy(un, r);
     jam_rule_step(spec->rule, un, NULL);
   }
@@ -127,11 +129,22 @@ jam_status jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, ja
     for (int32_t k = 0; k < spec->N && same; k++)
       same = dis->x[k] == un->x[k] && dis->v[k] == un->v[k];
     res->recovered = (int8_t)same;
-    tight_chains(st, car, res);
+    tight_chains(ctx->st, car, res);
   }
-  jam_steady_result dmg;
-  if ((status = jam_transient_run(det, r, spec->max_steps, &dmg)) != JAM_OK)
-    goto done;
+  *need = 1;
+done:
+  jam_ring_free(un);
+  jam_ring_free(dis);
+  if (!*need)
+    jam_measure_damage_free(ctx);
+  return status;
+}
+
+jam_status jam_measure_damage_end(const jam_measure_spec *spec, jam_ring *r,
+                                  const jam_steady_result *dmgp, jam_measure_result *res,
+                                  jam_measure_damage_ctx *ctx) {
+  const jam_steady_result dmg = *dmgp;
+  int status = JAM_OK;
   res->steps += 1 + dmg.steps;
   res->damage = dmg.outcome == JAM_STEADY_SETTLED  ? JAM_MEASURE_DAMAGE_SETTLED
                 : dmg.outcome == JAM_STEADY_CYCLE ? JAM_MEASURE_DAMAGE_CYCLE
@@ -141,15 +154,35 @@ jam_status jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, ja
   if (spec->damage_stats) {
     int eq = 0;
     if (dmg.outcome == JAM_STEADY_SETTLED &&
-        (status = jam_steady_equivalent(st, r, jam_rule_is_pinned(spec->rule), &eq)) != JAM_OK)
+        (status = jam_steady_equivalent(ctx->st, r, jam_rule_is_pinned(spec->rule), &eq)) !=
+            JAM_OK)
       goto done;
     res->same_state = (int8_t)eq;
   }
 done:
-  jam_ring_free(st);
-  jam_ring_free(un);
-  jam_ring_free(dis);
+  jam_measure_damage_free(ctx);
   return status;
+}
+
+void jam_measure_damage_free(jam_measure_damage_ctx *ctx) {
+  jam_ring_free(ctx->st);
+  ctx->st = NULL;
+}
+
+jam_status jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, jam_transient *det,
+                                   jam_rng *rng, const jam_steady_result *run,
+                                   jam_measure_result *res) {
+  jam_measure_damage_ctx ctx;
+  int need;
+  int status = jam_measure_damage_begin(spec, r, rng, run, res, &ctx, &need);
+  if (status != JAM_OK || !need)
+    return status;
+  jam_steady_result dmg;
+  if ((status = jam_transient_run(det, r, spec->max_steps, &dmg)) != JAM_OK) {
+    jam_measure_damage_free(&ctx);
+    return status;
+  }
+  return jam_measure_damage_end(spec, r, &dmg, res, &ctx);
 }
 
 jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
@@ -178,10 +211,6 @@ done:
   return status;
 }
 
-/* The fewest samples worth a lanes run (the lanes left idle cost as much
-   as busy ones). */
-#define LANES_MIN 8
-
 jam_status jam_measure_samples(const jam_measure_spec *spec, const int64_t *samples, int64_t n,
                                jam_measure_result *out) {
   for (int64_t j = 0; j < n; j++)
@@ -189,19 +218,11 @@ jam_status jam_measure_samples(const jam_measure_spec *spec, const int64_t *samp
   int status = n < 1 ? JAM_EINVAL : jam_measure_check(spec);
   if (status != JAM_OK)
     return status;
-  const int lanes = jam_lanes_supports(spec->rule) && spec->N >= 2;
-  int64_t j = 0;
-  while (j < n) {
-    int64_t k = n - j < JAM_LANES ? n - j : JAM_LANES;
-    int st;
-    if (lanes && k >= LANES_MIN) {
-      st = jam_lanes_measure(spec, samples + j, (int)k, out + j);
-    } else {
-      k = 1;
-      st = jam_measure_sample(spec, samples[j], &out[j]);
-    }
+  if (jam_lanes_supports(spec->rule) && spec->N >= 2)
+    return jam_lanes_measure(spec, samples, n, out);
+  for (int64_t j = 0; j < n; j++) {
+    int st = jam_measure_sample(spec, samples[j], &out[j]);
     status = status == JAM_OK ? st : status;
-    j += k;
   }
   return status;
 }

@@ -25,4 +25,26 @@ __attribute__((visibility("hidden"))) jam_status
 jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, jam_transient *det,
                         jam_rng *rng, const jam_steady_result *run, jam_measure_result *res);
 
+/* jam_measure_sample_rest in its halves around the damage run, so that
+   the lanes can run the damage runs of several samples side by side too.
+   jam_measure_damage_begin: the flow and, if asked and settled, the
+   disturbance of r (and the damage statistics of the step after it);
+   *need = 1 when the damage run is to follow from r (then *ctx holds what
+   jam_measure_damage_end needs; release it with jam_measure_damage_end or
+   jam_measure_damage_free), 0 when *res is complete. The run's status.
+   jam_measure_damage_end: given the damage run's outcome *dmg and r where
+   it left it, completes *res and releases *ctx. */
+typedef struct jam_measure_damage_ctx {
+  jam_ring *st; /* the steady state disturbed (damage statistics), or NULL */
+} jam_measure_damage_ctx;
+
+__attribute__((visibility("hidden"))) jam_status
+jam_measure_damage_begin(const jam_measure_spec *spec, jam_ring *r, jam_rng *rng,
+                         const jam_steady_result *run, jam_measure_result *res,
+                         jam_measure_damage_ctx *ctx, int *need);
+__attribute__((visibility("hidden"))) jam_status
+jam_measure_damage_end(const jam_measure_spec *spec, jam_ring *r, const jam_steady_result *dmg,
+                       jam_measure_result *res, jam_measure_damage_ctx *ctx);
+__attribute__((visibility("hidden"))) void jam_measure_damage_free(jam_measure_damage_ctx *ctx);
+
 #endif

@@ -10,7 +10,9 @@ CHECK_SUITES = tests/check_rng tests/check_ring tests/check_update tests/check_r
 	tests/check_noise \
 	tests/check_stationary tests/check_jams
 CHECK_SUITES += tests/check_spectrum
-CHECK_SUITES += tests/check_lanes
+CHECK_SUITES += tests/check_lanes tests/check_lanes_alone
+# a copy of lib/jam_lanes.c (its internal names): the static library
+tests_check_lanes_alone_LDFLAGS = -static
 check_PROGRAMS += $(CHECK_SUITES)
 # the progress line is part of the program (src/), tested from its source
 tests_check_progress_SOURCES = tests/check_progress.c src/jam_progress.c
