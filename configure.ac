@@ -101,6 +101,8 @@ dnl gnuplot renders the figures; without it the program and tests still
 dnl build, and 'make figures' says what is missing.
 AC_PATH_PROG([GNUPLOT], [gnuplot])
 AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
+# tests/check_lanes_alone links the static library (its internal names)
+AM_CONDITIONAL([JAM_STATIC_LIB], [test "x$enable_static" != xno])
 
 dnl clang builds the libFuzzer target of 'make fuzz' (optional).
 AC_PATH_PROG([CLANG], [clang])

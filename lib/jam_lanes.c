@@ -47,7 +47,7 @@ static inline void step_rows(int32_t lo, int32_t hi, int32_t L, int32_t cap, int
 JAM_KERNEL
 static void lanes_step(int32_t N, int32_t L, int32_t cap, int right, int32_t *restrict x,
                        int32_t *restrict v) {
-  int32_t *restrict top = x + (size_t)N * W;
+  int32_t *top = x + (size_t)N * W; /* row N, read through x by step_rows */
   if (right) {
     step_rows(0, 1, L, cap, x, v); /* N >= 2: car 0 sees car 1 unmoved */
     for (int l = 0; l < W; l++)
@@ -491,8 +491,10 @@ static jam_status lanes_group(struct lanes_run *z, jam_ring **rings,
   jam_steady_result run[W];
   jam_measure_damage_ctx dctx[W] = {{NULL}};
   int status = JAM_OK;
-  for (int j = 0; j < n; j++)
+  for (int j = 0; j < n; j++) { /* the padding too, as jam_measure_sample */
+    memset(&out[j], 0, sizeof out[j]);
     out[j] = jam_measure_placeholder;
+  }
   for (int l = 0; l < W; l++) { /* each sample's start from its own stream */
     use[l] = l < n;
     state[l] = use[l] ? LANE_RUNNING : LANE_IDLE;
@@ -538,7 +540,6 @@ static jam_status lanes_group(struct lanes_run *z, jam_ring **rings,
   }
   for (int l = 0; l < n; l++) /* what Brent saw repeat, one by one from the start */
     if (state[l] == LANE_SCALAR) {
-      out[l] = jam_measure_placeholder;
       lst[l] = jam_measure_sample(spec, samples[l], &out[l]);
     }
   for (int l = 0; l < n && status == JAM_OK; l++) /* the lowest-numbered failure */
@@ -574,12 +575,15 @@ jam_status jam_lanes_measure(const jam_measure_spec *spec, const int64_t *sample
       status = jam_ring_alloc(&z.c, L, N, spec->vmax);
     for (int l = 0; l < W && status == JAM_OK; l++)
       status = jam_ring_alloc(&rings[l], L, N, spec->vmax);
-    if (status == JAM_OK &&
-        !(buf = aligned_alloc(64, (8 * rows + 2 * (size_t)N) * sizeof(int32_t))))
+    /* aligned_alloc wants a multiple of the alignment */
+    const size_t bytes = ((8 * rows + 2 * (size_t)N) * sizeof(int32_t) + 63) / 64 * 64;
+    if (status == JAM_OK && !(buf = aligned_alloc(64, bytes)))
       status = JAM_ENOMEM;
     if (status != JAM_OK) {
-      for (int64_t j = 0; j < n; j++)
+      for (int64_t j = 0; j < n; j++) {
+        memset(&out[j], 0, sizeof out[j]);
         out[j] = jam_measure_placeholder;
+      }
       goto done;
     }
     z.cap = jam_ring_vcap(z.b);

@@ -13,7 +13,9 @@
    each lane with its own exact test at the checks of jam_transient_run's
    schedule, the few runs still going at the end of a group one by one
    from where the lanes left them (the same schedule), the rest of each
-   sample (flow, disturbance) one by one. A sample whose configuration
+   sample (flow, disturbance) one by one. Once a group has left more than
+   a third of its lane-steps idle (runs of very different lengths), the
+   rest of the call runs one by one. A sample whose configuration
    Brent's search sees repeat (a cycle, or a steady state of a rarer
    translation) is run again alone by jam_measure_sample. */
 __attribute__((visibility("hidden"))) jam_status

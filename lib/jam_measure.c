@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "jam_kernel.h"
 #include "jam_lanes_impl.h"
@@ -188,6 +189,7 @@ jam_status jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, ja
 jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
   jam_ring *r = NULL;
   jam_transient *det = NULL;
+  memset(res, 0, sizeof *res); /* the padding too: a result's bytes are records */
   *res = jam_measure_placeholder;
   int status = jam_measure_check(spec);
   if (status != JAM_OK)
@@ -213,8 +215,10 @@ done:
 
 jam_status jam_measure_samples(const jam_measure_spec *spec, const int64_t *samples, int64_t n,
                                jam_measure_result *out) {
-  for (int64_t j = 0; j < n; j++)
+  for (int64_t j = 0; j < n; j++) { /* the padding too, as jam_measure_sample */
+    memset(&out[j], 0, sizeof out[j]);
     out[j] = jam_measure_placeholder;
+  }
   int status = n < 1 ? JAM_EINVAL : jam_measure_check(spec);
   if (status != JAM_OK)
     return status;

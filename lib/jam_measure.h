@@ -76,22 +76,25 @@ uint64_t jam_measure_stream(int32_t L, int32_t N, int64_t i);
    or cycle (jam_transient_run), its flow, then, if asked and settled, the
    rule's disturbance (jam_rule_step_disturbed) and the damage run. Returns
    JAM_OK, JAM_EINVAL, JAM_ERULE (a stochastic rule, or damage asked of a
-   rule without a perturbation), JAM_ECANCELED or JAM_ENOMEM. On failure
-   *res holds the placeholder of a censored run, which jam_measure_summarize
-   would count as censored: check the status (jam_ensemble_run returns that
-   of the lowest-numbered failed sample) before summarizing. */
+   rule without a perturbation), JAM_ECANCELED or JAM_ENOMEM. *res is
+   zeroed first, padding included (its bytes are what a part file records).
+   On failure *res holds the placeholder of a censored run, or (stopped or
+   failed during the damage run) the transient's part of the result:
+   check the status (jam_ensemble_run returns that of the lowest-numbered
+   failed sample) before summarizing. */
 jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res);
 
 /* jam_measure_samples: samples[0..n-1] (n >= 1) of the grid point spec,
-   out[j] bit for bit what jam_measure_sample(spec, samples[j], &out[j])
-   gives. For the parallel and right circular rules the transient runs of
-   up to JAM_LANES samples at a time share the SIMD lanes (jam_lanes.h),
-   each sample still drawing its start from its own stream and each lane
-   with its own exact steady-state test; other rules run one by one.
-   Returns JAM_OK, JAM_EINVAL (n < 1, or a spec jam_measure_sample
-   refuses), or the status of the lowest-numbered sample that failed;
-   out[] holds every sample's result (the placeholder where one failed or
-   was not run). */
+   out[j] byte for byte (padding zeroed) what jam_measure_sample(spec,
+   samples[j], &out[j]) gives. For the parallel and right circular rules
+   the transient and damage runs of up to JAM_LANES samples at a time share
+   the SIMD lanes (jam_lanes.h), each sample still drawing its start from
+   its own stream and each lane with its own exact steady-state test,
+   where the lanes are busy enough to pay; other rules run one by one.
+   Returns JAM_OK, JAM_EINVAL (n < 1), the status jam_measure_sample gives
+   a spec it refuses (JAM_EINVAL, JAM_ERULE), or the status of the
+   lowest-numbered sample that failed (JAM_ECANCELED after a stop: then
+   any entry may be incomplete). */
 jam_status jam_measure_samples(const jam_measure_spec *spec, const int64_t *samples, int64_t n,
                                jam_measure_result *out);
 

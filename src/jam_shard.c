@@ -30,6 +30,8 @@ void jam_shard_usage(void) {
          "                         instead of writing the table ('jamlab merge' writes it\n"
          "                         from the parts of all shards, byte for byte the table\n"
          "                         of one run); SIGTERM keeps the finished records\n"
+         "                         (transient and flow: of the finished batches of\n"
+         "                         16-64 tasks)\n"
          "      --resume           with --part: keep FILE's records (a torn last one is\n"
          "                         redone) and run only the missing tasks\n");
 }

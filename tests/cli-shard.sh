@@ -99,7 +99,9 @@ $JAMLAB $T --shard 2/3 --part torn.part --resume || fail "--resume of a torn par
 # --resume runs only the rest: its records are those of an uninterrupted
 # run of the shard (in another order), so the merge is exact as well.
 checks=$((checks + 1))
-K="transient -L 300000 -r 0.1:0.9:0.1 -n 10 --seed 3"
+# (180 tasks in the shard: the samples run in batches of 16, whose records
+# come when the whole batch is done, so enough batches must be left)
+K="transient -L 300000 -r 0.1:0.9:0.1 -n 40 --seed 3"
 "$JAMLAB" $K --shard 1/2 --part kill.part -j 2 2> err &
 pid=$!
 records() { if [ -f kill.part ]; then grep -c '^r ' kill.part; else echo 0; fi; }
@@ -115,13 +117,13 @@ got=$?
 grep -q "stopped by SIGTERM; the finished records are in 'kill.part'" err ||
   fail "SIGTERM to a shard: $(cat err)"
 done_before=$(grep -c '^r ' kill.part)
-[ "$done_before" -gt 0 ] && [ "$done_before" -lt 45 ] ||
-  fail "SIGTERM to a shard: $done_before of 45 records (want some, not all)"
+[ "$done_before" -gt 0 ] && [ "$done_before" -lt 180 ] ||
+  fail "SIGTERM to a shard: $done_before of 180 records (want some, not all)"
 "$JAMLAB" $K --shard 1/2 --part kill.part --resume -j 2 || fail "--resume after SIGTERM failed"
 "$JAMLAB" $K --shard 1/2 --part whole.part -j 2 || fail "the uninterrupted shard failed"
 grep '^r ' kill.part | sort > kill.rec
 grep '^r ' whole.part | sort > whole.rec
-[ "$(wc -l < kill.rec)" -eq 45 ] || fail "--resume: not 45 records"
+[ "$(wc -l < kill.rec)" -eq 180 ] || fail "--resume: not 180 records"
 cmp -s kill.rec whole.rec || fail "killed and resumed: other records than an uninterrupted shard"
 # a complete part resumed does nothing
 cp kill.part kill.before

@@ -10,9 +10,14 @@ CHECK_SUITES = tests/check_rng tests/check_ring tests/check_update tests/check_r
 	tests/check_noise \
 	tests/check_stationary tests/check_jams
 CHECK_SUITES += tests/check_spectrum
-CHECK_SUITES += tests/check_lanes tests/check_lanes_alone
-# a copy of lib/jam_lanes.c (its internal names): the static library
+CHECK_SUITES += tests/check_lanes
+# a copy of lib/jam_lanes.c: its internal names come from the static library
+# (not built with --disable-static)
+if JAM_STATIC_LIB
+CHECK_SUITES += tests/check_lanes_alone
+endif
 tests_check_lanes_alone_LDFLAGS = -static
+EXTRA_DIST += tests/check_lanes_alone.c
 check_PROGRAMS += $(CHECK_SUITES)
 # the progress line is part of the program (src/), tested from its source
 tests_check_progress_SOURCES = tests/check_progress.c src/jam_progress.c
