@@ -52,9 +52,11 @@ static void step_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
 /* step_cells for cars 0..n-1 from x, v (the car ahead of the last at
    x[n], v[n]) into nx, nv: out of place, so the old state survives (the
    transient detector's checkpoint) at no cost. The tests of the step go to
-   acc: acc[0] the bits in which a speed before or after differs from c,
-   acc[1] those in which a new speed differs from the old speed of the car
-   ahead, acc[2] those in which gap_i - v_{i+1} (mod L) differs from d0. */
+   acc: acc[0] the bits in which the old speed of the car ahead differs
+   from c, acc[1] those in which a new speed differs from it, acc[2] those
+   in which gap_i - (the new speed of car i) differs from d0: three
+   xor-ors a car on top of the step (jam_kernel_step_probe says why they
+   suffice). */
 JAM_KERNEL
 static void probe_cells(int32_t n, int32_t L, int32_t cap, const int32_t *restrict x,
                         const int32_t *restrict v, int32_t *restrict nx, int32_t *restrict nv,
@@ -63,16 +65,13 @@ static void probe_cells(int32_t n, int32_t L, int32_t cap, const int32_t *restri
   for (int32_t i = 0; i < n; i++) {
     int32_t g = x[i + 1] - x[i] - 1;
     g += (g >> 31) & L;
-    int32_t vo = v[i], vn = v[i + 1];
-    int32_t w = min3(vo + 1, g, cap);
+    int32_t w = min3(v[i] + 1, g, cap);
     int32_t y = x[i] + w;
     nv[i] = w;
     nx[i] = y >= L ? y - L : y;
-    int32_t e = g - vn;
-    e += (e >> 31) & L;
-    a0 |= (vo ^ c) | (w ^ c);
-    a1 |= w ^ vn;
-    a2 |= e ^ d0;
+    a0 |= v[i + 1] ^ c;
+    a1 |= w ^ v[i + 1];
+    a2 |= (g - w) ^ d0;
   }
   acc[0] = a0;
   acc[1] = a1;
@@ -379,6 +378,13 @@ int jam_update_right_disturbed_by(jam_ring *r, jam_rng *rng, int32_t dv, int32_t
   return status;
 }
 
+/* The tests, exact given the ring's invariants (cells in ring order,
+   speeds >= 0, so 0 <= w_i <= gap_i for every new speed w_i). SHIFT1 needs
+   w_i = v_{i+1} for all i (acc[1] = 0); then gap_i - v_{i+1} (mod L) is
+   gap_i - w_i, in 0..L-1 already, so d constant is acc[2] = 0 (with
+   acc[1] != 0 neither bit is set, whatever acc[2] says). FIXED: every old
+   speed equal to c = v_0 (acc[0] = 0) and every new one too, which with
+   w_i = v_{i+1} = c is acc[1] = 0 again. */
 int jam_kernel_step_probe(const jam_ring *r, int right, int32_t *restrict nx,
                           int32_t *restrict nv) {
   const int32_t cap = jam_ring_vcap(r), N = r->N, L = r->L;
@@ -396,9 +402,10 @@ int jam_kernel_step_probe(const jam_ring *r, int right, int32_t *restrict nx,
   int32_t w = min3(v[N - 1] + 1, g, cap), y = x[N - 1] + w;
   nv[N - 1] = w;
   nx[N - 1] = y >= L ? y - L : y;
-  acc[0] |= (v[N - 1] ^ v[0]) | (w ^ v[0]);
   acc[1] |= w ^ v[0];
-  return (acc[0] == 0 ? JAM_KERNEL_FIXED : 0) | ((acc[1] | acc[2]) == 0 ? JAM_KERNEL_SHIFT1 : 0);
+  if (acc[1] != 0)
+    return 0;
+  return (acc[0] == 0 ? JAM_KERNEL_FIXED : 0) | (acc[2] == 0 ? JAM_KERNEL_SHIFT1 : 0);
 }
 
 void jam_update_left(jam_ring *r, jam_rng *rng) {
