@@ -23,17 +23,23 @@
 /* Library-internal kernels (this header is not installed). */
 
 /* jam_kernel_step_probe: one step C(t) -> C(t+1) of jam_update_parallel
-   (right = 0) or jam_update_right (right = 1) from r (N >= 2, unchanged)
-   into nx[0..N-1], nv[0..N-1] (arrays apart from r's), the same result bit
-   for bit, with the exact tests of jam_transient's checks in the same
-   pass. Returns JAM_KERNEL_FIXED when every speed of C(t) and of C(t+1) is
-   one value (C(t+1) is C(t) rotated by 0 cars) and JAM_KERNEL_SHIFT1 when
-   v_i(t+1) = v_{i+1}(t) and gap_i(t) - v_{i+1}(t) (mod L) is the same for
-   all i (rotated by 1 car; jam_transient.c derives both), or'ed. */
+   (right = 0) or jam_update_right (right = 1) of r (N >= 2), in place, the
+   same result bit for bit, with the exact tests of jam_transient's checks
+   in the same pass. Returns JAM_KERNEL_FIXED when every speed of C(t) and
+   of C(t+1) is one value (C(t+1) is C(t) rotated by 0 cars) and
+   JAM_KERNEL_SHIFT1 when v_i(t+1) = v_{i+1}(t) and gap_i(t) - v_{i+1}(t)
+   (mod L) is the same for all i (rotated by 1 car; jam_transient.c derives
+   both), or'ed. r must hold the ring's invariants (cells in ring order,
+   speeds >= 0): the tests rely on them. */
 #define JAM_KERNEL_FIXED 1
 #define JAM_KERNEL_SHIFT1 2
-__attribute__((visibility("hidden"))) int jam_kernel_step_probe(const jam_ring *r, int right,
-                                                              int32_t *restrict nx,
-                                                              int32_t *restrict nv);
+__attribute__((visibility("hidden"))) int jam_kernel_step_probe(jam_ring *r, int right);
+
+/* jam_kernel_step_to: the same step, untested, from r (N >= 2, unchanged:
+   the transient detector's checkpoint) into nx[0..N-1], nv[0..N-1]
+   (arrays apart from r's). */
+__attribute__((visibility("hidden"))) void jam_kernel_step_to(const jam_ring *r, int right,
+                                                            int32_t *restrict nx,
+                                                            int32_t *restrict nv);
 
 #endif

@@ -18,12 +18,9 @@ struct jam_transient {
   int32_t *fail;                     /* KMP failure table */
   int32_t *x0, *v0;                  /* C(0), for the onset replay */
   int32_t *xc, *vc;                  /* the checkpoint */
-  int32_t *bx[3], *bv[3];            /* fused: the ring's own arrays (during a run) and two
-                                        more of the same shape; the run steps out of place
-                                        into them at every check, so that the state before
-                                        is the checkpoint without a copy */
-  char *spare;                       /* fused: the memory of bx[1], bv[1], bx[2], bv[2] */
-  size_t span;                       /* its bytes per array */
+  int32_t *sx[2], *sv[2];            /* fused: the spare buffers (N+1 cells, N speeds) */
+  char *block;                       /* fused: their memory, four spans of `span` bytes */
+  size_t span;
   int32_t *vp;                       /* the speeds before a step, when the stride test needs them */
   jam_steady *ref;                   /* the exact per-step detector, made for a rare replay */
   const volatile sig_atomic_t *stop; /* jam_transient_run gives up when set */
@@ -203,13 +200,12 @@ jam_status jam_transient_alloc(jam_transient **out, int32_t N, const jam_rule *r
   s->vp = malloc((size_t)N * sizeof *s->vp);
   s->fused = N >= 2 && (rule == &jam_rule_parallel || rule == &jam_rule_right);
   s->right = rule == &jam_rule_right;
-  if (s->fused) { /* 4 arrays of N+1 cells, each in a span of its own (see place_spares) */
+  if (s->fused) { /* each array at any offset (mod 4096) of a span of its own: place_spares */
     s->span = ((size_t)(N + 1) * sizeof(int32_t) + 4095) / 4096 * 4096 + 4096;
-    s->spare = aligned_alloc(4096, 4 * s->span);
+    s->block = aligned_alloc(4096, 4 * s->span);
   }
-  const int spares = !s->fused || s->spare;
-  if (!s->cur || !s->snap || !s->fail || !s->x0 || !s->v0 || !s->xc || !s->vc || !s->vp ||
-      !spares) {
+  if ((s->fused && !s->block) || !s->cur || !s->snap || !s->fail || !s->x0 || !s->v0 ||
+      !s->xc || !s->vc || !s->vp) {
     jam_transient_free(s);
     return JAM_ENOMEM;
   }
@@ -232,7 +228,7 @@ void jam_transient_free(jam_transient *s) {
   free(s->xc);
   free(s->vc);
   free(s->vp);
-  free(s->spare);
+  free(s->block);
   jam_steady_free(s->ref);
   free(s);
 }
@@ -436,57 +432,86 @@ static int64_t stride_at(int64_t t) {
    SUB steps. */
 #define SUB 64
 
+/* The run steps in three buffers, r's own arrays and two spares, and
+   copies nothing on its way. A check tests C(te-1) -> C(te) in place; with
+   no hit (tau >= te) C(te) becomes the checkpoint where it is, and the
+   step after it goes out of place into another buffer (jam_kernel_step_to,
+   as cheap as a step in place), and so does the step from C(m), m halfway
+   to the next check: the snapshot C(m) survives too. A hit at the next
+   check replays in place: first one test of C(m) -> C(m+1); as a steady
+   state by a translation stays one, no hit there means tau > m, and the
+   replay goes on from C(m+1), a hit means tau <= m, and it starts over
+   from the checkpoint. Either way it stops at the first k with C(k+1) ~
+   C(k), the tau of the replay from the checkpoint alone. */
 static jam_status fused_run(jam_transient *s, jam_ring *r, int64_t max_steps,
                             jam_steady_result *res) {
-  int cur = 0, ck = -1; /* the buffers of r and of the checkpoint C(t_cp) (-1: x0, v0) */
-  int64_t t = 0, t_cp = 0, since = 0, power = 1;
+  /* r's own arrays, the spares, and (rare) a copy of the checkpoint */
+  int32_t *const bx[4] = {r->x, s->sx[0], s->sx[1], s->xc};
+  int32_t *const bv[4] = {r->v, s->sv[0], s->sv[1], s->vc};
+  const size_t bytes = (size_t)s->N * sizeof *r->x;
+  int cur = 0, ck = -1, mb = -1; /* the buffers of r, of the checkpoint C(t_cp) (-1: x0,
+                                    v0) and of the snapshot C(m) (-1: none) */
+  int64_t t = 0, t_cp = 0, m = 0, since = 0, power = 1;
   int brent = 0, status;
   while (t < max_steps) {
     const int64_t t_start = t, tc = t + stride_at(t) < max_steps ? t + stride_at(t) : max_steps;
     if (s->stop && *s->stop)
       return JAM_ECANCELED;
     while (t < tc) {
-      const int64_t te = t + SUB < tc ? t + SUB : tc;
+      const int64_t te = t + SUB < tc ? t + SUB : tc, half = t_cp + (te - t_cp) / 2;
+      for (int snap = 0; snap < 2; snap++) { /* out of place from C(t_cp), then from C(half) */
+        if (snap == 0 ? ck != cur || t >= te - 1 : half <= t || half >= te - 1)
+          continue;
+        for (; t < half && snap; t++)
+          jam_rule_step(s->rule, r, NULL);
+        const int f = cur != 0 && ck != 0 ? 0 : cur != 1 && ck != 1 ? 1 : 2;
+        jam_kernel_step_to(r, s->right, bx[f], bv[f]);
+        if (snap) {
+          mb = cur;
+          m = t;
+        }
+        cur = f;
+        r->x = bx[cur];
+        r->v = bv[cur];
+        t++;
+      }
       for (; t < te - 1; t++)
         jam_rule_step(s->rule, r, NULL);
-      /* C(te-1) -> C(te) into a free buffer f; C(te-1) becomes the checkpoint */
-      const int f = cur != 0 && ck != 0 ? 0 : cur != 1 && ck != 1 ? 1 : 2;
-      const int hit = fused_hit(s, jam_kernel_step_probe(r, s->right, s->bx[f], s->bv[f]));
-      const int old = cur;
-      cur = f;
-      r->x = s->bx[cur];
-      r->v = s->bv[cur];
+      if (ck == cur) { /* r is the checkpoint C(te-1) (max_steps cut a stride to 1) */
+        memcpy(bx[3], r->x, bytes);
+        memcpy(bv[3], r->v, bytes);
+        ck = 3;
+      }
+      const int hit = fused_hit(s, jam_kernel_step_probe(r, s->right));
       t = te;
-      if (!hit) {
-        ck = old;
-        t_cp = te - 1;
+      if (!hit) { /* tau >= te: C(te) is the checkpoint */
+        ck = cur;
+        mb = -1;
+        t_cp = te;
         continue;
       }
       /* C(te) ~ C(te-1): tau is the first k in t_cp..te-1 with C(k+1) ~
-         C(k). Replay from the checkpoint, out of place, between the two
-         buffers other than the checkpoint's (old and f, free now), the
-         ring's own first where it is one of them. */
-      int p = old, q = f;
-      if (q == 0) {
-        q = p;
-        p = 0;
-      } else if (ck == -1 && p != 0 && q != 0) {
-        p = 0;
+         C(k). Replay in place from C(m), or from the checkpoint (C(0):
+         copied into r's buffer). */
+      int64_t k = t_cp;
+      if (mb >= 0) {
+        r->x = bx[mb];
+        r->v = bv[mb];
+        if (!fused_hit(s, jam_kernel_step_probe(r, s->right)))
+          k = m + 1; /* tau > m, and r = C(m+1) */
+        else
+          mb = -1;
       }
-      jam_ring from = *r;
-      from.x = ck >= 0 ? s->bx[ck] : s->x0;
-      from.v = ck >= 0 ? s->bv[ck] : s->v0;
-      for (int64_t k = t_cp; k < te; k++) { /* from = C(k) */
-        const int h = fused_hit(s, jam_kernel_step_probe(&from, s->right, s->bx[p], s->bv[p]));
-        r->x = s->bx[p];
-        r->v = s->bv[p];
-        if (h)
+      if (mb < 0 && ck < 0) {
+        memcpy(r->x, s->x0, bytes);
+        memcpy(r->v, s->v0, bytes);
+      } else if (mb < 0) {
+        r->x = bx[ck];
+        r->v = bv[ck];
+      }
+      for (; k < te; k++) /* r = C(k) */
+        if (fused_hit(s, jam_kernel_step_probe(r, s->right)))
           return finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, k, 1, tc});
-        from = *r;
-        const int n = p;
-        p = q;
-        q = n;
-      }
       return JAM_EINVARIANT; /* the test is exact: the replay must find it */
     }
     if (tc - t_start >= STRIDE && brent_check(s, r, t, &brent, &since, &power, res, &status))
@@ -505,24 +530,19 @@ static void checkpoint(jam_transient *s, const jam_ring *r, const int32_t **cx,
   *cv = s->vc;
 }
 
-/* Place bx[1], bv[1], bx[2], bv[2] in s->spare at offsets (mod 4096) away
-   from r's x and v and from each other, by 512 bytes at least: a store to
-   one array at an address 4096 * k + a little below a load from another
-   that follows it makes the load wait (4K aliasing), and the kernels read
-   the cars ahead of those they write. */
+/* Place the spares (s->sx, s->sv) in s->block at one offset mod 4096 for
+   all four arrays, as far as can be from the offsets of r's x and v: a
+   store to one array a little below (mod 4096) a load from another that
+   follows it makes the load wait (4K aliasing), and the kernels read cars
+   ahead of those they write, in place and from one buffer into another.
+   The middle of the longer arc between r->x and r->v is 1024 bytes and
+   more from both. */
 static void place_spares(jam_transient *s, const jam_ring *r) {
-  const uintptr_t bx = (uintptr_t)r->x % 4096, dv = ((uintptr_t)r->v - (uintptr_t)r->x) % 4096;
-  int k = 0;
-  for (uintptr_t o = 512; o < 4096 && k < 4; o += 512) {
-    uintptr_t d = (o + 4096 - dv) % 4096; /* distance to r->v, both ways */
-    if (d < 512 || d > 4096 - 512)
-      continue;
-    int32_t *a = (int32_t *)(void *)(s->spare + (size_t)k * s->span + (bx + o) % 4096);
-    if (k % 2)
-      s->bv[1 + k / 2] = a;
-    else
-      s->bx[1 + k / 2] = a;
-    k++;
+  const uintptr_t ox = (uintptr_t)r->x % 4096, d = ((uintptr_t)r->v - (uintptr_t)r->x) % 4096;
+  const uintptr_t a = (ox + d / 2 + (d <= 2048 ? 2048 : 0)) % 4096 / 64 * 64;
+  for (int k = 0; k < 2; k++) {
+    s->sx[k] = (int32_t *)(void *)(s->block + (size_t)(2 * k) * s->span + a);
+    s->sv[k] = (int32_t *)(void *)(s->block + (size_t)(2 * k + 1) * s->span + a);
   }
 }
 
@@ -533,18 +553,16 @@ jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
   const size_t bytes = (size_t)s->N * sizeof *r->x;
   memcpy(s->x0, r->x, bytes); /* C(0), for the onset replay, and the first checkpoint */
   memcpy(s->v0, r->v, bytes);
-  if (s->fused) { /* r's arrays lent to the run; r gets them back, holding its last state */
-    s->bx[0] = r->x;
-    s->bv[0] = r->v;
+  if (s->fused) { /* r's arrays back, holding its last state */
+    int32_t *x = r->x, *v = r->v;
     place_spares(s, r);
     int status = fused_run(s, r, max_steps, res);
-    if (r->x != s->bx[0]) {
-      memcpy(s->bx[0], r->x, bytes);
-      memcpy(s->bv[0], r->v, bytes);
-      r->x = s->bx[0];
-      r->v = s->bv[0];
+    if (r->x != x) {
+      memcpy(x, r->x, bytes);
+      memcpy(v, r->v, bytes);
+      r->x = x;
+      r->v = v;
     }
-    s->bx[0] = s->bv[0] = NULL;
     return status;
   }
   const int32_t *cx = s->x0, *cv = s->v0; /* the checkpoint C(t_cp) */

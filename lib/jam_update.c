@@ -49,19 +49,41 @@ static void step_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
   }
 }
 
-/* step_cells for cars 0..n-1 from x, v (the car ahead of the last at
-   x[n], v[n]) into nx, nv: out of place, so the old state survives (the
-   transient detector's checkpoint) at no cost. The tests of the step go to
-   acc: acc[0] the bits in which the old speed of the car ahead differs
-   from c, acc[1] those in which a new speed differs from it, acc[2] those
-   in which gap_i - (the new speed of car i) differs from d0: three
-   xor-ors a car on top of the step (jam_kernel_step_probe says why they
-   suffice). */
+/* step_cells for cars 0..n-1 (the car ahead of the last at x[n], v[n],
+   not moved here) with the tests of the transient detector's checks in the
+   same pass: acc[0] gets the bits in which the old speed of the car ahead
+   differs from c, acc[1] those in which a new speed differs from it,
+   acc[2] those in which gap_i - (the new speed of car i) differs from d0.
+   Three xor-ors a car on top of the step (jam_kernel_step_probe says why
+   they suffice); in place, in the same order as step_cells. */
 JAM_KERNEL
-static void probe_cells(int32_t n, int32_t L, int32_t cap, const int32_t *restrict x,
-                        const int32_t *restrict v, int32_t *restrict nx, int32_t *restrict nv,
-                        int32_t c, int32_t d0, int32_t *restrict acc) {
+static void probe_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
+                        int32_t *restrict v, int32_t c, int32_t d0, int32_t *restrict acc) {
   int32_t a0 = 0, a1 = 0, a2 = 0;
+  for (int32_t i = 0; i < n; i++) {
+    int32_t g = x[i + 1] - x[i] - 1;
+    g += (g >> 31) & L;
+    int32_t vn = v[i + 1];
+    int32_t w = min3(v[i] + 1, g, cap);
+    int32_t y = x[i] + w;
+    v[i] = w;
+    x[i] = y >= L ? y - L : y;
+    a0 |= vn ^ c;
+    a1 |= w ^ vn;
+    a2 |= (g - w) ^ d0;
+  }
+  acc[0] = a0;
+  acc[1] = a1;
+  acc[2] = a2;
+}
+
+/* step_cells out of place: cars 0..n-1 from x, v (the car ahead of the
+   last at x[n], v[n]) into nx, nv, so that the old state survives (the
+   transient detector's checkpoint). */
+JAM_KERNEL
+static void step_cells_to(int32_t n, int32_t L, int32_t cap, const int32_t *restrict x,
+                          const int32_t *restrict v, int32_t *restrict nx,
+                          int32_t *restrict nv) {
   for (int32_t i = 0; i < n; i++) {
     int32_t g = x[i + 1] - x[i] - 1;
     g += (g >> 31) & L;
@@ -69,13 +91,7 @@ static void probe_cells(int32_t n, int32_t L, int32_t cap, const int32_t *restri
     int32_t y = x[i] + w;
     nv[i] = w;
     nx[i] = y >= L ? y - L : y;
-    a0 |= v[i + 1] ^ c;
-    a1 |= w ^ v[i + 1];
-    a2 |= (g - w) ^ d0;
   }
-  acc[0] = a0;
-  acc[1] = a1;
-  acc[2] = a2;
 }
 
 /* Speed of car i from its gap to a car ahead at cell `ahead`. */
@@ -385,27 +401,40 @@ int jam_update_right_disturbed_by(jam_ring *r, jam_rng *rng, int32_t dv, int32_t
    acc[1] != 0 neither bit is set, whatever acc[2] says). FIXED: every old
    speed equal to c = v_0 (acc[0] = 0) and every new one too, which with
    w_i = v_{i+1} = c is acc[1] = 0 again. */
-int jam_kernel_step_probe(const jam_ring *r, int right, int32_t *restrict nx,
-                          int32_t *restrict nv) {
+int jam_kernel_step_probe(jam_ring *r, int right) {
   const int32_t cap = jam_ring_vcap(r), N = r->N, L = r->L;
-  const int32_t *x = r->x, *v = r->v;
-  /* car N-1 of C(t): its gap and d, the reference d0 of the others */
-  int32_t gl = x[0] - x[N - 1] - 1;
+  int32_t *x = r->x, *v = r->v;
+  /* car N-1 of C(t): its gap and d, the reference d0 of the others; and
+     car 0 as it was, which the pass overwrites */
+  const int32_t x0 = x[0], v0 = v[0], xl = x[N - 1], vl = v[N - 1];
+  int32_t gl = x0 - xl - 1;
   gl += (gl >> 31) & L;
-  int32_t d0 = gl - v[0];
+  int32_t d0 = gl - v0;
   d0 += (d0 >> 31) & L;
   int32_t acc[3];
-  probe_cells(N - 1, L, cap, x, v, nx, nv, v[0], d0, acc);
+  probe_cells(N - 1, L, cap, x, v, v0, d0, acc);
   /* car N-1: it sees car 0 at its old cell (parallel) or at its new one (right) */
-  int32_t g = right ? nx[0] - x[N - 1] - 1 : gl;
+  int32_t g = right ? x[0] - xl - 1 : gl;
+  g += (g >> 31) & L;
+  int32_t w = min3(vl + 1, g, cap), y = xl + w;
+  v[N - 1] = w;
+  x[N - 1] = y >= L ? y - L : y;
+  acc[1] |= w ^ v0;
+  if (acc[1] != 0)
+    return 0;
+  return (acc[0] == 0 ? JAM_KERNEL_FIXED : 0) | (acc[2] == 0 ? JAM_KERNEL_SHIFT1 : 0);
+}
+
+void jam_kernel_step_to(const jam_ring *r, int right, int32_t *restrict nx,
+                        int32_t *restrict nv) {
+  const int32_t cap = jam_ring_vcap(r), N = r->N, L = r->L;
+  const int32_t *x = r->x, *v = r->v;
+  step_cells_to(N - 1, L, cap, x, v, nx, nv);
+  int32_t g = (right ? nx[0] : x[0]) - x[N - 1] - 1;
   g += (g >> 31) & L;
   int32_t w = min3(v[N - 1] + 1, g, cap), y = x[N - 1] + w;
   nv[N - 1] = w;
   nx[N - 1] = y >= L ? y - L : y;
-  acc[1] |= w ^ v[0];
-  if (acc[1] != 0)
-    return 0;
-  return (acc[0] == 0 ? JAM_KERNEL_FIXED : 0) | (acc[2] == 0 ? JAM_KERNEL_SHIFT1 : 0);
 }
 
 void jam_update_left(jam_ring *r, jam_rng *rng) {
