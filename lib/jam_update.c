@@ -303,6 +303,67 @@ __attribute__((target("avx512f"))) static void left_scan_avx512(int32_t N, int32
 }
 #endif
 
+#ifdef JAM_LEFT_AVX512
+#define JAM_PROBE_AVX512 1
+/* probe_cells in AVX-512 intrinsics (the CPU has it: see
+   jam_kernel_step_probe), the same arithmetic lane by lane, so the same
+   cells and speeds bit for bit and the same zero or nonzero accumulators:
+   the wraps as an unsigned minimum (g = min(t-1, t-1+L) for t = x[i+1] -
+   x[i] in -L+1..L-1, y = min(y, y-L) for y in 0..2L-2), each test one
+   vpternlogd a | (b ^ c), and the last n % 16 cars in one masked block
+   instead of gcc's scalar tail (a quarter of the probe at N = 200). In
+   place: each block loads cars i..i+16 before it stores i..i+15. acc[k] is
+   then 0 or 1. */
+__attribute__((target("avx512f"))) static void probe_cells_avx512(int32_t n, int32_t L,
+                                                                  int32_t cap,
+                                                                  int32_t *restrict x,
+                                                                  int32_t *restrict v, int32_t c,
+                                                                  int32_t d0,
+                                                                  int32_t *restrict acc) {
+  const __m512i vL = _mm512_set1_epi32(L), vL1 = _mm512_set1_epi32(L - 1);
+  const __m512i vcap = _mm512_set1_epi32(cap), one = _mm512_set1_epi32(1);
+  const __m512i vc = _mm512_set1_epi32(c), vd0 = _mm512_set1_epi32(d0);
+  __m512i a0 = _mm512_setzero_si512(), a1 = a0, a2 = a0;
+  for (int32_t i = 0; i < n; i += 16) {
+    const __mmask16 k = n - i >= 16 ? (__mmask16)0xffff : (__mmask16)((1u << (n - i)) - 1);
+    __m512i X0, X1, V0, V1;
+    if (k == 0xffff) {
+      X0 = _mm512_loadu_si512((const void *)(x + i));
+      X1 = _mm512_loadu_si512((const void *)(x + i + 1));
+      V0 = _mm512_loadu_si512((const void *)(v + i));
+      V1 = _mm512_loadu_si512((const void *)(v + i + 1));
+    } else {
+      X0 = _mm512_maskz_loadu_epi32(k, x + i);
+      X1 = _mm512_maskz_loadu_epi32(k, x + i + 1);
+      V0 = _mm512_maskz_loadu_epi32(k, v + i);
+      V1 = _mm512_maskz_loadu_epi32(k, v + i + 1);
+    }
+    const __m512i t = _mm512_sub_epi32(X1, X0);
+    const __m512i G = _mm512_min_epu32(_mm512_sub_epi32(t, one), _mm512_add_epi32(t, vL1));
+    const __m512i W = _mm512_min_epi32(_mm512_min_epi32(_mm512_add_epi32(V0, one), vcap), G);
+    __m512i Y = _mm512_add_epi32(X0, W);
+    Y = _mm512_min_epu32(Y, _mm512_sub_epi32(Y, vL));
+    const __m512i E = _mm512_sub_epi32(G, W);
+    if (k == 0xffff) {
+      _mm512_storeu_si512((void *)(v + i), W);
+      _mm512_storeu_si512((void *)(x + i), Y);
+      a0 = _mm512_ternarylogic_epi32(a0, V1, vc, 0xf6);
+      a1 = _mm512_ternarylogic_epi32(a1, W, V1, 0xf6);
+      a2 = _mm512_ternarylogic_epi32(a2, E, vd0, 0xf6);
+    } else {
+      _mm512_mask_storeu_epi32(v + i, k, W);
+      _mm512_mask_storeu_epi32(x + i, k, Y);
+      a0 = _mm512_mask_ternarylogic_epi32(a0, k, V1, vc, 0xf6);
+      a1 = _mm512_mask_ternarylogic_epi32(a1, k, W, V1, 0xf6);
+      a2 = _mm512_mask_ternarylogic_epi32(a2, k, E, vd0, 0xf6);
+    }
+  }
+  acc[0] = _mm512_test_epi32_mask(a0, a0) != 0;
+  acc[1] = _mm512_test_epi32_mask(a1, a1) != 0;
+  acc[2] = _mm512_test_epi32_mask(a2, a2) != 0;
+}
+#endif
+
 static void left_sweep(jam_ring *r, int32_t cap) {
   const int32_t N = r->N, L = r->L;
   int32_t *x = r->x, *v = r->v;
@@ -412,7 +473,12 @@ int jam_kernel_step_probe(jam_ring *r, int right) {
   int32_t d0 = gl - v0;
   d0 += (d0 >> 31) & L;
   int32_t acc[3];
-  probe_cells(N - 1, L, cap, x, v, v0, d0, acc);
+#ifdef JAM_PROBE_AVX512
+  if (__builtin_cpu_supports("avx512f"))
+    probe_cells_avx512(N - 1, L, cap, x, v, v0, d0, acc);
+  else
+#endif
+    probe_cells(N - 1, L, cap, x, v, v0, d0, acc);
   /* car N-1: it sees car 0 at its old cell (parallel) or at its new one (right) */
   int32_t g = right ? x[0] - xl - 1 : gl;
   g += (g >> 31) & L;
