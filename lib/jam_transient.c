@@ -432,6 +432,19 @@ static int64_t stride_at(int64_t t) {
    SUB steps. */
 #define SUB 64
 
+/* One step of r out of place, into the one of buffers 0..2 that is
+   neither r's (*cur) nor the checkpoint's (ck); returns r's buffer before
+   (which keeps the state). */
+static int step_out(const jam_transient *s, jam_ring *r, int32_t *const *bx, int32_t *const *bv,
+                    int *cur, int ck) {
+  const int old = *cur, f = old != 0 && ck != 0 ? 0 : old != 1 && ck != 1 ? 1 : 2;
+  jam_kernel_step_to(r, s->right, bx[f], bv[f]);
+  r->x = bx[f];
+  r->v = bv[f];
+  *cur = f;
+  return old;
+}
+
 /* The run steps in three buffers, r's own arrays and two spares, and
    copies nothing on its way. A check tests C(te-1) -> C(te) in place; with
    no hit (tau >= te) C(te) becomes the checkpoint where it is, and the
@@ -459,21 +472,15 @@ static jam_status fused_run(jam_transient *s, jam_ring *r, int64_t max_steps,
       return JAM_ECANCELED;
     while (t < tc) {
       const int64_t te = t + SUB < tc ? t + SUB : tc, half = t_cp + (te - t_cp) / 2;
-      for (int snap = 0; snap < 2; snap++) { /* out of place from C(t_cp), then from C(half) */
-        if (snap == 0 ? ck != cur || t >= te - 1 : half <= t || half >= te - 1)
-          continue;
-        for (; t < half && snap; t++)
-          jam_rule_step(s->rule, r, NULL);
-        const int f = cur != 0 && ck != 0 ? 0 : cur != 1 && ck != 1 ? 1 : 2;
-        jam_kernel_step_to(r, s->right, bx[f], bv[f]);
-        if (snap) {
-          mb = cur;
-          m = t;
-        }
-        cur = f;
-        r->x = bx[cur];
-        r->v = bv[cur];
+      if (ck == cur && t < te - 1) { /* r is the checkpoint */
+        step_out(s, r, bx, bv, &cur, ck);
         t++;
+      }
+      if (half > t && half < te - 1) { /* the snapshot C(half), neither r nor the checkpoint */
+        for (; t < half; t++)
+          jam_rule_step(s->rule, r, NULL);
+        mb = step_out(s, r, bx, bv, &cur, ck);
+        m = t++;
       }
       for (; t < te - 1; t++)
         jam_rule_step(s->rule, r, NULL);

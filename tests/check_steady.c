@@ -222,6 +222,56 @@ START_TEST(own_rule_takes_the_keys_path) {
 }
 END_TEST
 
+START_TEST(fused_run_under_every_cap) {
+  /* The fused checks (parallel and right circular) under every cap from 1
+     to 80 steps, so that the cap cuts strides anywhere, down to a single
+     step: a steady state with tau <= cap - 1 comes with the tau of the run
+     without a cap and leaves the ring at C(tau+1), a later one gives a
+     censored run of cap steps that leaves it at C(cap), both against plain
+     stepping. 60 rings of up to 200 cells per scheme. */
+  jam_rng rng;
+  jam_rng_init(&rng, 80, 0);
+  const jam_rule *rules[2] = {&jam_rule_parallel, &jam_rule_right};
+  for (int s = 0; s < 2; s++)
+    for (int k = 0; k < 60; k++) {
+      int32_t L = 2 + (int32_t)jam_rng_below(&rng, 199);
+      int32_t N = 2 + (int32_t)jam_rng_below(&rng, (uint64_t)(L - 1));
+      int32_t vmax = 1 + (int32_t)jam_rng_below(&rng, 6);
+      jam_ring *r0, *r, *q;
+      ck_assert_int_eq(jam_ring_alloc(&r0, L, N, vmax), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&r, L, N, vmax), JAM_OK);
+      ck_assert_int_eq(jam_ring_alloc(&q, L, N, vmax), JAM_OK);
+      jam_ring_random(r0, &rng, JAM_RING_VINIT_RING);
+      jam_ring_copy(r, r0);
+      jam_steady_result full = run(r, rules[s], 200000);
+      for (int64_t cap = 1; cap <= 80 && full.outcome == JAM_STEADY_SETTLED; cap++) {
+        jam_ring_copy(r, r0);
+        jam_ring_copy(q, r0);
+        jam_steady_result res = run(r, rules[s], cap);
+        int64_t n = cap;
+        if (full.tau <= cap - 1) {
+          ck_assert_int_eq(res.outcome, JAM_STEADY_SETTLED);
+          ck_assert_int_eq(res.tau, full.tau);
+          ck_assert_int_eq(res.period, 1);
+          n = full.tau + 1;
+        } else {
+          ck_assert_int_eq(res.outcome, JAM_STEADY_CENSORED);
+          ck_assert_int_eq(res.steps, cap);
+        }
+        for (int64_t t = 0; t < n; t++)
+          jam_rule_step(rules[s], q, NULL);
+        for (int32_t i = 0; i < N; i++) {
+          ck_assert_int_eq(r->x[i], q->x[i]);
+          ck_assert_int_eq(r->v[i], q->v[i]);
+        }
+      }
+      jam_ring_free(r0);
+      jam_ring_free(r);
+      jam_ring_free(q);
+    }
+}
+END_TEST
+
 /* A random ring of L in lo..hi cells at a density in 0.05..0.95. */
 static jam_ring *random_ring(jam_rng *rng, int32_t lo, int32_t hi, int32_t vmax,
                              int32_t nmin) {
@@ -322,6 +372,7 @@ static Suite *make_steady_suite(void) {
   tcase_add_test(facts, detector_matches_brute_force);
   tcase_add_test(facts, run_matches_step_by_step_detection);
   tcase_add_test(facts, own_rule_takes_the_keys_path);
+  tcase_add_test(facts, fused_run_under_every_cap);
   tcase_add_test(facts, parallel_unlimited_mean_speed);
   tcase_add_test(facts, parallel_vmax5_flow);
   tcase_add_test(facts, left_unlimited_one_cluster);
