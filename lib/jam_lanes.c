@@ -207,19 +207,11 @@ static int64_t stride_at(int64_t t) {
 /* The replay of one lane from its checkpoint C(t_cp) (in r) up to C(te):
    the first k in t_cp..te-1 with C(k+1) ~ C(k) (the hit bits of
    jam_kernel_step_probe in mask: fixed only for a pinned rule, as
-   jam_transient's fused_hit), r left at C(k+1); b is scratch of r's shape. -1 if none. */
-static int64_t lane_replay(jam_ring *r, jam_ring *b, int right, int mask, int64_t t_cp,
-                           int64_t te) {
-  for (int64_t k = t_cp; k < te; k++) {
-    int h = jam_kernel_step_probe(r, right, b->x, b->v) & mask;
-    int32_t *tx = r->x, *tv = r->v;
-    r->x = b->x;
-    r->v = b->v;
-    b->x = tx;
-    b->v = tv;
-    if (h)
+   jam_transient's fused_hit), r left at C(k+1). -1 if none. */
+static int64_t lane_replay(jam_ring *r, int right, int mask, int64_t t_cp, int64_t te) {
+  for (int64_t k = t_cp; k < te; k++)
+    if (jam_kernel_step_probe(r, right) & mask)
       return k;
-  }
   return -1;
 }
 
@@ -281,7 +273,7 @@ struct lanes_run {
   int32_t N, L, cap;
   int right, mask; /* jam_rule_right; the translations the rule's test accepts */
   int32_t *bx[3], *bv[3], *sg, *sv; /* state, checkpoint, next; Brent's snapshot */
-  jam_ring *b, *c;                  /* scratch of a replay, of a lane alone */
+  jam_ring *c;                      /* a lane alone: its checkpoint */
   int32_t *kg, *kv;                 /* a lane alone: its snapshot */
   int64_t paid, used;               /* lane-steps run, and of those of running lanes */
 };
@@ -299,73 +291,81 @@ struct sched {
 #define LANES_ALONE 8
 #endif
 
-/* Lane l alone from where the lanes left it: C(t) in rings[l], the
-   checkpoint C(t_cp) in z->c, Brent's snapshot in z->kg, z->kv: the loop
-   of lanes_transient over one ring, with jam_rule_step and
-   jam_kernel_step_probe, the same schedule and the same tests, so the
-   lane ends exactly as it would have in the lanes. */
+/* Lane l alone from where the lanes left it: C(t) in rings[l] (no hit at
+   the check at t, so tau >= t: C(t) serves as the checkpoint), Brent's
+   snapshot in z->kg, z->kv: the loop of lanes_transient over one ring,
+   with jam_rule_step and jam_kernel_step_probe, the same schedule and the
+   same tests, so the lane ends exactly as it would have in the lanes. The
+   checkpoint is kept in z->c without a copy: the first step after a check
+   goes out of place (jam_kernel_step_to). */
 static int lane_alone(struct lanes_run *z, jam_ring *r, struct sched sc, int64_t max_steps,
                       const volatile sig_atomic_t *stop, int *state, jam_steady_result *run,
                       int *lst) {
   const int32_t N = z->N, L = z->L;
-  jam_ring *cp = z->c, *b = z->b;
+  jam_ring *cp = z->c;
+  jam_ring_copy(cp, r); /* the checkpoint C(t) */
+  sc.t_cp = sc.t;
   while (sc.t < max_steps) {
     if (stop && *stop)
       return JAM_ECANCELED;
     const int64_t t_start = sc.t,
                   tc = sc.t + stride_at(sc.t) < max_steps ? sc.t + stride_at(sc.t) : max_steps;
+    if (tc - sc.t >= 2) { /* r's arrays are free: the checkpoint stays in cp's */
+      jam_kernel_step_to(cp, z->right, r->x, r->v);
+      sc.t++;
+    } else {
+      jam_ring_copy(r, cp);
+    }
     for (; sc.t < tc - 1; sc.t++)
       jam_rule_step(z->rule, r, NULL);
-    const int h = jam_kernel_step_probe(r, z->right, b->x, b->v) & z->mask;
+    const int h = jam_kernel_step_probe(r, z->right) & z->mask;
     sc.t = tc;
     if (h) { /* tau from the checkpoint, as in the lanes */
-      const int64_t tau = lane_replay(cp, b, z->right, z->mask, sc.t_cp, tc);
+      const int64_t tau = lane_replay(cp, z->right, z->mask, sc.t_cp, tc);
       jam_ring_copy(r, cp);
       *state = LANE_DONE;
       *lst = tau < 0 ? JAM_EINVARIANT : JAM_OK;
       *run = (jam_steady_result){JAM_STEADY_SETTLED, tau, 1, tc};
       return JAM_OK;
     }
-    /* C(tc-1) (r's arrays) is the checkpoint, C(tc) (b's) the state */
-    int32_t *ox = cp->x, *ov = cp->v;
+    sc.t_cp = tc; /* C(tc) is the next checkpoint (after Brent's look at it) */
+    if (tc - t_start >= STRIDE) {
+      if (!sc.brent) {
+        sc.brent = 1;
+        sc.since = -1;
+      }
+      ++sc.since;
+      if (sc.since > 0) {
+        int32_t diff = 0;
+        for (int32_t i = 0; i < N && !diff; i++) {
+          int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
+          g += (g >> 31) & L;
+          diff = (g ^ z->kg[i]) | (r->v[i] ^ z->kv[i]);
+        }
+        if (!diff) {
+          *state = LANE_SCALAR;
+          return JAM_OK;
+        }
+      }
+      if (sc.since == 0 || sc.since == sc.power) {
+        if (sc.since > 0)
+          sc.power *= 2;
+        for (int32_t i = 0; i < N; i++) {
+          int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
+          z->kg[i] = g + ((g >> 31) & L);
+          z->kv[i] = r->v[i];
+        }
+        sc.since = 0;
+      }
+    }
+    int32_t *ox = cp->x, *ov = cp->v; /* C(tc) into cp, without a copy */
     cp->x = r->x;
     cp->v = r->v;
-    r->x = b->x;
-    r->v = b->v;
-    b->x = ox;
-    b->v = ov;
-    sc.t_cp = tc - 1;
-    if (tc - t_start < STRIDE)
-      continue;
-    if (!sc.brent) {
-      sc.brent = 1;
-      sc.since = -1;
-    }
-    ++sc.since;
-    if (sc.since > 0) {
-      int32_t diff = 0;
-      for (int32_t i = 0; i < N && !diff; i++) {
-        int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
-        g += (g >> 31) & L;
-        diff = (g ^ z->kg[i]) | (r->v[i] ^ z->kv[i]);
-      }
-      if (!diff) {
-        *state = LANE_SCALAR;
-        return JAM_OK;
-      }
-    }
-    if (sc.since == 0 || sc.since == sc.power) {
-      if (sc.since > 0)
-        sc.power *= 2;
-      for (int32_t i = 0; i < N; i++) {
-        int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
-        z->kg[i] = g + ((g >> 31) & L);
-        z->kv[i] = r->v[i];
-      }
-      sc.since = 0;
-    }
+    r->x = ox;
+    r->v = ov;
   }
-  *state = LANE_DONE; /* censored at the cap, in C(max_steps) */
+  jam_ring_copy(r, cp); /* censored at the cap, in C(max_steps) */
+  *state = LANE_DONE;
   *lst = JAM_OK;
   *run = (jam_steady_result){JAM_STEADY_CENSORED, -1, 0, max_steps};
   return JAM_OK;
@@ -407,7 +407,7 @@ static int lanes_transient(struct lanes_run *z, int *state, int64_t max_steps,
       /* C(tc) ~ C(tc-1): tau is the first k in t_cp..tc-1 with C(k+1) ~ C(k) */
       jam_ring *r = rings[l];
       lane_out(z->bx[ck], z->bv[ck], l, N, r->x, r->v);
-      const int64_t tau = lane_replay(r, z->b, z->right, z->mask, t_cp, tc);
+      const int64_t tau = lane_replay(r, z->right, z->mask, t_cp, tc);
       state[l] = LANE_DONE;
       running--;
       lst[l] = tau < 0 ? JAM_EINVARIANT : JAM_OK; /* the test is exact: it must find it */
@@ -447,7 +447,6 @@ static int lanes_transient(struct lanes_run *z, int *state, int64_t max_steps,
         if (state[l] != LANE_RUNNING)
           continue;
         lane_out(z->bx[cur], z->bv[cur], l, N, rings[l]->x, rings[l]->v);
-        lane_out(z->bx[ck], z->bv[ck], l, N, z->c->x, z->c->v);
         if (brent)
           lane_out(z->sg, z->sv, l, N, z->kg, z->kv);
         const struct sched sc = {t, t_cp, since, power, brent};
@@ -570,9 +569,7 @@ jam_status jam_lanes_measure(const jam_measure_spec *spec, const int64_t *sample
   const size_t rows = (size_t)(N + 1) * W;
   int status = JAM_OK;
   if (n >= LANES_MIN) { /* one workspace for all the groups */
-    status = jam_ring_alloc(&z.b, L, N, spec->vmax);
-    if (status == JAM_OK)
-      status = jam_ring_alloc(&z.c, L, N, spec->vmax);
+    status = jam_ring_alloc(&z.c, L, N, spec->vmax);
     for (int l = 0; l < W && status == JAM_OK; l++)
       status = jam_ring_alloc(&rings[l], L, N, spec->vmax);
     /* aligned_alloc wants a multiple of the alignment */
@@ -586,7 +583,7 @@ jam_status jam_lanes_measure(const jam_measure_spec *spec, const int64_t *sample
       }
       goto done;
     }
-    z.cap = jam_ring_vcap(z.b);
+    z.cap = jam_ring_vcap(z.c);
     for (int k = 0; k < 3; k++) {
       z.bx[k] = buf + (size_t)(2 * k) * rows;
       z.bv[k] = buf + (size_t)(2 * k + 1) * rows;
@@ -616,7 +613,6 @@ done:
   for (int l = 0; l < W; l++)
     jam_ring_free(rings[l]);
   free(buf);
-  jam_ring_free(z.b);
   jam_ring_free(z.c);
   return status;
 }

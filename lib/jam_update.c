@@ -49,34 +49,49 @@ static void step_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
   }
 }
 
-/* step_cells for cars 0..n-1 from x, v (the car ahead of the last at
-   x[n], v[n]) into nx, nv: out of place, so the old state survives (the
-   transient detector's checkpoint) at no cost. The tests of the step go to
-   acc: acc[0] the bits in which a speed before or after differs from c,
-   acc[1] those in which a new speed differs from the old speed of the car
-   ahead, acc[2] those in which gap_i - v_{i+1} (mod L) differs from d0. */
+/* step_cells for cars 0..n-1 (the car ahead of the last at x[n], v[n],
+   not moved here) with the tests of the transient detector's checks in the
+   same pass: acc[0] gets the bits in which the old speed of the car ahead
+   differs from c, acc[1] those in which a new speed differs from it,
+   acc[2] those in which gap_i - (the new speed of car i) differs from d0.
+   Three xor-ors a car on top of the step (jam_kernel_step_probe says why
+   they suffice); in place, in the same order as step_cells. */
 JAM_KERNEL
-static void probe_cells(int32_t n, int32_t L, int32_t cap, const int32_t *restrict x,
-                        const int32_t *restrict v, int32_t *restrict nx, int32_t *restrict nv,
-                        int32_t c, int32_t d0, int32_t *restrict acc) {
+static void probe_cells(int32_t n, int32_t L, int32_t cap, int32_t *restrict x,
+                        int32_t *restrict v, int32_t c, int32_t d0, int32_t *restrict acc) {
   int32_t a0 = 0, a1 = 0, a2 = 0;
   for (int32_t i = 0; i < n; i++) {
     int32_t g = x[i + 1] - x[i] - 1;
     g += (g >> 31) & L;
-    int32_t vo = v[i], vn = v[i + 1];
-    int32_t w = min3(vo + 1, g, cap);
+    int32_t vn = v[i + 1];
+    int32_t w = min3(v[i] + 1, g, cap);
     int32_t y = x[i] + w;
-    nv[i] = w;
-    nx[i] = y >= L ? y - L : y;
-    int32_t e = g - vn;
-    e += (e >> 31) & L;
-    a0 |= (vo ^ c) | (w ^ c);
+    v[i] = w;
+    x[i] = y >= L ? y - L : y;
+    a0 |= vn ^ c;
     a1 |= w ^ vn;
-    a2 |= e ^ d0;
+    a2 |= (g - w) ^ d0;
   }
   acc[0] = a0;
   acc[1] = a1;
   acc[2] = a2;
+}
+
+/* step_cells out of place: cars 0..n-1 from x, v (the car ahead of the
+   last at x[n], v[n]) into nx, nv, so that the old state survives (the
+   transient detector's checkpoint). */
+JAM_KERNEL
+static void step_cells_to(int32_t n, int32_t L, int32_t cap, const int32_t *restrict x,
+                          const int32_t *restrict v, int32_t *restrict nx,
+                          int32_t *restrict nv) {
+  for (int32_t i = 0; i < n; i++) {
+    int32_t g = x[i + 1] - x[i] - 1;
+    g += (g >> 31) & L;
+    int32_t w = min3(v[i] + 1, g, cap);
+    int32_t y = x[i] + w;
+    nv[i] = w;
+    nx[i] = y >= L ? y - L : y;
+  }
 }
 
 /* Speed of car i from its gap to a car ahead at cell `ahead`. */
@@ -288,6 +303,67 @@ __attribute__((target("avx512f"))) static void left_scan_avx512(int32_t N, int32
 }
 #endif
 
+#ifdef JAM_LEFT_AVX512
+#define JAM_PROBE_AVX512 1
+/* probe_cells in AVX-512 intrinsics (the CPU has it: see
+   jam_kernel_step_probe), the same arithmetic lane by lane, so the same
+   cells and speeds bit for bit and the same zero or nonzero accumulators:
+   the wraps as an unsigned minimum (g = min(t-1, t-1+L) for t = x[i+1] -
+   x[i] in -L+1..L-1, y = min(y, y-L) for y in 0..2L-2), each test one
+   vpternlogd a | (b ^ c), and the last n % 16 cars in one masked block
+   instead of gcc's scalar tail (a quarter of the probe at N = 200). In
+   place: each block loads cars i..i+16 before it stores i..i+15. acc[k] is
+   then 0 or 1. */
+__attribute__((target("avx512f"))) static void probe_cells_avx512(int32_t n, int32_t L,
+                                                                  int32_t cap,
+                                                                  int32_t *restrict x,
+                                                                  int32_t *restrict v, int32_t c,
+                                                                  int32_t d0,
+                                                                  int32_t *restrict acc) {
+  const __m512i vL = _mm512_set1_epi32(L), vL1 = _mm512_set1_epi32(L - 1);
+  const __m512i vcap = _mm512_set1_epi32(cap), one = _mm512_set1_epi32(1);
+  const __m512i vc = _mm512_set1_epi32(c), vd0 = _mm512_set1_epi32(d0);
+  __m512i a0 = _mm512_setzero_si512(), a1 = a0, a2 = a0;
+  for (int32_t i = 0; i < n; i += 16) {
+    const __mmask16 k = n - i >= 16 ? (__mmask16)0xffff : (__mmask16)((1u << (n - i)) - 1);
+    __m512i X0, X1, V0, V1;
+    if (k == 0xffff) {
+      X0 = _mm512_loadu_si512((const void *)(x + i));
+      X1 = _mm512_loadu_si512((const void *)(x + i + 1));
+      V0 = _mm512_loadu_si512((const void *)(v + i));
+      V1 = _mm512_loadu_si512((const void *)(v + i + 1));
+    } else {
+      X0 = _mm512_maskz_loadu_epi32(k, x + i);
+      X1 = _mm512_maskz_loadu_epi32(k, x + i + 1);
+      V0 = _mm512_maskz_loadu_epi32(k, v + i);
+      V1 = _mm512_maskz_loadu_epi32(k, v + i + 1);
+    }
+    const __m512i t = _mm512_sub_epi32(X1, X0);
+    const __m512i G = _mm512_min_epu32(_mm512_sub_epi32(t, one), _mm512_add_epi32(t, vL1));
+    const __m512i W = _mm512_min_epi32(_mm512_min_epi32(_mm512_add_epi32(V0, one), vcap), G);
+    __m512i Y = _mm512_add_epi32(X0, W);
+    Y = _mm512_min_epu32(Y, _mm512_sub_epi32(Y, vL));
+    const __m512i E = _mm512_sub_epi32(G, W);
+    if (k == 0xffff) {
+      _mm512_storeu_si512((void *)(v + i), W);
+      _mm512_storeu_si512((void *)(x + i), Y);
+      a0 = _mm512_ternarylogic_epi32(a0, V1, vc, 0xf6);
+      a1 = _mm512_ternarylogic_epi32(a1, W, V1, 0xf6);
+      a2 = _mm512_ternarylogic_epi32(a2, E, vd0, 0xf6);
+    } else {
+      _mm512_mask_storeu_epi32(v + i, k, W);
+      _mm512_mask_storeu_epi32(x + i, k, Y);
+      a0 = _mm512_mask_ternarylogic_epi32(a0, k, V1, vc, 0xf6);
+      a1 = _mm512_mask_ternarylogic_epi32(a1, k, W, V1, 0xf6);
+      a2 = _mm512_mask_ternarylogic_epi32(a2, k, E, vd0, 0xf6);
+    }
+  }
+  acc[0] = _mm512_test_epi32_mask(a0, a0) != 0;
+  acc[1] = _mm512_test_epi32_mask(a1, a1) != 0;
+  acc[2] = _mm512_test_epi32_mask(a2, a2) != 0;
+}
+#endif
+
 static void left_sweep(jam_ring *r, int32_t cap) {
   const int32_t N = r->N, L = r->L;
   int32_t *x = r->x, *v = r->v;
@@ -379,26 +455,52 @@ int jam_update_right_disturbed_by(jam_ring *r, jam_rng *rng, int32_t dv, int32_t
   return status;
 }
 
-int jam_kernel_step_probe(const jam_ring *r, int right, int32_t *restrict nx,
-                          int32_t *restrict nv) {
+/* The tests, exact given the ring's invariants (cells in ring order,
+   speeds >= 0, so 0 <= w_i <= gap_i for every new speed w_i). SHIFT1 needs
+   w_i = v_{i+1} for all i (acc[1] = 0); then gap_i - v_{i+1} (mod L) is
+   gap_i - w_i, in 0..L-1 already, so d constant is acc[2] = 0 (with
+   acc[1] != 0 neither bit is set, whatever acc[2] says). FIXED: every old
+   speed equal to c = v_0 (acc[0] = 0) and every new one too, which with
+   w_i = v_{i+1} = c is acc[1] = 0 again. */
+int jam_kernel_step_probe(jam_ring *r, int right) {
   const int32_t cap = jam_ring_vcap(r), N = r->N, L = r->L;
-  const int32_t *x = r->x, *v = r->v;
-  /* car N-1 of C(t): its gap and d, the reference d0 of the others */
-  int32_t gl = x[0] - x[N - 1] - 1;
+  int32_t *x = r->x, *v = r->v;
+  /* car N-1 of C(t): its gap and d, the reference d0 of the others; and
+     car 0 as it was, which the pass overwrites */
+  const int32_t x0 = x[0], v0 = v[0], xl = x[N - 1], vl = v[N - 1];
+  int32_t gl = x0 - xl - 1;
   gl += (gl >> 31) & L;
-  int32_t d0 = gl - v[0];
+  int32_t d0 = gl - v0;
   d0 += (d0 >> 31) & L;
   int32_t acc[3];
-  probe_cells(N - 1, L, cap, x, v, nx, nv, v[0], d0, acc);
+#ifdef JAM_PROBE_AVX512
+  if (__builtin_cpu_supports("avx512f"))
+    probe_cells_avx512(N - 1, L, cap, x, v, v0, d0, acc);
+  else
+#endif
+    probe_cells(N - 1, L, cap, x, v, v0, d0, acc);
   /* car N-1: it sees car 0 at its old cell (parallel) or at its new one (right) */
-  int32_t g = right ? nx[0] - x[N - 1] - 1 : gl;
+  int32_t g = right ? x[0] - xl - 1 : gl;
+  g += (g >> 31) & L;
+  int32_t w = min3(vl + 1, g, cap), y = xl + w;
+  v[N - 1] = w;
+  x[N - 1] = y >= L ? y - L : y;
+  acc[1] |= w ^ v0;
+  if (acc[1] != 0)
+    return 0;
+  return (acc[0] == 0 ? JAM_KERNEL_FIXED : 0) | (acc[2] == 0 ? JAM_KERNEL_SHIFT1 : 0);
+}
+
+void jam_kernel_step_to(const jam_ring *r, int right, int32_t *restrict nx,
+                        int32_t *restrict nv) {
+  const int32_t cap = jam_ring_vcap(r), N = r->N, L = r->L;
+  const int32_t *x = r->x, *v = r->v;
+  step_cells_to(N - 1, L, cap, x, v, nx, nv);
+  int32_t g = (right ? nx[0] : x[0]) - x[N - 1] - 1;
   g += (g >> 31) & L;
   int32_t w = min3(v[N - 1] + 1, g, cap), y = x[N - 1] + w;
   nv[N - 1] = w;
   nx[N - 1] = y >= L ? y - L : y;
-  acc[0] |= (v[N - 1] ^ v[0]) | (w ^ v[0]);
-  acc[1] |= w ^ v[0];
-  return (acc[0] == 0 ? JAM_KERNEL_FIXED : 0) | ((acc[1] | acc[2]) == 0 ? JAM_KERNEL_SHIFT1 : 0);
 }
 
 void jam_update_left(jam_ring *r, jam_rng *rng) {

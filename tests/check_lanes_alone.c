@@ -61,6 +61,14 @@ START_TEST(alone_matches_one_by_one) {
         .seed = 9 + (uint64_t)k, .damage = 1, .damage_stats = k % 3 == 0};
     compare(&spec, 8 + (int)jam_rng_below(&g, 9));
   }
+  /* every cap from 1 to 80: the strides the cap cuts short, down to one step */
+  for (int64_t cap = 1; cap <= 80; cap++)
+    for (int k = 0; k < 4; k++) {
+      jam_measure_spec spec = {.rule = k % 2 ? &jam_rule_right : &jam_rule_parallel, .L = 60,
+                               .N = k < 2 ? 15 : 40, .vmax = 5, .vinit = JAM_RING_VINIT_RING,
+                               .max_steps = cap, .seed = 5, .damage = 1};
+      compare(&spec, 8);
+    }
   jam_measure_spec c = {.rule = &jam_rule_right, .L = 31, .N = 30, .vmax = JAM_RING_VMAX_INF,
                         .vinit = JAM_RING_VINIT_RING, .max_steps = 5000, .seed = 10, .damage = 1};
   compare(&c, JAM_LANES);
