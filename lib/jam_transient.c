@@ -579,10 +579,29 @@ jam_status jam_transient_run(jam_transient *s, jam_ring *r, int64_t max_steps,
     int64_t tc = t + stride_at(t) < max_steps ? t + stride_at(t) : max_steps;
     if (s->stop && *s->stop)
       return JAM_ECANCELED;
-    for (; t < tc - 1; t++)
-      jam_rule_step(s->rule, r, NULL);
     struct probe p;
     int32_t range[2];
+    if (s->moves_by_speed && stride_at(t) == STRIDE_MIN) {
+      /* The first strides test every step: the test is a pass over the
+         speeds, cheaper than the replay a hit would need there (most
+         transients of the left circular update end within 8 steps). The
+         first hit is the replay's (a steady state stays one), and the run
+         reports the stride's end as the schedule does. */
+      probe_before(s, r, NULL, &p);
+      for (; t < tc; t++) {
+        jam_rule_step(s->rule, r, NULL);
+        if (probe_after(s, r, &p, range))
+          return finish(r, res, (jam_steady_result){JAM_STEADY_SETTLED, t, 1, tc});
+        probe_before(s, r, range, &p);
+      }
+      if (stride_at(t) != STRIDE_MIN) { /* the checkpoint of the replays from here on */
+        checkpoint(s, r, &cx, &cv);
+        t_cp = t;
+      }
+      continue;
+    }
+    for (; t < tc - 1; t++)
+      jam_rule_step(s->rule, r, NULL);
     probe_before(s, r, NULL, &p); /* C(tc-1) */
     jam_rule_step(s->rule, r, NULL);
     const int hit = probe_after(s, r, &p, range); /* C(tc) ~ C(tc-1): the first such t follows */
