@@ -61,51 +61,38 @@ jam_status jam_ensemble_run(int64_t n, int threads, jam_ensemble_fn fn, void *ct
                                     progress_arg, NULL);
 }
 
+/* The samples of a jam_ensemble_run_stoppable, a batch at a time. */
+struct each {
+  jam_ensemble_fn fn;
+  void *ctx;
+  char *slots;
+  size_t size;
+  const volatile sig_atomic_t *stop;
+};
+
+static int run_each(void *arg, int64_t first, int64_t count) {
+  const struct each *e = arg;
+  int status = JAM_OK;
+  for (int64_t i = first; i < first + count; i++) { /* a stop starts no further sample */
+    int st = e->stop && *e->stop ? JAM_ECANCELED : e->fn(e->ctx, i, e->slots + (size_t)i * e->size);
+    status = status == JAM_OK ? st : status;
+  }
+  return status;
+}
+
 jam_status jam_ensemble_run_stoppable(int64_t n, int threads, jam_ensemble_fn fn, void *ctx,
                                void *results, size_t result_size,
                                jam_ensemble_progress progress, void *progress_arg,
                                const volatile sig_atomic_t *stop) {
   if (n < 0 || !fn || (n > 0 && result_size > 0 && !results))
     return JAM_EINVAL;
-  int64_t done = 0, first_failed = n;
-  int failed_status = JAM_OK;
-  char *slots = results;
   threads = jam_ensemble_threads(threads);
-  if (n > 0 && threads > n) /* no idle threads: the results do not depend on it */
-    threads = (int)n;
-  if (jam_ensemble_probe(threads) != JAM_OK)
-    return JAM_ETHREADS;
-  (void)threads;
   /* chunks of samples: fewer trips to the shared counter for short samples,
      still about 64 chunks per thread for the balance at the end */
   int64_t chunk = threads > 1 ? n / ((int64_t)threads * 64) : 1;
   chunk = chunk < 1 ? 1 : chunk > 64 ? 64 : chunk;
-  (void)chunk;
-  JAM_OMP(omp parallel for schedule(dynamic, chunk) num_threads(threads))
-  for (int64_t i = 0; i < n; i++) {
-    int status = stop && *stop ? JAM_ECANCELED : fn(ctx, i, slots + (size_t)i * result_size);
-    int64_t now = 0;
-    if (progress) {
-      JAM_OMP(omp atomic capture)
-      now = ++done;
-    }
-    if (status != JAM_OK) {
-      JAM_OMP(omp critical(jam_ensemble_failure))
-      if (i < first_failed) {
-        first_failed = i;
-        failed_status = status;
-      }
-    }
-#ifdef _OPENMP
-    if (progress && omp_get_thread_num() == 0)
-#else
-    if (progress)
-#endif
-      progress(progress_arg, now, n);
-  }
-  if (stop && *stop)
-    return JAM_ECANCELED;
-  return failed_status;
+  struct each e = {fn, ctx, results, result_size, stop};
+  return jam_ensemble_run_batches(n, chunk, threads, run_each, &e, progress, progress_arg, stop);
 }
 
 jam_status jam_ensemble_run_batches(int64_t n, int64_t batch, int threads,
