@@ -301,7 +301,7 @@ struct sched {
 static int lane_alone(struct lanes_run *z, jam_ring *r, struct sched sc, int64_t max_steps,
                       const volatile sig_atomic_t *stop, int *state, jam_steady_result *run,
                       int *lst) {
-  const int32_t N = z->N, L = z->L;
+  const int32_t N = z->N;
   jam_ring *cp = z->c;
   jam_ring_copy(cp, r); /* the checkpoint C(t) */
   sc.t_cp = sc.t;
@@ -337,11 +337,8 @@ static int lane_alone(struct lanes_run *z, jam_ring *r, struct sched sc, int64_t
       ++sc.since;
       if (sc.since > 0) {
         int32_t diff = 0;
-        for (int32_t i = 0; i < N && !diff; i++) {
-          int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
-          g += (g >> 31) & L;
-          diff = (g ^ z->kg[i]) | (r->v[i] ^ z->kv[i]);
-        }
+        for (int32_t i = 0; i < N && !diff; i++)
+          diff = (jam_ring_gap(r, i) ^ z->kg[i]) | (r->v[i] ^ z->kv[i]);
         if (!diff) {
           *state = LANE_SCALAR;
           return JAM_OK;
@@ -350,11 +347,8 @@ static int lane_alone(struct lanes_run *z, jam_ring *r, struct sched sc, int64_t
       if (sc.since == 0 || sc.since == sc.power) {
         if (sc.since > 0)
           sc.power *= 2;
-        for (int32_t i = 0; i < N; i++) {
-          int32_t g = (i + 1 < N ? r->x[i + 1] : r->x[0]) - r->x[i] - 1;
-          z->kg[i] = g + ((g >> 31) & L);
-          z->kv[i] = r->v[i];
-        }
+        jam_ring_gaps(r, z->kg);
+        memcpy(z->kv, r->v, (size_t)N * sizeof *z->kv);
         sc.since = 0;
       }
     }
@@ -490,10 +484,8 @@ static jam_status lanes_group(struct lanes_run *z, jam_ring **rings,
   jam_steady_result run[W];
   jam_measure_damage_ctx dctx[W] = {{NULL}};
   int status = JAM_OK;
-  for (int j = 0; j < n; j++) { /* the padding too, as jam_measure_sample */
-    memset(&out[j], 0, sizeof out[j]);
-    out[j] = jam_measure_placeholder;
-  }
+  for (int j = 0; j < n; j++)
+    jam_measure_reset(&out[j]);
   for (int l = 0; l < W; l++) { /* each sample's start from its own stream */
     use[l] = l < n;
     state[l] = use[l] ? LANE_RUNNING : LANE_IDLE;
@@ -577,10 +569,8 @@ jam_status jam_lanes_measure(const jam_measure_spec *spec, const int64_t *sample
     if (status == JAM_OK && !(buf = aligned_alloc(64, bytes)))
       status = JAM_ENOMEM;
     if (status != JAM_OK) {
-      for (int64_t j = 0; j < n; j++) {
-        memset(&out[j], 0, sizeof out[j]);
-        out[j] = jam_measure_placeholder;
-      }
+      for (int64_t j = 0; j < n; j++)
+        jam_measure_reset(&out[j]);
       goto done;
     }
     z.cap = jam_ring_vcap(z.c);

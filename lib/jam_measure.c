@@ -64,6 +64,11 @@ static jam_status damage_rule(const jam_measure_spec *spec, jam_rule *own, const
   return JAM_OK;
 }
 
+void jam_measure_reset(jam_measure_result *res) {
+  memset(res, 0, sizeof *res); /* the padding too: a result's bytes are records */
+  *res = jam_measure_placeholder;
+}
+
 jam_status jam_measure_check(const jam_measure_spec *spec) {
   if (!spec->rule || spec->max_steps < 1 ||
       (spec->vinit != JAM_RING_VINIT_RING && spec->vinit != JAM_RING_VINIT_VMAX))
@@ -189,8 +194,7 @@ jam_status jam_measure_sample_rest(const jam_measure_spec *spec, jam_ring *r, ja
 jam_status jam_measure_sample(const jam_measure_spec *spec, int64_t i, jam_measure_result *res) {
   jam_ring *r = NULL;
   jam_transient *det = NULL;
-  memset(res, 0, sizeof *res); /* the padding too: a result's bytes are records */
-  *res = jam_measure_placeholder;
+  jam_measure_reset(res);
   int status = jam_measure_check(spec);
   if (status != JAM_OK)
     return status;
@@ -215,10 +219,8 @@ done:
 
 jam_status jam_measure_samples(const jam_measure_spec *spec, const int64_t *samples, int64_t n,
                                jam_measure_result *out) {
-  for (int64_t j = 0; j < n; j++) { /* the padding too, as jam_measure_sample */
-    memset(&out[j], 0, sizeof out[j]);
-    out[j] = jam_measure_placeholder;
-  }
+  for (int64_t j = 0; j < n; j++)
+    jam_measure_reset(&out[j]);
   int status = n < 1 ? JAM_EINVAL : jam_measure_check(spec);
   if (status != JAM_OK)
     return status;

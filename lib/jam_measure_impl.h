@@ -11,6 +11,10 @@
 /* The result jam_measure_sample starts from (and leaves where it fails). */
 __attribute__((visibility("hidden"))) extern const jam_measure_result jam_measure_placeholder;
 
+/* jam_measure_reset: *res zeroed (padding included: its bytes are a part
+   file's records), then the placeholder. */
+__attribute__((visibility("hidden"))) void jam_measure_reset(jam_measure_result *res);
+
 /* jam_measure_check: JAM_OK, or the status jam_measure_sample returns for a
    spec it refuses before any work. */
 __attribute__((visibility("hidden"))) jam_status jam_measure_check(const jam_measure_spec *spec);

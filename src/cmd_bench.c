@@ -178,9 +178,17 @@ static struct timing median_time_of(jam_ensemble_fn fn, void *ctx, int64_t n, in
   return timing_of(t, c, reps);
 }
 
-static struct timing median_time(struct work *w, int threads, int64_t reps,
-                                 const volatile sig_atomic_t *stop) {
-  return median_time_of(step_ring, w, w->nrings, threads, reps, stop);
+/* The timing of the n tasks fn(ctx, i), each stepping *steps times: the
+   steps doubled until a run takes a tenth of the target, scaled to the
+   target, then the median of the repetitions. */
+static struct timing calibrated_time(jam_ensemble_fn fn, void *ctx, int64_t n, int64_t *steps,
+                                     int threads, const struct opts *o) {
+  while (median_time_of(fn, ctx, n, threads, 1, o->stop).wall < 0.1 * o->seconds &&
+         *steps < (INT64_C(1) << 40))
+    *steps *= 2;
+  *steps = (int64_t)ceil((double)*steps * o->seconds /
+                         (median_time_of(fn, ctx, n, threads, 1, o->stop).wall + 1e-9));
+  return median_time_of(fn, ctx, n, threads, o->reps, o->stop);
 }
 
 /* The lanes workload: the 64 rings in JAM_LANES-ring groups (jam_lanes),
@@ -258,13 +266,7 @@ static void lanes_rows(jam_dat *d, const struct opts *o, jam_ring **rings, int t
     }
     if (ok) {
       struct lanes_work w = {groups, 1};
-      while (median_time_of(step_group, &w, GROUPS, threads, 1, o->stop).wall < 0.1 * o->seconds &&
-             w.steps < (INT64_C(1) << 40))
-        w.steps *= 2;
-      w.steps = (int64_t)ceil(
-          (double)w.steps * o->seconds /
-          (median_time_of(step_group, &w, GROUPS, threads, 1, o->stop).wall + 1e-9));
-      struct timing tm = median_time_of(step_group, &w, GROUPS, threads, o->reps, o->stop);
+      struct timing tm = calibrated_time(step_group, &w, GROUPS, &w.steps, threads, o);
       row(d, o, rules[k]->name, "rings64-lanes", threads, o->reps,
           64.0 * rings[0]->N * (double)w.steps, tm, NAN, NAN);
     }
@@ -298,15 +300,9 @@ static void kernel_rows(jam_dat *d, const struct opts *o, const char *workload, 
     struct work w = {rings, per_thread ? threads : 64, rules[k], 1,
                      jam_rule_is_deterministic(rules[k]) ? NULL : rngs};
     double cars = (double)w.nrings * rings[0]->N;
-    /* calibrate: double the steps until a run takes a tenth of the target */
     if (*o->stop)
       return;
-    while (median_time(&w, threads, 1, o->stop).wall < 0.1 * o->seconds &&
-           w.steps < (INT64_C(1) << 40))
-      w.steps *= 2;
-    w.steps = (int64_t)ceil((double)w.steps * o->seconds /
-                            (median_time(&w, threads, 1, o->stop).wall + 1e-9));
-    struct timing tm = median_time(&w, threads, o->reps, o->stop);
+    struct timing tm = calibrated_time(step_ring, &w, w.nrings, &w.steps, threads, o);
     row(d, o, names[k], workload, threads, o->reps, cars * (double)w.steps, tm, NAN, NAN);
   }
 }

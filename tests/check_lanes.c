@@ -18,74 +18,58 @@ static void random_shape(jam_rng *g, int32_t lmax, int32_t *L, int32_t *N, int32
   *vmax = jam_rng_below(g, 4) == 0 ? JAM_RING_VMAX_INF : 1 + (int32_t)jam_rng_below(g, 8);
 }
 
+/* 16 random starts of one shape (speeds up to L-1 in every other lane if
+   mixed, else in all), 1..max_steps steps (in two calls if split: the
+   state carries over): every lane is where jam_rule_step takes its ring. */
+static void lanes_against_rule(const jam_rule *rule, int32_t L, int32_t N, int32_t vmax,
+                               jam_rng *g, int mixed, int64_t max_steps, int split) {
+  jam_lanes *s;
+  jam_ring *r[JAM_LANES], *out;
+  ck_assert_int_eq(jam_lanes_alloc(&s, rule, L, N, vmax), JAM_OK);
+  ck_assert_int_eq(jam_ring_alloc(&out, L, N, vmax), JAM_OK);
+  for (int l = 0; l < JAM_LANES; l++) {
+    ck_assert_int_eq(jam_ring_alloc(&r[l], L, N, vmax), JAM_OK);
+    jam_ring_random(r[l], g, !mixed || l % 2 ? JAM_RING_VINIT_RING : JAM_RING_VINIT_VMAX);
+    ck_assert_int_eq(jam_lanes_load(s, l, r[l]), JAM_OK);
+  }
+  const int64_t steps = 1 + (int64_t)jam_rng_below(g, (uint64_t)max_steps);
+  jam_lanes_step(s, split ? steps / 2 : steps);
+  if (split)
+    jam_lanes_step(s, steps - steps / 2);
+  for (int l = 0; l < JAM_LANES; l++) {
+    for (int64_t t = 0; t < steps; t++)
+      jam_rule_step(rule, r[l], NULL);
+    ck_assert_int_eq(jam_lanes_store(s, l, out), JAM_OK);
+    ck_assert_mem_eq(out->x, r[l]->x, (size_t)N * sizeof *out->x);
+    ck_assert_mem_eq(out->v, r[l]->v, (size_t)N * sizeof *out->v);
+    jam_ring_free(r[l]);
+  }
+  jam_ring_free(out);
+  jam_lanes_free(s);
+}
+
 START_TEST(step_matches_rule) {
-  /* 120 random shapes of both rules, 16 different random starts (speeds up
-     to L-1 too), 1..300 steps: every lane is where jam_rule_step takes its ring */
+  /* 120 random shapes of both rules, 1..300 steps */
   jam_rng g;
   jam_rng_init(&g, 42, 0);
   for (int k = 0; k < 120; k++) {
     int32_t L, N, vmax;
     random_shape(&g, k < 60 ? 40 : 600, &L, &N, &vmax);
-    const jam_rule *rule = lane_rules[k % 2];
-    jam_lanes *s;
-    jam_ring *r[JAM_LANES], *out;
-    ck_assert_int_eq(jam_lanes_alloc(&s, rule, L, N, vmax), JAM_OK);
-    ck_assert_int_eq(jam_ring_alloc(&out, L, N, vmax), JAM_OK);
-    for (int l = 0; l < JAM_LANES; l++) {
-      ck_assert_int_eq(jam_ring_alloc(&r[l], L, N, vmax), JAM_OK);
-      jam_ring_random(r[l], &g, l % 2 ? JAM_RING_VINIT_RING : JAM_RING_VINIT_VMAX);
-      ck_assert_int_eq(jam_lanes_load(s, l, r[l]), JAM_OK);
-    }
-    int64_t steps = 1 + (int64_t)jam_rng_below(&g, 300);
-    jam_lanes_step(s, steps / 2); /* in two calls: the state carries over */
-    jam_lanes_step(s, steps - steps / 2);
-    for (int l = 0; l < JAM_LANES; l++) {
-      for (int64_t t = 0; t < steps; t++)
-        jam_rule_step(rule, r[l], NULL);
-      ck_assert_int_eq(jam_lanes_store(s, l, out), JAM_OK);
-      for (int32_t i = 0; i < N; i++) {
-        ck_assert_int_eq(out->x[i], r[l]->x[i]);
-        ck_assert_int_eq(out->v[i], r[l]->v[i]);
-      }
-      jam_ring_free(r[l]);
-    }
-    jam_ring_free(out);
-    jam_lanes_free(s);
+    lanes_against_rule(lane_rules[k % 2], L, N, vmax, &g, 1, 300, 1);
   }
 }
 END_TEST
 
 START_TEST(big_rings) {
   /* rings whose lanes spill out of the first-level cache: 24 shapes of
-     200..2000 cars, both rules, 1..100 steps, against jam_rule_step */
+     200..2000 cars, both rules, 1..100 steps */
   jam_rng g;
   jam_rng_init(&g, 43, 0);
   for (int k = 0; k < 24; k++) {
     const int32_t N = 200 + (int32_t)jam_rng_below(&g, 1800),
                   L = N + 1 + (int32_t)jam_rng_below(&g, (uint64_t)(5 * N)),
                   vmax = k % 3 == 0 ? JAM_RING_VMAX_INF : 1 + (int32_t)jam_rng_below(&g, 8);
-    const jam_rule *rule = lane_rules[k % 2];
-    jam_lanes *s;
-    jam_ring *r[JAM_LANES], *out;
-    ck_assert_int_eq(jam_lanes_alloc(&s, rule, L, N, vmax), JAM_OK);
-    ck_assert_int_eq(jam_ring_alloc(&out, L, N, vmax), JAM_OK);
-    for (int l = 0; l < JAM_LANES; l++) {
-      ck_assert_int_eq(jam_ring_alloc(&r[l], L, N, vmax), JAM_OK);
-      jam_ring_random(r[l], &g, JAM_RING_VINIT_RING);
-      ck_assert_int_eq(jam_lanes_load(s, l, r[l]), JAM_OK);
-    }
-    const int64_t steps = 1 + (int64_t)jam_rng_below(&g, 100);
-    jam_lanes_step(s, steps);
-    for (int l = 0; l < JAM_LANES; l++) {
-      for (int64_t t = 0; t < steps; t++)
-        jam_rule_step(rule, r[l], NULL);
-      ck_assert_int_eq(jam_lanes_store(s, l, out), JAM_OK);
-      ck_assert_mem_eq(out->x, r[l]->x, (size_t)N * sizeof *out->x);
-      ck_assert_mem_eq(out->v, r[l]->v, (size_t)N * sizeof *out->v);
-      jam_ring_free(r[l]);
-    }
-    jam_ring_free(out);
-    jam_lanes_free(s);
+    lanes_against_rule(lane_rules[k % 2], L, N, vmax, &g, 0, 100, 0);
   }
 }
 END_TEST
